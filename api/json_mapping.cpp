@@ -23,6 +23,9 @@ std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
+// A field name as messages quote it.
+std::string quoted(const std::string& field) { return "'" + field + "'"; }
+
 // A bound as a person writes it: 10, 0.5, 300 (not 10.0).
 std::string plain(double v) {
   std::ostringstream o;
@@ -113,7 +116,8 @@ GaitEvents parse_events(const json& j) {
             {"heel_strike_r_s", "toe_off_l_s", "heel_strike_l_s", "toe_off_r_s", "stride_time_s"});
   GaitEvents e;
   const auto get = [&](const char* k) {
-    if (!j.contains(k)) fail(join(path, k), "'" + join(path, k) + "' is required", "missing_field");
+    if (!j.contains(k))
+      fail(join(path, k), quoted(join(path, k)) + " is required", "missing_field");
     return number(j[k], join(path, k), -1e6, 1e6);
   };
   e.heel_strike_r_s = get("heel_strike_r_s");
@@ -251,8 +255,8 @@ KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format
 KinematicsInput parse_kinematics_file(const json& j, const std::string& format) {
   for (const char* key : {"time_s", "percent_gait_cycle", "angles_deg", "hip_position_m"})
     if (j.contains(key))
-      fail(join("kinematics", key), "'" + join("kinematics", key) +
-                                        "' goes with the array formats; with format " + format +
+      fail(join("kinematics", key), quoted(join("kinematics", key)) +
+                                        " goes with the array formats; with format " + format +
                                         " the file in 'kinematics.text' holds the series");
   if (!j.contains("text"))
     fail("kinematics.text",
@@ -315,7 +319,8 @@ GrfInput parse_grf_side(const json& j, const std::string& path) {
             {"percent_gait_cycle", "fx_n", "fy_n", "cop_rel_ankle_x_m", "cop_rel_ankle_y_m"});
   GrfInput g;
   const auto get = [&](const char* k, double lo, double hi, bool nulls) {
-    if (!j.contains(k)) fail(join(path, k), "'" + join(path, k) + "' is required", "missing_field");
+    if (!j.contains(k))
+      fail(join(path, k), quoted(join(path, k)) + " is required", "missing_field");
     return numbers(j[k], join(path, k), lo, hi, nulls);
   };
   g.percent_gait_cycle = get("percent_gait_cycle", 0, 100, false);
@@ -382,7 +387,7 @@ void parse_stiffness(const json& j, AnalysisOptions& o) {
   if (j.contains("k_max_nm_per_rad"))
     s.k_max_nm_per_rad = number(j["k_max_nm_per_rad"], at("k_max_nm_per_rad"), 0, 1e5);
   if (!(s.k_max_nm_per_rad > s.k_min_nm_per_rad))
-    fail(at("k_max_nm_per_rad"), "'" + at("k_max_nm_per_rad") + "' must exceed k_min_nm_per_rad");
+    fail(at("k_max_nm_per_rad"), quoted(at("k_max_nm_per_rad")) + " must exceed k_min_nm_per_rad");
   if (j.contains("points")) s.points = integer(j["points"], at("points"), 2, 10001);
   if (j.contains("side"))
     s.side = choice(j["side"], at("side"), parse_spring_side, "both, left, right");
@@ -394,7 +399,7 @@ void parse_stiffness(const json& j, AnalysisOptions& o) {
     if (r.is_string()) {
       if (r.get<std::string>() != "optimize")
         fail(at("rest_angle_deg"),
-             "'" + at("rest_angle_deg") + "' must be a number or \"optimize\"");
+             quoted(at("rest_angle_deg")) + " must be a number or \"optimize\"");
       s.rest_angle_rad.reset();
     } else {
       s.rest_angle_rad = rad(number(r, at("rest_angle_deg"), -45, 45));
@@ -402,11 +407,11 @@ void parse_stiffness(const json& j, AnalysisOptions& o) {
   }
   const bool refit = j.contains("refit") && [&] {
     if (!j["refit"].is_boolean())
-      fail(at("refit"), "'" + at("refit") + "' must be true or false", "invalid_type");
+      fail(at("refit"), quoted(at("refit")) + " must be true or false", "invalid_type");
     return j["refit"].get<bool>();
   }();
   if (j.contains("refit_points") && !refit)
-    fail(at("refit_points"), "'" + at("refit_points") + "' goes with refit: true");
+    fail(at("refit_points"), quoted(at("refit_points")) + " goes with refit: true");
   o.refit_points =
       refit
           ? (j.contains("refit_points") ? integer(j["refit_points"], at("refit_points"), 2, 21) : 5)
