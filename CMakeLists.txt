@@ -47,6 +47,7 @@ add_custom_command(OUTPUT ${EMBED_OUT}
 
 add_library(og_core STATIC
   core/anthropometry.cpp core/chain.cpp core/chain_evaluation.cpp core/csv_table.cpp
+  core/hat_com_calibration.cpp
   core/forward_dynamics.cpp core/moment_fit.cpp core/stiffness.cpp core/gait_cycle.cpp
   core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/model.cpp
   core/newton_euler.cpp core/periodic_lowpass.cpp ${EMBED_OUT})

@@ -35,6 +35,8 @@ DefaultGait load() {
   }
   g.angles.hip_x_m = t.numbers("hip_x_m");
   g.angles.hip_y_m = t.numbers("hip_y_m");
+  g.angles.hip_l_x_m = t.numbers("hip_l_x_m");
+  g.angles.hip_l_y_m = t.numbers("hip_l_y_m");
   g.ref_moment_nm = {t.numbers("ref_ankle_moment_r_nm"), t.numbers("ref_knee_moment_r_nm"),
                      t.numbers("ref_hip_moment_r_nm")};
   g.ref_fx_n = t.numbers("ref_grf_r_fx_n");
@@ -49,6 +51,14 @@ DefaultGait load() {
 const DefaultGait& default_gait() {
   static const DefaultGait g = load();
   return g;
+}
+
+SegmentAngles default_angles_for(double height_m) {
+  const DefaultGait& g = default_gait();
+  SegmentAngles a = g.angles;
+  for (auto* v : {&a.hip_x_m, &a.hip_y_m, &a.hip_l_x_m, &a.hip_l_y_m})
+    for (double& x : *v) x *= height_m / g.height_m;
+  return a;
 }
 
 double interpolate(const std::vector<double>& t, const std::vector<double>& x, double q) {

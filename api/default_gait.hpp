@@ -23,6 +23,10 @@ struct DefaultGait {
 
 const DefaultGait& default_gait();
 
+// The default gait's angles with Winter's hip paths scaled to a subject's height (same stride
+// time: accelerations scale with length too).
+SegmentAngles default_angles_for(double height_m);
+
 // Linear interpolation of (t, x) at time q; NaN outside [t.front(), t.back()] or next to a NaN.
 double interpolate(const std::vector<double>& t, const std::vector<double>& x, double q);
 

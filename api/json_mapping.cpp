@@ -236,24 +236,36 @@ KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format
                       std::to_string(k.time_s.size()));
     k.angles_deg[n] = std::move(v);
   }
-  if (j.contains("hip_position_m")) {
-    const json& h = object_at(j["hip_position_m"], "kinematics.hip_position_m");
-    only_keys(h, "kinematics.hip_position_m", {"x", "y"});
-    for (const char* c : {"x", "y"}) {
-      const std::string field = std::string("kinematics.hip_position_m.") + c;
-      if (!h.contains(c)) fail(field, "'" + field + "' is required", "missing_field");
-      auto v = numbers(h[c], field, -1e4, 1e4);
+  // The right hip (with the trunk angle's markers) and, optionally, the left one.
+  const std::pair<const char*, std::array<std::vector<double>*, 2>> paths[2] = {
+      {"hip_position_m", {&k.hip_x_m, &k.hip_y_m}},
+      {"left_hip_position_m", {&k.hip_l_x_m, &k.hip_l_y_m}}};
+  for (const auto& [key, xy] : paths) {
+    if (!j.contains(key)) continue;
+    const std::string path = join("kinematics", key);
+    const json& h = object_at(j[key], path);
+    only_keys(h, path, {"x", "y"});
+    for (int c = 0; c < 2; ++c) {
+      const std::string field = join(path, c == 0 ? "x" : "y");
+      if (!h.contains(c == 0 ? "x" : "y"))
+        fail(field, quoted(field) + " is required", "missing_field");
+      auto v = numbers(h[c == 0 ? "x" : "y"], field, -1e4, 1e4);
       if (v.size() != k.time_s.size())
-        fail(field, "'" + field + "' must have one value per time sample");
-      (c[0] == 'x' ? k.hip_x_m : k.hip_y_m) = std::move(v);
+        fail(field, quoted(field) + " must have one value per time sample");
+      *xy[c] = std::move(v);
     }
   }
+  if (!k.hip_l_x_m.empty() && k.hip_x_m.empty())
+    fail("kinematics.hip_position_m",
+         "'kinematics.left_hip_position_m' needs 'kinematics.hip_position_m' (the right hip)",
+         "missing_field");
   return k;
 }
 
 // A clinic file in "text" (api/kinematics_text): csv, or OpenSim mot/sto.
 KinematicsInput parse_kinematics_file(const json& j, const std::string& format) {
-  for (const char* key : {"time_s", "percent_gait_cycle", "angles_deg", "hip_position_m"})
+  for (const char* key :
+       {"time_s", "percent_gait_cycle", "angles_deg", "hip_position_m", "left_hip_position_m"})
     if (j.contains(key))
       fail(join("kinematics", key), quoted(join("kinematics", key)) +
                                         " goes with the array formats; with format " + format +
@@ -282,7 +294,7 @@ KinematicsInput parse_kinematics(const json& j) {
   object_at(j, path);
   only_keys(j, path,
             {"format", "time_s", "percent_gait_cycle", "stride_time_s", "angles_deg",
-             "hip_position_m", "events", "text", "stride_index"});
+             "hip_position_m", "left_hip_position_m", "events", "text", "stride_index"});
   const std::string format =
       j.contains("format") ? text(j["format"], "kinematics.format") : "segment_angles";
   KinematicsInput k;
@@ -421,7 +433,8 @@ void parse_stiffness(const json& j, AnalysisOptions& o) {
 AnalysisOptions parse_options(const json& j) {
   object_at(j, "options");
   only_keys(j, "options",
-            {"model", "filter_cutoff_hz", "double_support", "samples", "fit", "stiffness"});
+            {"model", "filter_cutoff_hz", "double_support", "hat_com_calibration", "samples", "fit",
+             "stiffness"});
   AnalysisOptions o;
   if (j.contains("model")) {
     const auto p = parse_preset(text(j["model"], "options.model"));
@@ -436,6 +449,13 @@ AnalysisOptions parse_options(const json& j) {
       fail("options.double_support",
            "'options.double_support' must be min_effort or smooth_transition");
     o.double_support = *s;
+  }
+  if (j.contains("hat_com_calibration")) {
+    const std::string c = text(j["hat_com_calibration"], "options.hat_com_calibration");
+    if (c != "cop_on_foot" && c != "none")
+      fail("options.hat_com_calibration",
+           "'options.hat_com_calibration' must be cop_on_foot or none");
+    o.calibrate_hat_com = c == "cop_on_foot";
   }
   if (j.contains("samples")) o.samples = integer(j["samples"], "options.samples", 11, 1001);
   if (j.contains("fit")) o.fit = parse_fit(j["fit"]);
@@ -649,6 +669,15 @@ json to_json(const AnalysisResult& r) {
                   {"double_support", split_name(r.double_support)},
                   {"subject", {{"height_m", r.height_m}, {"mass_kg", r.body_mass_kg}}},
                   {"kinematics", r.default_gait ? "winter_default_gait" : "request"}};
+  if (r.hat_com) {
+    out["model"]["hat_com_calibration"] = {
+        {"method",
+         "cop_on_foot: the HAT's fore-aft COM that keeps the predicted single-support "
+         "CoP between heel and toe"},
+        {"offset_x_m", r.hat_com->offset_x_m},
+        {"cop_excursion_rms_before_m", r.hat_com->excursion_rms_before_m},
+        {"cop_excursion_rms_after_m", r.hat_com->excursion_rms_after_m}};
+  }
   if (r.reference) {
     const auto& ref = *r.reference;
     out["reference"] = {
@@ -717,6 +746,7 @@ json reference_json() {
         {"stride_time_s", g.events.stride_time_s}}},
       {"segment_angles_deg", angles},
       {"hip_position_m", {{"x", g.angles.hip_x_m}, {"y", g.angles.hip_y_m}}},
+      {"left_hip_position_m", {{"x", g.angles.hip_l_x_m}, {"y", g.angles.hip_l_y_m}}},
       {"moments_nm_per_kg",
        {{"ankle_r", series_or_null(g.ref_moment_nm[0], 1 / g.mass_kg)},
         {"knee_r", series_or_null(g.ref_moment_nm[1], 1 / g.mass_kg)},

@@ -163,7 +163,9 @@ const std::string& columns_help() {
   static const std::string help =
       "the columns are time_s or percent_gait_cycle, the segment angles (" + joined(kSegmentSet) +
       ") or the joint angles (" + joined(kJointSet) +
-      ") in degrees, optionally with _deg, and optionally hip_x_m, hip_y_m";
+      ") in degrees, optionally with _deg, and optionally hip_x_m, hip_y_m (right hip) and "
+      "hip_l_x_m, "
+      "hip_l_y_m (left hip)";
   return help;
 }
 
@@ -186,7 +188,8 @@ CsvHeader read_csv_header(const Line& line) {
     }
     std::string canonical = name;
     if (canonical.size() > 4 && canonical.ends_with("_deg")) canonical.resize(canonical.size() - 4);
-    const bool is_hip = name == "hip_x_m" || name == "hip_y_m";
+    const bool is_hip =
+        name == "hip_x_m" || name == "hip_y_m" || name == "hip_l_x_m" || name == "hip_l_y_m";
     const bool in_segments = contains(kSegmentSet, canonical);
     if (!is_hip && !in_segments && !contains(kJointSet, canonical))
       fail(where, "unknown column '" + name + "'; " + columns_help(), "unknown_column");
@@ -212,11 +215,14 @@ CsvHeader read_csv_header(const Line& line) {
   if (!h.set) h.set = &kSegmentSet;  // only trunk given: name the segment set's missing angles
   for (const auto& n : *h.set)
     if (!h.column_of.contains(n)) fail(where, "missing column '" + n + "'", "missing_column");
-  if (h.column_of.contains("hip_x_m") != h.column_of.contains("hip_y_m"))
-    fail(where,
-         std::string("missing column '") +
-             (h.column_of.contains("hip_x_m") ? "hip_y_m" : "hip_x_m") +
-             "': the hip path needs both",
+  for (const auto& [x, y] : {std::pair<std::string, std::string>{"hip_x_m", "hip_y_m"},
+                             std::pair<std::string, std::string>{"hip_l_x_m", "hip_l_y_m"}})
+    if (h.column_of.contains(x) != h.column_of.contains(y))
+      fail(where,
+           "missing column '" + (h.column_of.contains(x) ? y : x) + "': the hip path needs both",
+           "missing_column");
+  if (h.column_of.contains("hip_l_x_m") && !h.column_of.contains("hip_x_m"))
+    fail(where, "missing column 'hip_x_m': the left hip path goes with the right one",
          "missing_column");
   return h;
 }
@@ -303,11 +309,14 @@ KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double
     check_range(t, h.column_of.at(n), kMaxAngleDeg, "deg");
     k.angles_deg[n] = t.columns[h.column_of.at(n)];
   }
-  if (h.column_of.contains("hip_x_m")) {
-    for (const char* n : {"hip_x_m", "hip_y_m"})
-      check_range(t, h.column_of.at(n), kMaxPositionM, "m");
-    k.hip_x_m = t.columns[h.column_of.at("hip_x_m")];
-    k.hip_y_m = t.columns[h.column_of.at("hip_y_m")];
+  const std::pair<const char*, std::vector<double>*> hips[4] = {{"hip_x_m", &k.hip_x_m},
+                                                                {"hip_y_m", &k.hip_y_m},
+                                                                {"hip_l_x_m", &k.hip_l_x_m},
+                                                                {"hip_l_y_m", &k.hip_l_y_m}};
+  for (const auto& [name, series] : hips) {
+    if (!h.column_of.contains(name)) continue;
+    check_range(t, h.column_of.at(name), kMaxPositionM, "m");
+    *series = t.columns[h.column_of.at(name)];
   }
   const auto& time = t.columns[h.time_column];
   if (!h.percent) {

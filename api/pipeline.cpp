@@ -24,6 +24,8 @@ SegmentAngles segment_angles(const KinematicsInput& k) {
   SegmentAngles a;
   a.hip_x_m = k.hip_x_m;
   a.hip_y_m = k.hip_y_m;
+  a.hip_l_x_m = k.hip_l_x_m;
+  a.hip_l_y_m = k.hip_l_y_m;
   const double t0 = k.time_s.front();
   for (double t : k.time_s) a.time_s.push_back(t - t0);
   if (k.format == AngleFormat::kSegmentAngles) {
@@ -66,6 +68,7 @@ KinematicsInput cut(const KinematicsInput& k, double t0, double t1) {
   };
   for (const auto& [name, series] : k.angles_deg) out.angles_deg[name] = at(series);
   if (!k.hip_x_m.empty()) out.hip_x_m = at(k.hip_x_m), out.hip_y_m = at(k.hip_y_m);
+  if (!k.hip_l_x_m.empty()) out.hip_l_x_m = at(k.hip_l_x_m), out.hip_l_y_m = at(k.hip_l_y_m);
   return out;
 }
 
@@ -227,35 +230,33 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   r.body_mass_kg = req.subject.mass_kg;
   r.height_m = req.subject.height_m;
 
-  const Body body = scale_body(req.subject.height_m, req.subject.mass_kg, req.subject.lengths);
+  const Body table_body =
+      scale_body(req.subject.height_m, req.subject.mass_kg, req.subject.lengths);
   SegmentAngles angles;
   if (req.kinematics) {
-    const ChosenStride stride = choose_stride(*req.kinematics, body);
+    const ChosenStride stride = choose_stride(*req.kinematics, table_body);
     angles = segment_angles(stride.k);
     r.events = stride.events;
     r.stride = stride.origin;
   } else {
-    angles = dg.angles;
+    angles = default_angles_for(req.subject.height_m);
     r.events = dg.events;
-    // Winter's hip path scaled to the subject's size (same stride time: accelerations scale with
-    // length too).
-    const double scale = req.subject.height_m / dg.height_m;
-    for (auto* v : {&angles.hip_x_m, &angles.hip_y_m})
-      for (double& x : *v) x *= scale;
   }
   const std::string bad_events = check_events(r.events);
   if (!bad_events.empty())
     throw RequestError("invalid_events", "kinematics.events", bad_events, 422);
 
-  const Model model = make_model(body, req.options.model);
   const GaitKinematics kin(angles, r.events, req.options.filter_cutoff_hz);
-
   const int n = req.options.samples;
   const double stride = r.events.stride_time_s;
   for (int k = 0; k < n; ++k) {
     r.percent_gait_cycle.push_back(100.0 * k / (n - 1));
     r.time_s.push_back(stride * k / (n - 1));
   }
+  if (req.options.calibrate_hat_com)
+    r.hat_com = calibrate_hat_com(table_body, req.options.model, kin, r.time_s);
+  const Body body = with_hat_com_offset(table_body, r.hat_com ? r.hat_com->offset_x_m : 0.0);
+  const Model model = make_model(body, req.options.model);
   for (const auto& p : phases(r.events))
     r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
 

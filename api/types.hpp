@@ -12,6 +12,7 @@
 #include "core/anthropometry.hpp"
 #include "core/chain.hpp"
 #include "core/gait_cycle.hpp"
+#include "core/hat_com_calibration.hpp"
 #include "core/inverse_dynamics.hpp"
 #include "core/moment_fit.hpp"
 #include "core/stiffness.hpp"
@@ -40,7 +41,9 @@ struct KinematicsInput {
   AngleFormat format = AngleFormat::kSegmentAngles;
   std::vector<double> time_s;  // from percent_gait_cycle and stride_time_s when given that way
   std::map<std::string, std::vector<double>> angles_deg;
-  std::vector<double> hip_x_m, hip_y_m;  // optional hip joint centre path (lab frame)
+  // Optional hip paths (lab frame): the right hip, whose markers the trunk angle shares, and the
+  // left one (absent: the right one stands for both).
+  std::vector<double> hip_x_m, hip_y_m, hip_l_x_m, hip_l_y_m;
   // Given events, in the series' time base (stride_time_s: to the next right heel strike);
   // absent: detected from the angles (core/gait_events).
   std::optional<GaitEvents> events;
@@ -73,6 +76,7 @@ struct AnalysisOptions {
   Preset model = Preset::kFoot7;
   double filter_cutoff_hz = 6.0;
   DoubleSupportSplit double_support = DoubleSupportSplit::kMinEffort;
+  bool calibrate_hat_com = true;  // core/hat_com_calibration: the CoP kept on the stance foot
   int samples = 101;
   FitOptions fit;  // progress, cancel and threads come from AnalysisControl
   StiffnessOptions stiffness;
@@ -117,6 +121,7 @@ struct AnalysisResult {
   Preset model;
   DoubleSupportSplit double_support;
   bool default_gait = false;
+  std::optional<HatComCalibration> hat_com;  // when calibrated
   GaitEvents events;
   StrideOrigin stride;
   std::vector<PhaseOut> phases;

@@ -5,6 +5,7 @@
 
 #include "core/csv_table.hpp"
 #include "core/embedded_data.hpp"
+#include "core/hat_com_calibration.hpp"
 #include "core/model.hpp"
 #include "core/newton_euler.hpp"
 #include "default_gait.hpp"
@@ -198,10 +199,14 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
   const DefaultGait& g = default_gait();
   const Body body = scale_body(g.height_m, g.mass_kg, g.lengths, g.geometry);
   const GaitKinematics kin(g.angles, g.events, cutoff_hz);
-  SegmentAngles without_hip = g.angles;  // what the hip path buys: the root pinned instead
-  without_hip.hip_x_m.clear();
-  without_hip.hip_y_m.clear();
+  // What each idea buys: the root pinned (no hip path), one hip path for everything (the right
+  // one), both hips without the HAT calibration.
+  SegmentAngles without_hip = g.angles, one_hip = g.angles;
+  for (auto* v : {&without_hip.hip_x_m, &without_hip.hip_y_m, &without_hip.hip_l_x_m,
+                  &without_hip.hip_l_y_m, &one_hip.hip_l_x_m, &one_hip.hip_l_y_m})
+    v->clear();
   const GaitKinematics kin_pinned(without_hip, g.events, cutoff_hz);
+  const GaitKinematics kin_one_hip(one_hip, g.events, cutoff_hz);
   const auto& t = g.angles.time_s;
   const GaitEvents& e = g.events;
   const Interval stance = [&](double x) { return x < e.toe_off_r_s; };
@@ -213,11 +218,13 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
 
   std::vector<ValidationFigure> out;
   for (Preset preset : {Preset::kPaper6, Preset::kFoot7}) {
-    const Model model = make_model(body, preset);
+    const Model table_model = make_model(body, preset);
+    const Model model = make_model(
+        with_hat_com_offset(body, calibrate_hat_com(body, preset, kin, t).offset_x_m), preset);
     const auto run = [&](const InverseDynamicsOptions& opt, std::array<std::vector<double>, 3>& m,
                          std::vector<double>& fx, std::vector<double>& fy,
-                         const GaitKinematics* k = nullptr) {
-      for (const auto& s : inverse_dynamics(model, k ? *k : kin, t, opt)) {
+                         const GaitKinematics* k = nullptr, const Model* with = nullptr) {
+      for (const auto& s : inverse_dynamics(with ? *with : model, k ? *k : kin, t, opt)) {
         for (int j = 0; j < 3; ++j) m[j].push_back(s.moment_nm[j]);
         fx.push_back(s.grf_n[0].x());
         fy.push_back(s.grf_n[0].y());
@@ -240,11 +247,15 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
       run(opt, m, fx, fy);
       compare(out, {name, "bottom_up_measured_grf"}, "right_stance", stance, t, m, fx, fy, false);
     }
-    {  // no hip path: the chain pinned at the stance foot, as the paper does
+    const std::array<std::pair<const char*, const GaitKinematics*>, 3> steps = {
+        {{"kinematics_only_pinned_root", &kin_pinned},  // no hip path, as the paper does
+         {"kinematics_only_one_hip_path", &kin_one_hip},
+         {"kinematics_only_uncalibrated_hat", &kin}}};
+    for (const auto& [method, k] : steps) {
       std::array<std::vector<double>, 3> m;
       std::vector<double> fx, fy;
-      run({}, m, fx, fy, &kin_pinned);
-      const Setting set{name, "kinematics_only_pinned_root"};
+      run({}, m, fx, fy, k, &table_model);
+      const Setting set{name, method};
       compare(out, set, "right_swing", swing, t, m, fx, fy, false);
       compare(out, set, "right_single_support", single, t, m, fx, fy, true);
     }

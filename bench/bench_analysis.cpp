@@ -47,9 +47,7 @@ int main(int argc, char** argv) {
   }
   // The stiffness study alone, on the default analysis's inverse dynamics.
   const auto& g = og::api::default_gait();
-  og::SegmentAngles a = g.angles;
-  for (auto* v : {&a.hip_x_m, &a.hip_y_m})
-    for (double& x : *v) x *= 1.65 / g.height_m;
+  const og::SegmentAngles a = og::api::default_angles_for(1.65);
   const og::GaitKinematics kin(a, g.events, 6.0);
   std::vector<double> times;
   for (int k = 0; k < 101; ++k) times.push_back(g.events.stride_time_s * k / 100);

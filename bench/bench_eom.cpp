@@ -47,28 +47,23 @@ int main() {
     ChainState s;
     ForwardStep f;
     const std::string name = preset == Preset::kPaper6 ? "paper6" : "foot7";
-    out[name] = {
-        {"eom_ns", ns_per_call(15, 20000,
-                               [&] {
-                                 compute_eom(c, q, qd, s);
-                                 sink = sink + s.c[0];
-                               })},
-        {"forward_single_support_ns", ns_per_call(15, 20000,
-                                                  [&] {
-                                                    forward_accelerations(c, q, qd, M, Vec2(0, 0),
-                                                                          false, Vec2(0, 0), s, f);
-                                                    sink = sink + f.qdd[0];
-                                                  })},
-        {"forward_double_support_ns", ns_per_call(15, 20000,
-                                                  [&] {
-                                                    forward_accelerations(c, q, qd, M, Vec2(0, 0),
-                                                                          true, Vec2(0, 0), s, f);
-                                                    sink = sink + f.qdd[0];
-                                                  })},
-        {"inverse_dynamics_cycle_us",
-         ns_per_call(15, 50, [&] {
-           sink = sink + inverse_dynamics(model, kin, times, {})[50].moment_nm[0];
-         }) / 1000}};
+    const auto forward_ns = [&](bool constrained) {
+      return ns_per_call(15, 20000, [&] {
+        forward_accelerations(c, q, qd, M, Vec2(0, 0), nullptr, constrained, Vec2(0, 0), s, f);
+        sink = sink + f.qdd[0];
+      });
+    };
+    out[name] = {{"eom_ns", ns_per_call(15, 20000,
+                                        [&] {
+                                          compute_eom(c, q, qd, s);
+                                          sink = sink + s.c[0];
+                                        })},
+                 {"forward_single_support_ns", forward_ns(false)},
+                 {"forward_double_support_ns", forward_ns(true)},
+                 {"inverse_dynamics_cycle_us",
+                  ns_per_call(15, 50, [&] {
+                    sink = sink + inverse_dynamics(model, kin, times, {})[50].moment_nm[0];
+                  }) / 1000}};
   }
   std::cout << nlohmann::json(
                    {{"benchmark", "EOM and inverse dynamics, one thread (median of 15 batches)"},

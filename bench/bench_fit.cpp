@@ -27,9 +27,7 @@ int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::atoi(argv[1]) : 5;
   const auto& g = api::default_gait();
   const Body body = scale_body(1.65, 65.0);
-  SegmentAngles angles = g.angles;
-  for (auto* v : {&angles.hip_x_m, &angles.hip_y_m})
-    for (double& x : *v) x *= 1.65 / g.height_m;
+  const SegmentAngles angles = api::default_angles_for(1.65);
   const GaitKinematics kin(angles, g.events, 6.0);
   std::vector<double> times;
   for (int k = 0; k < 101; ++k) times.push_back(g.events.stride_time_s * k / 100);

@@ -46,7 +46,7 @@ VecN link_values(const Chain& chain, const double* v) {
 }
 
 void compute_eom(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s,
-                 const Vec2& gravity) {
+                 const Vec2& gravity, const LinkOffsets* offsets) {
   const int n = chain.size();
   s.W.resize(n);
   s.C.resize(n);
@@ -65,6 +65,12 @@ void compute_eom(const Chain& chain, const VecN& q, const VecN& qd, ChainState& 
   // E_p = (mass outward of p) W_p + m_p C_p: the first moment of everything carried by link p.
   std::vector<Vec2> E(n);
   for (int p = 0; p < n; ++p) E[p] = m_out[p] * s.W[p] + chain.links[p].body.mass_kg * s.C[p];
+  // Weight of each link in its field, and of everything outward of link p.
+  std::vector<Vec2> weight(n), weight_out(n + 1, Vec2(0, 0));
+  for (int p = n - 1; p >= 0; --p) {
+    weight[p] = chain.links[p].body.mass_kg * (offsets ? gravity - (*offsets)[p] : gravity);
+    weight_out[p] = weight_out[p + 1] + (p + 1 < n ? weight[p + 1] : Vec2(0, 0));
+  }
 
   s.B.resize(n, n);
   s.c.resize(n);
@@ -74,7 +80,8 @@ void compute_eom(const Chain& chain, const VecN& q, const VecN& qd, ChainState& 
     const auto& L = chain.links[p];
     s.B(p, p) = m_out[p] * s.W[p].squaredNorm() + L.body.mass_kg * s.C[p].squaredNorm() +
                 L.body.inertia_kgm2;
-    double cp = perp(E[p]).dot(gravity);  // -dV/dq_p (= -g E_p.x for plain gravity)
+    // -dV/dq_p (= perp(E_p).g = -g E_p.x for plain gravity)
+    double cp = perp(s.W[p]).dot(weight_out[p]) + perp(s.C[p]).dot(weight[p]);
     for (int q2 = 0; q2 < n; ++q2) {
       if (q2 == p) continue;
       const double bpq = p < q2 ? s.W[p].dot(E[q2]) : s.W[q2].dot(E[p]);

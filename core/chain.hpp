@@ -5,6 +5,7 @@
 // In double support the end of the chain is held: J q'' = -J' q', and the ground force on the end
 // point (the Lagrange multipliers) enters as J^T lambda.
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "anthropometry.hpp"
@@ -57,10 +58,17 @@ struct ChainState {
   std::vector<Vec2> joint_pos, com_pos;  // relative to the root pivot
 };
 
+// Prescribed accelerations of links relative to the rigid chain, one per link (m/s^2): with both
+// hips measured, the HAT and the swing leg follow their own paths (chain_evaluation.hpp) while
+// the chain keeps one hip point. Positions are the chain's; only accelerations are offset.
+using LinkOffsets = std::array<Vec2, kMaxLinks>;
+
 // gravity_m_s2: the field acting on the masses; a root accelerating at a0 is the same as a pinned
-// root in the field g - a0 (so the moving-root case needs no other term).
+// root in the field g - a0 (so the moving-root case needs no other term), and a link with an
+// offset acceleration o feels g - a0 - o.
 void compute_eom(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s,
-                 const Vec2& gravity_m_s2 = Vec2(0, -kGravity));
+                 const Vec2& gravity_m_s2 = Vec2(0, -kGravity),
+                 const LinkOffsets* offsets = nullptr);
 
 // Centre-of-mass accelerations of the links (needs compute_eom at the same q, qd first).
 std::vector<Vec2> com_accelerations(const Chain& chain, const ChainState& s, const VecN& qd,

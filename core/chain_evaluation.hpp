@@ -1,7 +1,7 @@
 #pragma once
 // The chain a kinematic sample needs (root foot, pivot) and its equations of motion at that
-// sample. With a measured hip path the root is not pinned: it accelerates so that the hip follows
-// the path, which enters the EOM as the effective gravity g - a_root (chain.hpp).
+// sample. With measured hip paths the root is not pinned: it accelerates so that the root leg's
+// hip follows its path, which enters the EOM as the effective gravity g - a_root (chain.hpp).
 #include <vector>
 
 #include "gait_kinematics.hpp"
@@ -13,8 +13,9 @@ struct ChainEvaluation {
   const Chain* chain = nullptr;
   ChainState s;
   VecN q, qd, qdd;
-  std::vector<Vec2> acc;  // absolute COM accelerations (root acceleration included)
+  std::vector<Vec2> acc;  // absolute COM accelerations (root acceleration and offsets included)
   Vec2 root_acc{0, 0};
+  LinkOffsets offsets{};
   Vec2 total{0, 0};  // whole-body ground reaction, sum m_i (a_i + g) (eq. 18-19)
 };
 
@@ -22,12 +23,22 @@ void evaluate_chain(const Model& model, const KinematicSample& ks, Side root, Ch
 // The same with the chain given (e.g. kept across an interval whose pivot would flip).
 void evaluate_chain(const Chain& chain, const KinematicSample& ks, ChainEvaluation& e);
 
-// The root pivot's acceleration that makes the chain's hip follow ks.hip_acc (zero without a hip
-// path). `scratch` is overwritten.
+// The root pivot's acceleration that makes the chain's hip follow the root leg's hip path (zero
+// without a hip path). `scratch` is overwritten.
 Vec2 root_acceleration(const Chain& chain, const KinematicSample& ks, ChainState& scratch);
 
-// The root pivot's velocity that goes with the hip path (zero without one).
-Vec2 root_velocity(const Chain& chain, const KinematicSample& ks, ChainState& scratch);
+// Each part moves with the markers that define it. The chain has one hip point, which follows the
+// root leg's hip; the other leg hangs from its own hip, and the HAT moves with the right hip, the
+// path its angle is measured from (Winter's trunk line runs from the right trochanter to the rib
+// cage). The differences enter as offset accelerations of those links (chain.hpp). A trochanter
+// marker moves with its thigh, so the two differ by up to 8 m/s^2 at push-off: mixing one hip's
+// path with another part's angles breaks the balance (README, validation). Zero offsets when one
+// path stands for both hips.
+LinkOffsets link_offsets(const Chain& chain, const KinematicSample& ks);
+
+// The velocity of the frame the chain's end link moves in: the root's plus the end link's offset,
+// that is the other leg's hip path (zero without a hip path).
+Vec2 end_frame_velocity(const Chain& chain, const KinematicSample& ks, ChainState& scratch);
 
 SegmentId foot_of(Side s);
 

@@ -5,10 +5,11 @@
 namespace og {
 
 void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, const VecN& M,
-                           const Vec2& root_acc, bool constrained, const Vec2& end_target_acc,
-                           ChainState& s, ForwardStep& out) {
+                           const Vec2& root_acc, const LinkOffsets* offsets, bool constrained,
+                           const Vec2& end_target_acc, ChainState& s, ForwardStep& out) {
   const int n = chain.size();
-  compute_eom(chain, q, qd, s, Vec2(0, -kGravity) - root_acc);
+  compute_eom(chain, q, qd, s, Vec2(0, -kGravity) - root_acc, offsets);
+  const Vec2 end_offset = offsets ? (*offsets)[n - 1] : Vec2(0, 0);
   const VecN rhs = s.c + generalised_from_moments(M);
   if (!constrained) {
     out.qdd = s.B.ldlt().solve(rhs);
@@ -23,7 +24,8 @@ void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, co
     K.bottomLeftCorner(2, n) = s.J;
     VecK b(n + 2);
     b.head(n) = rhs;
-    b.tail(2) = end_target_acc - s.Jdot_qd - root_acc;  // absolute end acceleration = target
+    // absolute end acceleration = target
+    b.tail(2) = end_target_acc - s.Jdot_qd - root_acc - end_offset;
     const VecK x = K.partialPivLu().solve(b);
     out.qdd = x.head(n);
     out.lambda_n = x.tail(2);
@@ -31,7 +33,9 @@ void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, co
   const auto acc = com_accelerations(chain, s, qd, out.qdd);
   out.total_grf_n.setZero();
   for (int i = 0; i < n; ++i)
-    out.total_grf_n += chain.links[i].body.mass_kg * (acc[i] + root_acc + Vec2(0, kGravity));
+    out.total_grf_n +=
+        chain.links[i].body.mass_kg *
+        (acc[i] + root_acc + (offsets ? (*offsets)[i] : Vec2(0, 0)) + Vec2(0, kGravity));
 }
 
 VecN spring_torques(const IntervalSetup& in, const VecN& q, int stage) {

@@ -23,21 +23,23 @@ struct ForwardStep {
 };
 
 // Accelerations at one state. root_acc: the root pivot's acceleration (gravity becomes g - a0);
+// offsets: the links' prescribed accelerations relative to the chain (chain.hpp; null: none);
 // end_target_acc: the end point's wanted absolute acceleration (double support).
 void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, const VecN& M,
-                           const Vec2& root_acc, bool constrained, const Vec2& end_target_acc,
-                           ChainState& s, ForwardStep& out);
+                           const Vec2& root_acc, const LinkOffsets* offsets, bool constrained,
+                           const Vec2& end_target_acc, ChainState& s, ForwardStep& out);
 
-// The prescribed motion of the root over an interval: its acceleration at the RK4 stage times
-// t0 + j h / 2, j = 0 .. 2 * steps.
+// The prescribed motion of the root over an interval: its acceleration (and the links' offsets)
+// at the RK4 stage times t0 + j h / 2, j = 0 .. 2 * steps.
 struct IntervalSetup {
   const Chain* chain = nullptr;
   bool constrained = false;
   double step_s = 0;
   int steps = 0;
-  std::vector<Vec2> root_acc;  // 2 * steps + 1 values
-  std::vector<Vec2> end_acc;   // the end point's path to follow (double support), same times
-  Vec2 root_vel0{0, 0};        // root velocity at the start
+  std::vector<Vec2> root_acc;        // 2 * steps + 1 values
+  std::vector<LinkOffsets> offsets;  // same times
+  std::vector<Vec2> end_acc;         // the end point's path to follow (double support), same times
+  Vec2 end_frame_vel0{0, 0};  // velocity of the frame the end link moves in (root + its offset)
   double baumgarte_per_s = 40.0;
   double ramp_t0_s = 0;  // the start's time relative to the torque ramp's reference time
   // Passive ankle springs inside the simulation: the chain torque at link `link` (whose root

@@ -10,13 +10,17 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
   const Chain& c = *in.chain;
   const int n = c.size();
   const double h = in.step_s, a = in.baumgarte_per_s;
-  // End point p(t) = r_root(t) + P(q(t)): the root's prescribed motion r_root is integrated
-  // alongside the chain, and so is the end point's wanted path e(t) (from in.end_acc).
+  // End point p(t) = r(t) + P(q(t)): the prescribed motion r of the frame the end link moves in
+  // (the root's, plus the end link's offset) is integrated alongside the chain, and so is the end
+  // point's wanted path e(t) (from in.end_acc).
   compute_eom(c, q0, qd0, s);
   VecN q = q0, qd = qd0;
-  Vec2 r(0, 0), v = in.root_vel0;
+  Vec2 r(0, 0), v = in.end_frame_vel0;
   const Vec2 p0 = s.joint_pos[n];
-  Vec2 e = p0, ev = in.root_vel0 + s.J * qd0;  // wanted end path: starts where the chain is
+  Vec2 e = p0, ev = in.end_frame_vel0 + s.J * qd0;  // wanted end path: starts where the chain is
+  std::vector<Vec2> frame_acc(in.root_acc.size());
+  for (std::size_t k = 0; k < frame_acc.size(); ++k)
+    frame_acc[k] = in.root_acc[k] + (in.offsets.empty() ? Vec2(0, 0) : in.offsets[k][n - 1]);
   ForwardStep f;
   const auto deriv = [&](const VecN& qq, const VecN& vv, const Vec2& rr, const Vec2& rv,
                          const Vec2& ee, const Vec2& eev, int stage, VecN& dq, VecN& dv) {
@@ -28,7 +32,9 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
     }
     VecN M = torque.at0 + (in.ramp_t0_s + 0.5 * h * stage) * torque.slope;
     if (!in.springs.empty()) M += spring_torques(in, qq, stage);
-    forward_accelerations(c, qq, vv, M, in.root_acc[stage], in.constrained, target, s, f);
+    forward_accelerations(c, qq, vv, M, in.root_acc[stage],
+                          in.offsets.empty() ? nullptr : &in.offsets[stage], in.constrained, target,
+                          s, f);
     dq = vv;
     dv = f.qdd;
   };
@@ -49,7 +55,7 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
   };
   for (int j = 0; j < in.steps; ++j) {
     const int s0 = 2 * j, sm = 2 * j + 1, s1 = 2 * j + 2;
-    const auto& ra = in.root_acc;
+    const auto& ra = frame_acc;
     const auto R = stages(r, v, ra[s0], ra[sm]);
     const Vec2 ea0 = in.constrained ? in.end_acc[s0] : Vec2(0, 0);
     const Vec2 eam = in.constrained ? in.end_acc[sm] : Vec2(0, 0);

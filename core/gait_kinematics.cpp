@@ -8,7 +8,7 @@ GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events,
   signals_.reserve(kSegmentCount);
   for (const auto& series : a.angle_rad)
     signals_.emplace_back(resample_uniform(a.time_s, series, n), events.stride_time_s, cutoff_hz);
-  for (const auto* series : {&a.hip_x_m, &a.hip_y_m})
+  for (const auto* series : {&a.hip_x_m, &a.hip_y_m, &a.hip_l_x_m, &a.hip_l_y_m})
     if (!series->empty())
       hip_.emplace_back(resample_uniform(a.time_s, *series, n), events.stride_time_s, cutoff_hz);
 }
@@ -21,11 +21,14 @@ KinematicSample GaitKinematics::at(double t) const {
     s.qd[i] = v.rate;
     s.qdd[i] = v.accel;
   }
-  if (hip_.size() == 2) {
+  if (hip_.size() >= 2) {
     s.has_hip = true;
-    const auto x = hip_[0].at(t), y = hip_[1].at(t);
-    s.hip_vel_m_s = Vec2(x.rate, y.rate);
-    s.hip_acc_m_s2 = Vec2(x.accel, y.accel);
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t i = hip_.size() == 4 ? 2 * side : 0;
+      const auto x = hip_[i].at(t), y = hip_[i + 1].at(t);
+      s.hip_vel_m_s[side] = Vec2(x.rate, y.rate);
+      s.hip_acc_m_s2[side] = Vec2(x.accel, y.accel);
+    }
   }
   return s;
 }

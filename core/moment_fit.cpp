@@ -38,8 +38,8 @@ struct Interval {
   // so the optimiser never wanders along directions the cost cannot see.
   MatN Pi;
   std::vector<bool> actuated;  // links whose root joint is a muscle joint (not the ground)
-  Vec2 root_vel_start{0,
-                      0};  // root velocity at t_c - dt/2, for a forward pass over [t_c - dt/2, t_c]
+  // The end link's frame velocity at t_c - dt/2, for a forward pass over [t_c - dt/2, t_c].
+  Vec2 end_frame_vel_start{0, 0};
 };
 
 Half make_half(const KinematicSource& kin, const Chain& chain, bool constrained, double tc,
@@ -76,13 +76,15 @@ Half make_half(const KinematicSource& kin, const Chain& chain, bool constrained,
     for (auto& sp : s.springs)
       if (sp.foot < 0) sp.foot_ref.push_back(ks.q[foot_of(chain.root)]);
     s.root_acc.push_back(root_acceleration(chain, ks, scratch));
-    if (constrained) {  // the reference's own end-point acceleration: a0 + J q'' + J' q'
+    s.offsets.push_back(link_offsets(chain, ks));
+    const Vec2 end_offset = s.offsets.back()[chain.size() - 1];
+    if (constrained) {  // the reference's own end-point acceleration: a0 + o_end + J q'' + J' q'
       const VecN q = link_values(chain, ks.q.data()), qd = link_values(chain, ks.qd.data()),
                  qdd = link_values(chain, ks.qdd.data());
       compute_eom(chain, q, qd, scratch);
-      s.end_acc.push_back(s.root_acc.back() + scratch.J * qdd + scratch.Jdot_qd);
+      s.end_acc.push_back(s.root_acc.back() + end_offset + scratch.J * qdd + scratch.Jdot_qd);
     }
-    if (j == 0) s.root_vel0 = root_velocity(chain, ks, scratch);
+    if (j == 0) s.end_frame_vel0 = end_frame_velocity(chain, ks, scratch);
     if (j > 0 && j % 2 == 0) {
       h.q_ref.push_back(link_values(chain, ks.q.data()));
       h.qd_ref.push_back(link_values(chain, ks.qd.data()));
@@ -95,10 +97,10 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
                  double stride, double tc, double dt, const FitOptions& opt, ChainState& scratch) {
   const Phase& phase = phase_at(ph, tc < 0 ? tc + stride : tc);
   const KinematicSample centre_ks = kin(tc);
+  const bool constrained = phase.kind == PhaseKind::kDoubleSupport;
   ChainEvaluation centre;
   evaluate_chain(model, centre_ks, phase.root, centre);
   const Chain& chain = *centre.chain;
-  const bool constrained = phase.kind == PhaseKind::kDoubleSupport;
   Interval iv;
   iv.fwd = make_half(kin, chain, constrained, tc, dt, +1, opt, scratch);
   iv.bwd = make_half(kin, chain, constrained, tc, dt, -1, opt, scratch);
@@ -107,7 +109,7 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
   const KinematicSample start = kin(tc - dt / 2);
   iv.q_start = start.q;
   iv.qd_start = start.qd;
-  iv.root_vel_start = root_velocity(chain, start, scratch);
+  iv.end_frame_vel_start = end_frame_velocity(chain, start, scratch);
   const int n = chain.size();
   // Inverse dynamics with this interval's chain (least effort in double support).
   const auto id_moments = [&](const ChainEvaluation& e) {
@@ -312,7 +314,8 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
   // Ground reaction of the fitted torques at the sample (the multipliers of eq. 14).
   ForwardStep f;
   forward_accelerations(chain, iv.q0, iv.qd0, res.M.at0 + spring_torques(iv.fwd.setup, iv.q0, 0),
-                        iv.fwd.setup.root_acc[0], iv.fwd.setup.constrained,
+                        iv.fwd.setup.root_acc[0], &iv.fwd.setup.offsets[0],
+                        iv.fwd.setup.constrained,
                         iv.fwd.setup.constrained ? iv.fwd.setup.end_acc[0] : Vec2(0, 0), s, f);
   const int root = static_cast<int>(chain.root), end = 1 - root;
   out.total_grf_n = f.total_grf_n;
@@ -342,8 +345,9 @@ void forward_check(const Interval& prev, const TorqueRamp& M_prev, const Interva
   IntervalSetup second = cur.bwd.setup;  // the same span, walked forwards
   second.step_s = -second.step_s;
   std::reverse(second.root_acc.begin(), second.root_acc.end());
+  std::reverse(second.offsets.begin(), second.offsets.end());
   std::reverse(second.end_acc.begin(), second.end_acc.end());
-  second.root_vel0 = cur.root_vel_start;
+  second.end_frame_vel0 = cur.end_frame_vel_start;
   second.ramp_t0_s = -std::abs(second.step_s) * second.steps;  // starts half an interval early
   integrate_interval(second, link_values(cc, q7.data()), link_values(cc, qd7.data()), M_cur, s,
                      [&](int, const VecN& qq, const VecN& vv, double drift) {

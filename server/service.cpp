@@ -148,7 +148,12 @@ int serve(const ServeOptions& o) {
     t_request_start = std::chrono::steady_clock::now();
     const std::string given = req.get_header_value("X-Request-Id");
     static const std::regex safe("^[A-Za-z0-9._-]{1,64}$");
-    t_request_id = std::regex_match(given, safe) ? given : "r" + std::to_string(++request_counter);
+    if (std::regex_match(given, safe)) {
+      t_request_id = given;
+    } else {
+      t_request_id = std::to_string(++request_counter);
+      t_request_id.insert(t_request_id.begin(), 'r');
+    }
     res.set_header("X-Request-Id", t_request_id);
     if (!o.api_token.empty() && req.path.rfind("/api/", 0) == 0 &&
         !token_matches(req.get_header_value("Authorization"), "Bearer " + o.api_token)) {

@@ -140,6 +140,10 @@ def main():
     cop_y = [-float(a2[fr]["ankle_y_m"]) if c else None for fr, c in zip(frames, in_contact)]
 
     hip_pos = (col(a2, "hip_x_m"), col(a2, "hip_y_m"))
+    # Left hip: shifted like the left angles, then moved forward by half a stride's progression so
+    # both hips travel together.
+    half_stride_m = (hip_pos[0][-1] - hip_pos[0][0]) / 2
+    hip_l = ([x + half_stride_m for x in shift_half_period(hip_pos[0])], shift_half_period(hip_pos[1]))
     toe_off_r = (TOE_OFF_R - FIRST) * DT
     hs_l = stride_s / 2
     to_l = toe_off_r - stride_s / 2
@@ -152,7 +156,8 @@ def main():
         "# Segment angles (deg): absolute, from the vertical, counter-clockwise + (subject walks to +x, seen from",
         "# the right), of the distal->proximal line (trunk: hip->rib cage; thigh: knee->hip; shank: ankle->knee).",
         "# Foot: 0 = sole flat (mean over foot-flat frames " + f"{flat[0]}-{flat[-1]}" + "), + = toes up.",
-        "# hip_x_m, hip_y_m: the hip (greater trochanter) marker, filtered (A.2), in the lab frame (floor y = 0).",
+        "# hip_x_m, hip_y_m: the right hip (greater trochanter) marker, filtered (A.2), in the lab frame (floor y = 0);",
+        "# hip_l_x_m, hip_l_y_m: the left hip, the right one shifted half a stride like the other left columns.",
         "# Reference moments (N m): Winter's A.5, net internal, ankle plantarflexor +, knee extensor +, hip extensor +.",
         "# Reference GRF (N) on the right foot (force plate, A.5) and its point of force relative to the",
         "# right ankle marker (m); empty where the right foot is off the ground.",
@@ -177,13 +182,13 @@ def main():
         "#  x forward, y up when the foot is flat; heel/toe = heel and toe markers projected to the floor.)",
     ]
     cols = ["time_s", "trunk_deg", "thigh_r_deg", "shank_r_deg", "foot_r_deg", "thigh_l_deg", "shank_l_deg",
-            "foot_l_deg", "hip_x_m", "hip_y_m", "ref_ankle_moment_r_nm", "ref_knee_moment_r_nm", "ref_hip_moment_r_nm",
+            "foot_l_deg", "hip_x_m", "hip_y_m", "hip_l_x_m", "hip_l_y_m", "ref_ankle_moment_r_nm", "ref_knee_moment_r_nm", "ref_hip_moment_r_nm",
             "ref_grf_r_fx_n", "ref_grf_r_fy_n", "ref_cop_r_rel_ankle_x_m", "ref_cop_r_rel_ankle_y_m"]
     lines = head + [",".join(cols)]
     for k in range(n + 1):
         row = [k * DT, ang["trunk"][k], ang["thigh"][k], ang["shank"][k], ang["foot"][k],
                left["thigh"][k], left["shank"][k], left["foot"][k], hip_pos[0][k], hip_pos[1][k],
-               ank_m[k], knee_m[k], hip_m[k], fx[k] if in_contact[k] else None,
+               hip_l[0][k], hip_l[1][k], ank_m[k], knee_m[k], hip_m[k], fx[k] if in_contact[k] else None,
                fy[k] if in_contact[k] else None, cop_x[k], cop_y[k]]
         lines.append(",".join(fmt(v) for v in row))
     write("winter_default_gait.csv", lines)

@@ -211,40 +211,56 @@ TEST(ChainEom, ForwardThenInverseRecoversMoments) {
 }
 
 // 5. Double support: joint moments from the Lagrange form with a ground force lambda on the end
-// point equal those of Newton-Euler run link by link from the end of the chain to the root.
+// point equal those of Newton-Euler run link by link from the end of the chain to the root. Also
+// with a moving root and links offset from the rigid chain (the HAT and the other leg following
+// their own hip paths, core/chain_evaluation.hpp): the Lagrange form in the per-link fields
+// g - a0 - o_i against Newton-Euler with the absolute accelerations a_i + a0 + o_i in plain
+// gravity, and its forward dynamics returning the accelerations.
 TEST(ChainEom, MatchesNewtonEulerInDoubleSupport) {
-  for (const auto& k : kConfigs) {
-    const Chain c = make(k);
-    const int n = c.size();
-    const VecN q = pose(c), qd = rates(c);
-    VecN qdd7(7);
-    qdd7 << 3.0, -5.0, 8.0, -2.0, 12.0, -20.0, 15.0;
-    const VecN qdd = qdd7.tail(n);
-    const Vec2 lambda(-80.0, 350.0);
-    ChainState s;
-    compute_eom(c, q, qd, s);
-    const VecN M = moments_from_generalised(s.B * qdd - s.c - s.J.transpose() * lambda);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-8, 8);
+  for (const bool offset : {false, true}) {
+    for (const auto& k : kConfigs) {
+      const Chain c = make(k);
+      const int n = c.size();
+      const VecN q = pose(c), qd = rates(c);
+      VecN qdd7(7);
+      qdd7 << 3.0, -5.0, 8.0, -2.0, 12.0, -20.0, 15.0;
+      const VecN qdd = qdd7.tail(n);
+      const Vec2 lambda(-80.0, 350.0);
+      const Vec2 root_acc = offset ? Vec2(u(rng), u(rng)) : Vec2(0, 0);
+      LinkOffsets offsets{};
+      for (int i = 0; i < n; ++i)
+        offsets[i] = offset && i >= n - 4 ? Vec2(u(rng), u(rng)) : Vec2(0, 0);
+      ChainState s;
+      compute_eom(c, q, qd, s, Vec2(0, -kGravity) - root_acc, &offsets);
+      const VecN M = moments_from_generalised(s.B * qdd - s.c - s.J.transpose() * lambda);
 
-    const auto a = com_accelerations(c, s, qd, qdd);
-    // The accelerations themselves, against second differences of the test's own positions.
-    for (int i = 0; i < n; ++i) {
-      const Vec2 a_fd =
-          deriv2([&](double t) { return com_positions(c, q + t * qd + 0.5 * t * t * qdd)[i]; });
-      EXPECT_LT((a[i] - a_fd).norm(), 1e-6 * std::max(1.0, a_fd.norm()));
-    }
-
-    Wrench load{lambda, 0.0};
-    Vec2 total(0, 0);
-    for (int i = n - 1; i >= 0; --i) {
-      const Link& L = c.links[i];
-      const SegmentMotion m{L.body.mass_kg, L.body.inertia_kgm2, s.com_pos[i], a[i], qdd[i]};
-      const Wrench w = newton_euler_step(m, s.joint_pos[i + 1], load, s.joint_pos[i]);
-      EXPECT_NEAR(w.moment_nm, M[i], 1e-9 * std::max(1.0, std::abs(M[i]))) << "link " << i;
-      total += L.body.mass_kg * (a[i] + Vec2(0, kGravity));
-      if (i == 0) {
-        EXPECT_LT((w.force_n - (total - lambda)).norm(), 1e-9 * total.norm());
+      const auto a = com_accelerations(c, s, qd, qdd);
+      // The accelerations themselves, against second differences of the test's own positions.
+      for (int i = 0; i < n; ++i) {
+        const Vec2 a_fd =
+            deriv2([&](double t) { return com_positions(c, q + t * qd + 0.5 * t * t * qdd)[i]; });
+        EXPECT_LT((a[i] - a_fd).norm(), 1e-6 * std::max(1.0, a_fd.norm()));
       }
-      load = {-w.force_n, -w.moment_nm};
+
+      Wrench load{lambda, 0.0};
+      Vec2 total(0, 0);
+      for (int i = n - 1; i >= 0; --i) {
+        const Link& L = c.links[i];
+        const Vec2 acc = a[i] + root_acc + offsets[i];
+        const SegmentMotion m{L.body.mass_kg, L.body.inertia_kgm2, s.com_pos[i], acc, qdd[i]};
+        const Wrench w = newton_euler_step(m, s.joint_pos[i + 1], load, s.joint_pos[i]);
+        EXPECT_NEAR(w.moment_nm, M[i], 1e-9 * std::max(1.0, std::abs(M[i]))) << "link " << i;
+        total += L.body.mass_kg * (acc + Vec2(0, kGravity));
+        if (i == 0) {
+          EXPECT_LT((w.force_n - (total - lambda)).norm(), 1e-9 * total.norm());
+        }
+        load = {-w.force_n, -w.moment_nm};
+      }
+      const VecN back =
+          s.B.llt().solve(s.c + generalised_from_moments(M) + s.J.transpose() * lambda);
+      for (int i = 0; i < n; ++i) EXPECT_NEAR(back[i], qdd[i], 1e-9 * 20);
     }
   }
 }

@@ -70,7 +70,8 @@ std::string segment_csv(int strides, const std::string& suffix = "_deg") {
   out += "\n";
   for (std::size_t i = 0; i < a.time_s.size(); ++i) {
     out += fixed(a.time_s[i]);
-    for (int s = 0; s < og::kSegmentCount; ++s) out += "," + fixed(og::deg(a.angle_rad[s][i]));
+    for (int s = 0; s < og::kSegmentCount; ++s)
+      out.append(",").append(fixed(og::deg(a.angle_rad[s][i])));
     out += "\n";
   }
   return out;
@@ -346,24 +347,41 @@ TEST(KinematicsText, ArraysWithoutEventsAreDetected) {
   EXPECT_DOUBLE_EQ(given["events"]["toe_off_r_s"].get<double>(), g.events.toe_off_r_s);
 }
 
-// The shipped samples (data/samples/, two strides of the default gait) against the same gait sent
-// as segment-angle arrays with the true events.
-TEST(KinematicsText, SampleFilesGiveTheMomentsOfTheArrays) {
+// The default gait as segment-angle arrays with its true events and hip paths scaled by
+// hip_scale (the left one too when asked).
+json default_gait_arrays(double hip_scale, bool left_hip) {
   const auto& g = winter();
-  const double T = g.events.stride_time_s;
-  json arrays = {{"format", "segment_angles"},
-                 {"time_s", g.angles.time_s},
-                 {"hip_position_m", {{"x", g.angles.hip_x_m}, {"y", g.angles.hip_y_m}}},
-                 {"events",
-                  {{"heel_strike_r_s", 0.0},
-                   {"toe_off_l_s", g.events.toe_off_l_s},
-                   {"heel_strike_l_s", g.events.heel_strike_l_s},
-                   {"toe_off_r_s", g.events.toe_off_r_s}}}};
+  const auto scaled = [&](const std::vector<double>& v) {
+    std::vector<double> out;
+    for (double x : v) out.push_back(x * hip_scale);
+    return out;
+  };
+  json arrays = {
+      {"format", "segment_angles"},
+      {"time_s", g.angles.time_s},
+      {"hip_position_m", {{"x", scaled(g.angles.hip_x_m)}, {"y", scaled(g.angles.hip_y_m)}}},
+      {"events",
+       {{"heel_strike_r_s", 0.0},
+        {"toe_off_l_s", g.events.toe_off_l_s},
+        {"heel_strike_l_s", g.events.heel_strike_l_s},
+        {"toe_off_r_s", g.events.toe_off_r_s}}}};
+  if (left_hip)
+    arrays["left_hip_position_m"] = {{"x", scaled(g.angles.hip_l_x_m)},
+                                     {"y", scaled(g.angles.hip_l_y_m)}};
   for (int s = 0; s < og::kSegmentCount; ++s) {
     std::vector<double> v;
     for (double x : g.angles.angle_rad[s]) v.push_back(og::deg(x));
     arrays["angles_deg"][og::kSegmentNames[s]] = v;
   }
+  return arrays;
+}
+
+// The shipped samples (data/samples/, two strides of the default gait) against the same gait sent
+// as segment-angle arrays with the true events.
+TEST(KinematicsText, SampleFilesGiveTheMomentsOfTheArrays) {
+  const auto& g = winter();
+  const double T = g.events.stride_time_s;
+  const json arrays = default_gait_arrays(1.0, false);
   const json reference = analyze(arrays);
   const fs::path samples = fs::path(ORTHOGAIT_SOURCE_DIR) / "data" / "samples";
   // The second stride of each file is the default gait's own samples; its events, in file time.
@@ -394,6 +412,20 @@ TEST(KinematicsText, SampleFilesGiveTheMomentsOfTheArrays) {
   }
   const json mot = analyze(file("mot", slurp(samples / "winter_gait.mot")));
   EXPECT_EQ(mot["kinematics"]["ignored_columns"].size(), 13u);  // list, rotation, tz, adduction...
+}
+
+// The default gait sent as arrays with both hip paths (scaled to the subject as the default
+// analysis scales them) is the default analysis; with the right path only, the left stance
+// changes (the left leg then hangs from the right hip's path).
+TEST(KinematicsText, BothHipPathsGiveTheDefaultAnalysis) {
+  json arrays = default_gait_arrays(1.65 / winter().height_m, true);
+  const json defaults = og::api::to_json(
+      og::api::analyze(og::api::parse_request({{"subject", subject()}, {"options", no_fit()}})));
+  const json both = analyze(arrays);
+  for (const char* j : kJoints) EXPECT_LT(rms_difference(both, defaults, j), 1e-6) << j;
+  arrays.erase("left_hip_position_m");
+  const json right_only = analyze(arrays);
+  EXPECT_GT(rms_difference(right_only, defaults, "ankle_l"), 0.05);
 }
 
 TEST(KinematicsText, SamplesAreWhatTheScriptMakes) {

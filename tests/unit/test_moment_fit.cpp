@@ -62,8 +62,8 @@ Synthetic simulate(const Chain& c, bool constrained) {
   ForwardStep f;
   const auto accel = [&](const VecN& qq, const VecN& vv, double t, VecN& a, Vec2* lam) {
     compute_eom(c, qq, vv, s);
-    forward_accelerations(c, qq, vv, known_torques(c, s, t, constrained), Vec2(0, 0), constrained,
-                          Vec2(0, 0), s, f);
+    forward_accelerations(c, qq, vv, known_torques(c, s, t, constrained), Vec2(0, 0), nullptr,
+                          constrained, Vec2(0, 0), s, f);
     a = f.qdd;
     if (lam) *lam = f.lambda_n;
   };
@@ -162,13 +162,13 @@ TEST(ForwardDynamics, AgreesWithTheInverseRelation) {
     const Vec2 root_acc(0.8, -1.1), end_acc(0.3, 0.2);
     ChainState s;
     ForwardStep f;
-    forward_accelerations(c, q, qd, M, root_acc, true, end_acc, s, f);
+    forward_accelerations(c, q, qd, M, root_acc, nullptr, true, end_acc, s, f);
     compute_eom(c, q, qd, s, Vec2(0, -kGravity) - root_acc);
     const VecN residual =
         s.B * f.qdd - s.c - s.J.transpose() * f.lambda_n - generalised_from_moments(M);
     EXPECT_LT(residual.norm(), 1e-9);
     EXPECT_LT((s.J * f.qdd + s.Jdot_qd + root_acc - end_acc).norm(), 1e-9);
-    forward_accelerations(c, q, qd, M, root_acc, false, Vec2(0, 0), s, f);
+    forward_accelerations(c, q, qd, M, root_acc, nullptr, false, Vec2(0, 0), s, f);
     compute_eom(c, q, qd, s, Vec2(0, -kGravity) - root_acc);
     EXPECT_LT((s.B * f.qdd - s.c - generalised_from_moments(M)).norm(), 1e-9);
     EXPECT_EQ(f.lambda_n, Vec2(0, 0));

@@ -66,6 +66,16 @@ TEST(RequestMapping, ChecksKinematics) {
   auto b = base();
   b["kinematics"] = kinematics(50);
   EXPECT_EQ(error_field(b), "<accepted>");
+  const json path = {{"x", std::vector<double>(50, 1.0)}, {"y", std::vector<double>(50, 0.9)}};
+  b["kinematics"]["left_hip_position_m"] = path;
+  EXPECT_EQ(error_field(b), "kinematics.hip_position_m");  // the left hip needs the right one
+  b["kinematics"]["hip_position_m"] = path;
+  EXPECT_EQ(error_field(b), "<accepted>");
+  b["kinematics"]["left_hip_position_m"]["y"] = std::vector<double>(49, 0.9);
+  EXPECT_EQ(error_field(b), "kinematics.left_hip_position_m.y");
+  b["options"] = {{"hat_com_calibration", "cop"}};
+  b["kinematics"] = kinematics(50);
+  EXPECT_EQ(error_field(b), "options.hat_com_calibration");
   b["kinematics"] = kinematics(10);
   EXPECT_EQ(error_field(b), "kinematics.time_s");  // too few samples
   b["kinematics"] = kinematics(50);

@@ -50,10 +50,27 @@ TEST_P(BothPresets, KinematicsOnlySingleSupportAgainstDataBaseline) {
   const auto m = GetParam();
   const std::string k = "kinematics_only_min_effort", ss = "right_single_support";
   const auto base = [&](const char* q) { return rms("winter_a3_data", "top_down_a3", ss, q); };
-  EXPECT_LE(rms(m, k, ss, "ankle_r"), base("ankle_r"));       // issue floor: met
-  EXPECT_LE(rms(m, k, ss, "knee_r"), base("knee_r") * 1.05);  // guard (0.586 vs 0.578)
-  EXPECT_LE(rms(m, k, ss, "hip_r"), 0.65);                    // guard (0.59 vs 0.466)
-  EXPECT_LE(rms(m, k, ss, "grf_r_fy"), 0.17);                 // guard (0.154; issue 0.10)
+  // Issue floor: no joint worse than Winter's own data (0.63 / 0.48 / 0.39 against 0.75 / 0.58 /
+  // 0.47).
+  for (const char* joint : {"ankle_r", "knee_r", "hip_r"})
+    EXPECT_LE(rms(m, k, ss, joint), base(joint)) << joint;
+  // Vertical force: paper6 0.099, foot7 0.102 BW (issue floor 0.10: foot7 misses it by 0.002).
+  EXPECT_LE(rms(m, k, ss, "grf_r_fy"), 0.105);
+}
+
+TEST_P(BothPresets, EachStanceIdeaBuysWhatReadmeSays) {
+  // Both hips (each leg on its own hip, the HAT on the right one) over one hip path for
+  // everything, and the CoP-on-foot HAT calibration over none: single-support hip moment and
+  // vertical force (README, validation).
+  const auto m = GetParam();
+  const std::string ss = "right_single_support";
+  const double one = rms(m, "kinematics_only_one_hip_path", ss, "hip_r");
+  const double both = rms(m, "kinematics_only_uncalibrated_hat", ss, "hip_r");
+  const double calibrated = rms(m, "kinematics_only_min_effort", ss, "hip_r");
+  EXPECT_LT(both, one - 0.08);         // 0.59 -> 0.48
+  EXPECT_LT(calibrated, both - 0.06);  // 0.48 -> 0.39
+  EXPECT_LT(rms(m, "kinematics_only_uncalibrated_hat", ss, "grf_r_fy"),
+            rms(m, "kinematics_only_one_hip_path", ss, "grf_r_fy") - 0.04);  // 0.154 -> 0.10
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, BothPresets, ::testing::Values("paper6", "foot7"));
