@@ -18,6 +18,7 @@ DefaultGait load() {
   g.events = {t.meta_number("heel_strike_r_s"), t.meta_number("toe_off_l_s"),
               t.meta_number("heel_strike_l_s"), t.meta_number("toe_off_r_s"),
               t.meta_number("stride_time_s")};
+  g.published_ankle_offset_rad = rad(t.meta_number("published_ankle_offset_deg"));
   g.lengths.shank_m = t.meta_number("shank_length_m");
   g.lengths.thigh_m = t.meta_number("thigh_length_m");
   const auto point = [&](const char* x, const char* y) {

@@ -15,6 +15,9 @@ struct DefaultGait {
   double height_m = 0, mass_kg = 0;  // Winter's subject
   SegmentLengthOverrides lengths;    // his shank and thigh, measured from his markers
   MeasuredGeometry geometry;         // his HAT and foot geometry
+  // Winter's published ankle angle (A.4) minus the model's foot - shank, mean over the stride:
+  // the clinical zero the stiffness study's rest angle is given in.
+  double published_ankle_offset_rad = 0;
   // Winter's measured values at the frame times angles.time_s (NaN where the right foot is off
   // the ground): moments N m (ankle_r, knee_r, hip_r), right-foot GRF N, CoP rel. ankle m.
   std::array<std::vector<double>, 3> ref_moment_nm;

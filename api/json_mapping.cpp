@@ -640,7 +640,12 @@ json to_json(const AnalysisResult& r) {
       {"within_1pct_k_nm_per_rad", {st.k_within_1pct_lo, st.k_within_1pct_hi}},
       {"j_per_joint_nm_s", per_joint},
       {"j_per_joint_without_orthosis_nm_s", per_joint0},
-      {"rest_angle_deg", deg(st.rest_angle_rad)},
+      {"rest_angle_deg", deg(st.rest_angle_rad + r.ankle_angle_offset_rad)},
+      {"ankle_angle_zero", r.default_gait
+                               ? "Winter's published ankle angle (Appendix A.4): the model's foot "
+                                 "- shank plus ankle_angle_offset_deg"
+                               : "the request's ankle angle (foot - shank)"},
+      {"ankle_angle_offset_deg", deg(r.ankle_angle_offset_rad)},
       {"rest_angle_optimized", !r.stiffness_options.rest_angle_rad.has_value()},
       {"engagement", engagement_name(r.stiffness_options.engagement)},
       {"side", spring_side_name(r.stiffness_options.side)},

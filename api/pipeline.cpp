@@ -296,7 +296,10 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     for (int s = 0; s < kSegmentCount; ++s) r.reference_angle_rad[s].push_back(ks.q[s]);
   }
   r.stiffness_options = req.options.stiffness;
-  r.stiffness = stiffness_study(id, req.options.stiffness);
+  r.ankle_angle_offset_rad = r.default_gait ? dg.published_ankle_offset_rad : 0.0;
+  StiffnessOptions in_model_angles = req.options.stiffness;
+  if (in_model_angles.rest_angle_rad) *in_model_angles.rest_angle_rad -= r.ankle_angle_offset_rad;
+  r.stiffness = stiffness_study(id, in_model_angles);
   FitOptions base_fit = req.options.fit;
   if (control.max_evaluations_cap > 0 && base_fit.max_evaluations > control.max_evaluations_cap) {
     base_fit.max_evaluations = control.max_evaluations_cap;

@@ -135,6 +135,9 @@ struct AnalysisResult {
   FitOptions fit_options;
   std::optional<FitResult> fit;  // absent with fit method "none"
   StiffnessOptions stiffness_options;
+  // The ankle angle the study's rest angle is given and reported in = the model's foot - shank +
+  // this (the default gait: Winter's published angle; the request's own angles: zero).
+  double ankle_angle_offset_rad = 0;
   StiffnessStudy stiffness;
   struct Refit {
     double k_nm_per_rad, j_fast_nm_s, j_refit_nm_s;

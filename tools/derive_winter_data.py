@@ -73,6 +73,7 @@ def main():
     a2 = read_rows("winter_A2_filtered_marker_kinematics.csv")
     a3 = read_rows("winter_A3_segment_kinematics.csv")
     a5 = read_rows("winter_A5_reaction_forces_moments.csv")
+    a4 = read_rows("winter_A4_joint_angles.csv")
     frames = list(range(FIRST, LAST + 1))
     n = len(frames) - 1
     stride_s = n * DT
@@ -91,6 +92,10 @@ def main():
         "shank": [ours_from_winter_deg(v) for v in col(a3, "leg_theta_deg")],
         "foot": [v - phi_flat for v in col(a3, "foot_theta_deg")],
     }
+    # Winter's published ankle angle (A.4: heel->MT5 against fibula->malleolus) minus ours (foot -
+    # shank of the lines above), mean over the stride: where the clinical zero sits.
+    ankle_offset = sum(float(a4[f]["ankle_theta_deg"]) - (ang["foot"][k] - ang["shank"][k])
+                       for k, f in enumerate(frames[:-1])) / n
     # Angles must be continuous for the Fourier shift (no 360 wrap occurs in this stride).
     left = {k: shift_half_period(ang[k]) for k in ("thigh", "shank", "foot")}
 
@@ -164,6 +169,7 @@ def main():
         f"# subject_height_m: {HEIGHT_M}",
         f"# subject_mass_kg: {MASS_KG}",
         f"# stride_time_s: {fmt(stride_s)}",
+        f"# published_ankle_offset_deg: {fmt(ankle_offset)}",
         f"# heel_strike_r_s: {fmt(0.0)}",
         f"# toe_off_l_s: {fmt(to_l)}",
         f"# heel_strike_l_s: {fmt(hs_l)}",
@@ -178,6 +184,7 @@ def main():
         f"# foot_heel_y_m: {fmt(heel[1])}",
         f"# foot_toe_x_m: {fmt(toe[0])}",
         f"# foot_toe_y_m: {fmt(toe[1])}",
+        "# (published_ankle_offset = Winter's published ankle angle, A.4, minus foot_r - shank_r, mean over the stride.)",
         "# (hat_com: HAT centre of mass from the hip in the HAT frame; foot_*: from the ankle in the foot frame,",
         "#  x forward, y up when the foot is flat; heel/toe = heel and toe markers projected to the floor.)",
     ]

@@ -96,9 +96,17 @@ TEST(Stiffness, FindingsOnWinterGait) {
   };
   const auto bilateral = run(nlohmann::json::object());
   const double k = bilateral["recommended_k_nm_per_rad"];
-  EXPECT_GT(k, 0.0);  // an interior minimum of the 0-30 N m/rad range
-  EXPECT_LT(k, 30.0);
+  // The paper's headline: an interior minimum, within 2-8 N m/rad (7.5 here, the paper about 4),
+  // with phi0 = 0 in Winter's published ankle angle. In the model's own foot - shank zero (2.5
+  // deg more dorsiflexed) it is 9.1: the recommended K moves by about 0.7 N m/rad per degree of
+  // the zero (README).
+  EXPECT_GE(k, 2.0);
+  EXPECT_LE(k, 8.0);
   EXPECT_GT(bilateral["reduction_pct"].get<double>(), 0.0);
+  const double offset = bilateral["ankle_angle_offset_deg"];
+  EXPECT_NEAR(offset, -2.46, 0.01);
+  const auto model_zero = run({{"rest_angle_deg", offset}});  // the model's foot - shank = 0
+  EXPECT_GT(model_zero["recommended_k_nm_per_rad"].get<double>(), k + 1.0);
   const auto dorsi = run({{"engagement", "dorsiflexion"}, {"k_max_nm_per_rad", 1000}});
   EXPECT_GT(dorsi["recommended_k_nm_per_rad"].get<double>(), 5 * k);
   EXPECT_GT(dorsi["reduction_pct"].get<double>(), bilateral["reduction_pct"].get<double>());
