@@ -14,7 +14,7 @@ int hat_link(const Chain& c) {
 
 }  // namespace
 
-LinkOffsets link_offsets(const Chain& c, const KinematicSample& ks) {
+LinkOffsets link_offsets(const Chain& c, const KinematicSample& ks, const Vec2& root_acc) {
   LinkOffsets o{};
   o.fill(Vec2(0, 0));
   if (!ks.has_hip) return o;
@@ -23,6 +23,7 @@ LinkOffsets link_offsets(const Chain& c, const KinematicSample& ks) {
   const int h = hat_link(c);
   o[h] = ks.hip_acc_m_s2[static_cast<int>(Side::kRight)] - root_hip;
   for (int i = h + 1; i < c.size(); ++i) o[i] = ks.hip_acc_m_s2[1 - root] - root_hip;
+  if (c.links[0].joint == JointKind::kGround) o[0] = -root_acc;  // foot7's foot on the floor
   return o;
 }
 
@@ -56,7 +57,7 @@ void evaluate_chain(const Chain& chain, const KinematicSample& ks, ChainEvaluati
   e.q = link_values(*e.chain, ks.q.data());
   e.qd = link_values(*e.chain, ks.qd.data());
   e.qdd = link_values(*e.chain, ks.qdd.data());
-  e.offsets = link_offsets(*e.chain, ks);
+  e.offsets = link_offsets(*e.chain, ks, e.root_acc);
   compute_eom(*e.chain, e.q, e.qd, e.s, Vec2(0, -kGravity) - e.root_acc, &e.offsets);
   e.acc = com_accelerations(*e.chain, e.s, e.qd, e.qdd);
   e.total.setZero();

@@ -33,8 +33,10 @@ Vec2 root_acceleration(const Chain& chain, const KinematicSample& ks, ChainState
 // cage). The differences enter as offset accelerations of those links (chain.hpp). A trochanter
 // marker moves with its thigh, so the two differ by up to 8 m/s^2 at push-off: mixing one hip's
 // path with another part's angles breaks the balance (README, validation). Zero offsets when one
-// path stands for both hips.
-LinkOffsets link_offsets(const Chain& chain, const KinematicSample& ks);
+// path stands for both hips. The stance foot (foot7's root link) rolls on the floor: it does not
+// take the root's acceleration (root_acc), which only carries the hip path's mismatch with the
+// chain.
+LinkOffsets link_offsets(const Chain& chain, const KinematicSample& ks, const Vec2& root_acc);
 
 // The velocity of the frame the chain's end link moves in: the root's plus the end link's offset,
 // that is the other leg's hip path (zero without a hip path).

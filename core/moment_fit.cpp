@@ -76,7 +76,7 @@ Half make_half(const KinematicSource& kin, const Chain& chain, bool constrained,
     for (auto& sp : s.springs)
       if (sp.foot < 0) sp.foot_ref.push_back(ks.q[foot_of(chain.root)]);
     s.root_acc.push_back(root_acceleration(chain, ks, scratch));
-    s.offsets.push_back(link_offsets(chain, ks));
+    s.offsets.push_back(link_offsets(chain, ks, s.root_acc.back()));
     const Vec2 end_offset = s.offsets.back()[chain.size() - 1];
     if (constrained) {  // the reference's own end-point acceleration: a0 + o_end + J q'' + J' q'
       const VecN q = link_values(chain, ks.q.data()), qd = link_values(chain, ks.qd.data()),
