@@ -1,6 +1,7 @@
 #include "inverse_dynamics.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -67,7 +68,8 @@ VecN end_generalised_force(const ChainEvaluation& e, const Vec2& f, const Vec2& 
 
 }  // namespace
 
-Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q) {
+Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q, bool keep_feet_on_floor,
+                          bool* unloaded) {
   const int n = e.chain->size();
   const VecN M0 = moments_from_generalised(Q);
   Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxLinks, 2> G(n, 2);
@@ -76,7 +78,13 @@ Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q) {
   for (int j = 0; j < n; ++j) w[j] = e.chain->links[j].joint == JointKind::kGround ? 0.0 : 1.0;
   const Eigen::Matrix2d A = G.transpose() * w.asDiagonal() * G;
   const Eigen::Vector2d b = G.transpose() * w.asDiagonal() * M0;
-  return A.ldlt().solve(b);
+  const Vec2 f = A.ldlt().solve(b);
+  if (unloaded) *unloaded = false;
+  if (!keep_feet_on_floor || (f.y() >= 0 && f.y() <= e.total.y())) return f;
+  // A foot would pull on the floor: it carries nothing (no friction without a normal force), the
+  // other one everything.
+  if (unloaded) *unloaded = true;
+  return f.y() < 0 ? Vec2(0, 0) : e.total;
 }
 
 namespace {
@@ -120,7 +128,7 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
 
     VecN Q = e.s.B * e.qdd - e.s.c;
     Vec2 end_force(0, 0);
-    bool free_split = false;
+    bool free_split = false, unloaded = false;
     Vec2 end_point = rotate(e.q[n - 1], chain.links[n - 1].next_m);  // toe, from the end ankle
     if (ds) {
       if (measured[static_cast<int>(end)]) {
@@ -129,8 +137,8 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
       } else if (measured[static_cast<int>(root)]) {
         end_force = e.total - measured[static_cast<int>(root)]->force_n;
       } else if (opt.split == DoubleSupportSplit::kMinEffort) {
-        end_force = min_effort_end_force(e, Q);
-        free_split = true;
+        end_force = min_effort_end_force(e, Q, true, &unloaded);
+        free_split = !unloaded;
       } else {
         ChainEvaluation before;  // just before the heel strike the trailing foot carried everything
         evaluate_chain(model, kin.at(phase.start_s), end, before);

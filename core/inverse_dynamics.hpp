@@ -17,7 +17,8 @@ namespace og {
 
 enum class DoubleSupportSplit {
   kMinEffort,         // min sum of squared joint moments (all six joints weight 1 N^-2 m^-2;
-                      // foot7's ground pivot moment is not an effort and has weight 0)
+                      // foot7's ground pivot moment is not an effort and has weight 0), neither
+                      // foot's vertical force negative
   kSmoothTransition,  // after Ren et al. 2008: the trailing foot's force decays from its value
                       // at the leading heel strike as exp(-(tau/0.4)^2), tau = fraction of the
                       // double-support time elapsed
@@ -46,7 +47,8 @@ struct InverseDynamicsSample {
   std::array<bool, 2> bottom_up{};            // leg solved from measured GRF
   std::array<double, 2> ankle_angle_rad{};    // dorsiflexion + (foot - shank), [right, left]
   // Least-effort double support only: how the six clinical moments change per newton of the
-  // trailing foot's force, so the split can be re-solved when a spring changes the effort.
+  // trailing foot's force, so the split can be re-solved when a spring changes the effort (not
+  // where a foot is unloaded: taken as unloaded at every K).
   bool split_free = false;
   Eigen::Matrix<double, kJointCount, 2> split_sensitivity =
       Eigen::Matrix<double, kJointCount, 2>::Zero();
@@ -62,8 +64,11 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
                                                     const InverseDynamicsOptions& options);
 
 // The least-effort ground force on the end point (DoubleSupportSplit::kMinEffort) for the
-// generalised forces Q = B q'' - c of an evaluated chain.
+// generalised forces Q = B q'' - c of an evaluated chain. keep_feet_on_floor: where the least
+// effort would have a foot pull on the floor (negative vertical force), that foot carries nothing
+// and the other everything (*unloaded says so).
 struct ChainEvaluation;
-Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q);
+Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q, bool keep_feet_on_floor = false,
+                          bool* unloaded = nullptr);
 
 }  // namespace og

@@ -97,9 +97,16 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
                  double stride, double tc, double dt, const FitOptions& opt, ChainState& scratch) {
   const Phase& phase = phase_at(ph, tc < 0 ? tc + stride : tc);
   const KinematicSample centre_ks = kin(tc);
-  const bool constrained = phase.kind == PhaseKind::kDoubleSupport;
+  bool constrained = phase.kind == PhaseKind::kDoubleSupport;
   ChainEvaluation centre;
   evaluate_chain(model, centre_ks, phase.root, centre);
+  if (constrained) {  // where least effort unloads a foot (inverse_dynamics), the loop is open
+    bool unloaded = false;
+    const Vec2 f =
+        min_effort_end_force(centre, centre.s.B * centre.qdd - centre.s.c, true, &unloaded);
+    constrained = !unloaded;
+    if (unloaded && f.y() > 0) evaluate_chain(model, centre_ks, other(phase.root), centre);
+  }
   const Chain& chain = *centre.chain;
   Interval iv;
   iv.fwd = make_half(kin, chain, constrained, tc, dt, +1, opt, scratch);

@@ -65,14 +65,11 @@ Terms terms(const std::vector<InverseDynamicsSample>& s, const StiffnessOptions&
       d[ankle] = spring_lever(o.engagement, s[t].ankle_angle_rad[static_cast<int>(side)], rest);
     }
     if (s[t].split_free) {  // least effort re-solved with the spring: project d off the split
-      const auto& G = s[t].split_sensitivity;
-      const Eigen::Matrix2d A = G.transpose() * G;
-      if (std::abs(A.determinant()) > 1e-12) {
-        Eigen::Matrix<double, kJointCount, 1> dv;
-        for (int j = 0; j < kJointCount; ++j) dv[j] = d[j];
-        dv -= G * A.ldlt().solve(G.transpose() * dv);
-        for (int j = 0; j < kJointCount; ++j) d[j] = dv[j];
-      }
+      const auto& G = s[t].split_sensitivity;  // one or two free columns
+      Eigen::Matrix<double, kJointCount, 1> dv;
+      for (int j = 0; j < kJointCount; ++j) dv[j] = d[j];
+      dv -= G * G.completeOrthogonalDecomposition().solve(dv);
+      for (int j = 0; j < kJointCount; ++j) d[j] = dv[j];
     }
     tm.m.push_back(m);
     tm.d.push_back(d);

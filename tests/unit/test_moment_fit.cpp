@@ -102,13 +102,14 @@ Synthetic simulate(const Chain& c, bool constrained) {
 void round_trip(bool double_support) {
   const Body body = scale_body(1.65, 65.0);
   const Model model = make_model(body, Preset::kFoot7);
-  // Right foot rooted on its heel (its angle stays positive); events put t = 0.2..0.3 s in right
-  // single support or in double support with the right foot leading.
+  // Right foot rooted on its heel (its angle stays positive); events put t = 0.17..0.27 s in right
+  // single support or in double support with the right foot leading (where the synthetic's
+  // trailing foot pushes on the floor, 72-560 N: the fit unloads a foot that would pull).
   const GaitEvents ev =
       double_support ? GaitEvents{0, 0.6, 0.8, 0.9, 1.0} : GaitEvents{0, 0.05, 0.9, 0.95, 1.0};
   const Synthetic syn = simulate(model.chain(Side::kRight, Pivot::kHeel), double_support);
   std::vector<double> times;
-  for (int k = 0; k <= 10; ++k) times.push_back(0.2 + 0.01 * k);
+  for (int k = 0; k <= 10; ++k) times.push_back(0.17 + 0.01 * k);
   FitOptions opt;  // the default method, warm-started from inverse dynamics of the reference
   const FitResult r = fit_moments(
       model, ev, [&](double t) { return syn.at(t); }, times, opt);

@@ -42,6 +42,20 @@ TEST(Pipeline, FeetShareTheTotalGroundReaction) {
                   r["grf"]["total"][c][k].get<double>(), 1e-6);
 }
 
+// Least effort never has a foot pull on the floor (it was down to -0.37 BW at 58 % when it could),
+// and the fit, which unloads the same foot, gives the inverse-dynamics moments over the whole
+// cycle.
+TEST(Pipeline, NoFootPullsOnTheFloorAndTheFitAgrees) {
+  const json r = analyze({{"subject", subject()}});
+  for (const char* side : {"right", "left"})
+    for (const auto& f : r["grf"][side]["fy_n"]) EXPECT_GE(f.get<double>(), -1e-9) << side;
+  for (const char* j : {"ankle_r", "knee_r", "hip_r", "ankle_l", "knee_l", "hip_l"})
+    for (int k = 0; k < 101; ++k)
+      EXPECT_NEAR(r["moments"]["fitted_nm_per_kg"][j][k].get<double>(),
+                  r["moments"]["inverse_dynamics_nm_per_kg"][j][k].get<double>(), 1e-3)
+          << j << " " << k;
+}
+
 TEST(Pipeline, JointAnglesAndSegmentAnglesGiveTheSameMoments) {
   const auto& g = og::api::default_gait();
   json seg = {{"format", "segment_angles"}, {"time_s", g.angles.time_s}};
