@@ -164,8 +164,7 @@ const std::string& columns_help() {
       "the columns are time_s or percent_gait_cycle, the segment angles (" + joined(kSegmentSet) +
       ") or the joint angles (" + joined(kJointSet) +
       ") in degrees, optionally with _deg, and optionally hip_x_m, hip_y_m (right hip) and "
-      "hip_l_x_m, "
-      "hip_l_y_m (left hip)";
+      "hip_l_x_m, hip_l_y_m (left hip)";
   return help;
 }
 
