@@ -239,7 +239,8 @@ function render(r) {
   $("recommended-detail").textContent =
     `Effort J falls from ${s.j_without_orthosis_nm_s.toFixed(1)} to ${s.j_min_nm_s.toFixed(1)} N·m·s ` +
     `(${s.reduction_pct.toFixed(1)} % less) and stays within 1 % of its minimum for K from ` +
-    `${lo.toFixed(1)} to ${hi.toFixed(1)} N·m/rad.` +
+    `${lo.toFixed(1)} to ${hi.toFixed(1)} N·m/rad. Rest angle ${s.rest_angle_deg.toFixed(1)}°, ` +
+    (s.ankle_angle_offset_deg !== 0 ? "in Winter's published ankle angle." : "in your ankle angle.") +
     (r.fit && r.fit.deadline_hit ? " The moment fit hit the server's time limit and is not shown." : "");
   renderMoments(r);
   renderGrf(r);

@@ -71,6 +71,7 @@ test("the default analysis draws every plot and shows the API's recommended K", 
   })).json();
   assert.equal(await page.textContent("#recommended-k"), api.stiffness.recommended_k_nm_per_rad.toFixed(1));
   assert.equal(await page.textContent("#recommended-k-deg"), api.stiffness.recommended_k_nm_per_deg.toFixed(3));
+  assert.match(await page.textContent("#recommended-detail"), /Rest angle 0\.0°, in Winter's published ankle angle\./);
   await page.screenshot({ path: path.join(artifacts, "result.png"), fullPage: true });
 });
 
