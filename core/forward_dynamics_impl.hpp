@@ -18,9 +18,9 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
   Vec2 r(0, 0), v = in.end_frame_vel0;
   const Vec2 p0 = s.joint_pos[n];
   Vec2 e = p0, ev = in.end_frame_vel0 + s.J * qd0;  // wanted end path: starts where the chain is
-  std::vector<Vec2> frame_acc(in.root_acc.size());
-  for (std::size_t k = 0; k < frame_acc.size(); ++k)
-    frame_acc[k] = in.root_acc[k] + (in.offsets.empty() ? Vec2(0, 0) : in.offsets[k][n - 1]);
+  const auto frame_acc = [&](int stage) -> Vec2 {
+    return in.root_acc[stage] + (in.offsets.empty() ? Vec2(0, 0) : in.offsets[stage][n - 1]);
+  };
   ForwardStep f;
   const auto deriv = [&](const VecN& qq, const VecN& vv, const Vec2& rr, const Vec2& rv,
                          const Vec2& ee, const Vec2& eev, int stage, VecN& dq, VecN& dv) {
@@ -55,8 +55,8 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
   };
   for (int j = 0; j < in.steps; ++j) {
     const int s0 = 2 * j, sm = 2 * j + 1, s1 = 2 * j + 2;
-    const auto& ra = frame_acc;
-    const auto R = stages(r, v, ra[s0], ra[sm]);
+    const Vec2 ra0 = frame_acc(s0), ram = frame_acc(sm), ra1 = frame_acc(s1);
+    const auto R = stages(r, v, ra0, ram);
     const Vec2 ea0 = in.constrained ? in.end_acc[s0] : Vec2(0, 0);
     const Vec2 eam = in.constrained ? in.end_acc[sm] : Vec2(0, 0);
     const Vec2 ea1 = in.constrained ? in.end_acc[s1] : Vec2(0, 0);
@@ -67,7 +67,7 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
     deriv(q + h * k3q, qd + h * k3v, R[2].x, R[2].v, E[2].x, E[2].v, s1, k4q, k4v);
     q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
     qd += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-    advance(r, v, R, ra[s0], ra[sm], ra[s1]);
+    advance(r, v, R, ra0, ram, ra1);
     advance(e, ev, E, ea0, eam, ea1);
     double drift = 0;
     if (in.constrained) {
