@@ -38,6 +38,8 @@ DefaultGait load() {
   g.angles.hip_y_m = t.numbers("hip_y_m");
   g.angles.hip_l_x_m = t.numbers("hip_l_x_m");
   g.angles.hip_l_y_m = t.numbers("hip_l_y_m");
+  for (int s : {kThighR, kShankR, kThighL, kShankL})
+    g.angles.marker_length_m[s] = t.numbers(std::string(kSegmentNames[s]) + "_marker_length_m");
   g.ref_moment_nm = {t.numbers("ref_ankle_moment_r_nm"), t.numbers("ref_knee_moment_r_nm"),
                      t.numbers("ref_hip_moment_r_nm")};
   g.ref_fx_n = t.numbers("ref_grf_r_fx_n");

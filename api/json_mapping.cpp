@@ -433,8 +433,8 @@ void parse_stiffness(const json& j, AnalysisOptions& o) {
 AnalysisOptions parse_options(const json& j) {
   object_at(j, "options");
   only_keys(j, "options",
-            {"model", "filter_cutoff_hz", "double_support", "hat_com_calibration", "samples", "fit",
-             "stiffness"});
+            {"model", "filter_cutoff_hz", "double_support", "hat_com_calibration",
+             "segment_lengths", "samples", "fit", "stiffness"});
   AnalysisOptions o;
   if (j.contains("model")) {
     const auto p = parse_preset(text(j["model"], "options.model"));
@@ -456,6 +456,12 @@ AnalysisOptions parse_options(const json& j) {
       fail("options.hat_com_calibration",
            "'options.hat_com_calibration' must be cop_on_foot or none");
     o.calibrate_hat_com = c == "cop_on_foot";
+  }
+  if (j.contains("segment_lengths")) {
+    const std::string c = text(j["segment_lengths"], "options.segment_lengths");
+    if (c != "markers" && c != "rigid")
+      fail("options.segment_lengths", "'options.segment_lengths' must be markers or rigid");
+    o.follow_marker_lengths = c == "markers";
   }
   if (j.contains("samples")) o.samples = integer(j["samples"], "options.samples", 11, 1001);
   if (j.contains("fit")) o.fit = parse_fit(j["fit"]);
@@ -673,7 +679,8 @@ json to_json(const AnalysisResult& r) {
   out["model"] = {{"preset", preset_name(r.model)},
                   {"double_support", split_name(r.double_support)},
                   {"subject", {{"height_m", r.height_m}, {"mass_kg", r.body_mass_kg}}},
-                  {"kinematics", r.default_gait ? "winter_default_gait" : "request"}};
+                  {"kinematics", r.default_gait ? "winter_default_gait" : "request"},
+                  {"segment_lengths", r.segments_follow_markers ? "markers" : "rigid"}};
   if (r.hat_com) {
     out["model"]["hat_com_calibration"] = {
         {"method",

@@ -242,6 +242,10 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     angles = default_angles_for(req.subject.height_m);
     r.events = dg.events;
   }
+  if (!req.options.follow_marker_lengths)
+    for (auto& len : angles.marker_length_m) len.clear();
+  r.segments_follow_markers = std::ranges::any_of(
+      angles.marker_length_m, [](const std::vector<double>& len) { return !len.empty(); });
   const std::string bad_events = check_events(r.events);
   if (!bad_events.empty())
     throw RequestError("invalid_events", "kinematics.events", bad_events, 422);

@@ -76,7 +76,8 @@ struct AnalysisOptions {
   Preset model = Preset::kFoot7;
   double filter_cutoff_hz = 6.0;
   DoubleSupportSplit double_support = DoubleSupportSplit::kMinEffort;
-  bool calibrate_hat_com = true;  // core/hat_com_calibration: the CoP kept on the stance foot
+  bool calibrate_hat_com = true;      // core/hat_com_calibration: the CoP kept on the stance foot
+  bool follow_marker_lengths = true;  // thighs and shanks stretch as their markers (default gait)
   int samples = 101;
   FitOptions fit;  // progress, cancel and threads come from AnalysisControl
   StiffnessOptions stiffness;
@@ -122,6 +123,7 @@ struct AnalysisResult {
   DoubleSupportSplit double_support;
   bool default_gait = false;
   std::optional<HatComCalibration> hat_com;  // when calibrated
+  bool segments_follow_markers = false;      // the stretch of SegmentAngles::marker_length_m
   GaitEvents events;
   StrideOrigin stride;
   std::vector<PhaseOut> phases;

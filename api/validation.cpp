@@ -199,14 +199,18 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
   const DefaultGait& g = default_gait();
   const Body body = scale_body(g.height_m, g.mass_kg, g.lengths, g.geometry);
   const GaitKinematics kin(g.angles, g.events, cutoff_hz);
-  // What each idea buys: the root pinned (no hip path), one hip path for everything (the right
-  // one), both hips without the HAT calibration.
-  SegmentAngles without_hip = g.angles, one_hip = g.angles;
+  // What each idea buys, one added at a time to rigid segments: the root pinned (no hip path), one
+  // hip path for everything (the right one), both hips, the HAT calibration; then the segments
+  // stretching as their markers do (the default).
+  SegmentAngles rigid = g.angles;
+  for (auto& len : rigid.marker_length_m) len.clear();
+  SegmentAngles without_hip = rigid, one_hip = rigid;
   for (auto* v : {&without_hip.hip_x_m, &without_hip.hip_y_m, &without_hip.hip_l_x_m,
                   &without_hip.hip_l_y_m, &one_hip.hip_l_x_m, &one_hip.hip_l_y_m})
     v->clear();
   const GaitKinematics kin_pinned(without_hip, g.events, cutoff_hz);
   const GaitKinematics kin_one_hip(one_hip, g.events, cutoff_hz);
+  const GaitKinematics kin_rigid(rigid, g.events, cutoff_hz);
   const auto& t = g.angles.time_s;
   const GaitEvents& e = g.events;
   const Interval stance = [&](double x) { return x < e.toe_off_r_s; };
@@ -219,8 +223,11 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
   std::vector<ValidationFigure> out;
   for (Preset preset : {Preset::kPaper6, Preset::kFoot7}) {
     const Model table_model = make_model(body, preset);
-    const Model model = make_model(
-        with_hat_com_offset(body, calibrate_hat_com(body, preset, kin, t).offset_x_m), preset);
+    const auto calibrated = [&](const GaitKinematics& k) {
+      return make_model(with_hat_com_offset(body, calibrate_hat_com(body, preset, k, t).offset_x_m),
+                        preset);
+    };
+    const Model model = calibrated(kin), rigid_model = calibrated(kin_rigid);
     const auto run = [&](const InverseDynamicsOptions& opt, std::array<std::vector<double>, 3>& m,
                          std::vector<double>& fx, std::vector<double>& fy,
                          const GaitKinematics* k = nullptr, const Model* with = nullptr) {
@@ -247,14 +254,20 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
       run(opt, m, fx, fy);
       compare(out, {name, "bottom_up_measured_grf"}, "right_stance", stance, t, m, fx, fy, false);
     }
-    const std::array<std::pair<const char*, const GaitKinematics*>, 3> steps = {
-        {{"kinematics_only_pinned_root", &kin_pinned},  // no hip path, as the paper does
-         {"kinematics_only_one_hip_path", &kin_one_hip},
-         {"kinematics_only_uncalibrated_hat", &kin}}};
-    for (const auto& [method, k] : steps) {
+    struct Step {
+      const char* method;
+      const GaitKinematics* kin;
+      const Model* model;
+    };
+    const std::array<Step, 4> steps = {
+        {{"kinematics_only_pinned_root", &kin_pinned, &table_model},  // no hip path, as the paper
+         {"kinematics_only_one_hip_path", &kin_one_hip, &table_model},
+         {"kinematics_only_uncalibrated_hat", &kin_rigid, &table_model},
+         {"kinematics_only_rigid_segments", &kin_rigid, &rigid_model}}};
+    for (const auto& [method, k, with] : steps) {
       std::array<std::vector<double>, 3> m;
       std::vector<double> fx, fy;
-      run({}, m, fx, fy, k, &table_model);
+      run({}, m, fx, fy, k, with);
       const Setting set{name, method};
       compare(out, set, "right_swing", swing, t, m, fx, fy, false);
       compare(out, set, "right_single_support", single, t, m, fx, fy, true);

@@ -1,5 +1,8 @@
 #include "gait_kinematics.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace og {
 
 GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events, double cutoff_hz)
@@ -11,6 +14,21 @@ GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events,
   for (const auto* series : {&a.hip_x_m, &a.hip_y_m, &a.hip_l_x_m, &a.hip_l_y_m})
     if (!series->empty())
       hip_.emplace_back(resample_uniform(a.time_s, *series, n), events.stride_time_s, cutoff_hz);
+  for (int seg = 0; seg < kSegmentCount; ++seg) {
+    const auto& len = a.marker_length_m[seg];
+    if (len.empty()) continue;
+    const std::string what = std::string("marker length of ") + kSegmentNames[seg];
+    if (seg != kThighR && seg != kShankR && seg != kThighL && seg != kShankL)
+      throw std::invalid_argument(what + ": only thighs and shanks stretch");
+    auto stretch = resample_uniform(a.time_s, len, n);
+    double mean = 0;
+    for (int i = 0; i < n; ++i) mean += stretch[i] / n;  // the last sample closes the cycle
+    for (double& v : stretch) {
+      if (!(v > 0)) throw std::invalid_argument(what + " must be positive");
+      v = v / mean - 1;
+    }
+    stretch_.emplace_back(seg, PeriodicSignal(stretch, events.stride_time_s, cutoff_hz));
+  }
 }
 
 KinematicSample GaitKinematics::at(double t) const {
@@ -29,6 +47,12 @@ KinematicSample GaitKinematics::at(double t) const {
       s.hip_vel_m_s[side] = Vec2(x.rate, y.rate);
       s.hip_acc_m_s2[side] = Vec2(x.accel, y.accel);
     }
+  }
+  for (const auto& [seg, signal] : stretch_) {
+    const auto v = signal.at(t);
+    s.stretch[seg] = v.value;
+    s.stretch_rate_1_s[seg] = v.rate;
+    s.stretch_acc_1_s2[seg] = v.accel;
   }
   return s;
 }

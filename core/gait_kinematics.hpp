@@ -2,6 +2,7 @@
 // One gait cycle of segment angles, low-pass filtered and differentiated (periodic_lowpass),
 // evaluable at any time of the cycle.
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "gait_cycle.hpp"
@@ -18,6 +19,11 @@ struct SegmentAngles {
   // right one stands for both hips.
   std::vector<double> hip_x_m, hip_y_m;      // right hip
   std::vector<double> hip_l_x_m, hip_l_y_m;  // left hip
+  // Optional distances between a thigh's or shank's two markers (m; empty for other segments and
+  // when unknown). Skin markers slide: Winter's knee-ankle distance varies by 3.5 cm over a
+  // stride. With them the links stretch as the markers do, relative to their mean, so the model
+  // accelerates the segments as the data's marker-based ones do (chain_evaluation.hpp).
+  std::array<std::vector<double>, kSegmentCount> marker_length_m;
 };
 
 struct KinematicSample {
@@ -25,10 +31,14 @@ struct KinematicSample {
   bool has_hip = false;
   std::array<Vec2, 2> hip_vel_m_s{Vec2(0, 0), Vec2(0, 0)};  // [right, left], when has_hip
   std::array<Vec2, 2> hip_acc_m_s2{Vec2(0, 0), Vec2(0, 0)};
+  // Relative stretch of each segment (marker length / its mean - 1) and its rates; zero: rigid.
+  std::array<double, kSegmentCount> stretch{}, stretch_rate_1_s{}, stretch_acc_1_s2{};
 };
 
 class GaitKinematics {
  public:
+  // Throws std::invalid_argument for a marker length on a segment other than a thigh or shank, or
+  // one that is not positive.
   GaitKinematics(const SegmentAngles& angles, const GaitEvents& events, double cutoff_hz);
   KinematicSample at(double t_s) const;
   const GaitEvents& events() const { return events_; }
@@ -36,7 +46,8 @@ class GaitKinematics {
  private:
   GaitEvents events_;
   std::vector<PeriodicSignal> signals_;
-  std::vector<PeriodicSignal> hip_;  // right x, y (then left x, y) when given
+  std::vector<PeriodicSignal> hip_;                      // right x, y (then left x, y) when given
+  std::vector<std::pair<int, PeriodicSignal>> stretch_;  // segment, relative stretch
 };
 
 }  // namespace og

@@ -13,7 +13,8 @@ add_executable(unit_tests
   unit/test_stiffness.cpp
   unit/test_gait_events.cpp
   unit/test_kinematics_text.cpp
-  unit/test_robustness.cpp)
+  unit/test_robustness.cpp
+  unit/test_segment_stretch.cpp)
 target_link_libraries(unit_tests PRIVATE og_api GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ORTHOGAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

@@ -104,6 +104,12 @@ def main():
         return [math.hypot(float(a2[f][p + "_x_m"]) - float(a2[f][q + "_x_m"]),
                            float(a2[f][p + "_y_m"]) - float(a2[f][q + "_y_m"])) for f in frames[:-1]]
 
+    # Frame by frame too: skin markers slide, the shank's knee-ankle distance varies by 3.5 cm.
+    marker_len = {"thigh": [math.hypot(float(a2[f]["hip_x_m"]) - float(a2[f]["knee_x_m"]),
+                                       float(a2[f]["hip_y_m"]) - float(a2[f]["knee_y_m"])) for f in frames],
+                  "shank": [math.hypot(float(a2[f]["knee_x_m"]) - float(a2[f]["ankle_x_m"]),
+                                       float(a2[f]["knee_y_m"]) - float(a2[f]["ankle_y_m"])) for f in frames]}
+    left_len = {k: shift_half_period(v) for k, v in marker_len.items()}
     shank_len = sum(dist("knee", "ankle")) / n
     thigh_len = sum(dist("hip", "knee")) / n
     # HAT COM (A.3) in the HAT frame (origin hip marker, up axis hip->rib line).
@@ -163,6 +169,7 @@ def main():
         "# Foot: 0 = sole flat (mean over foot-flat frames " + f"{flat[0]}-{flat[-1]}" + "), + = toes up.",
         "# hip_x_m, hip_y_m: the right hip (greater trochanter) marker, filtered (A.2), in the lab frame (floor y = 0);",
         "# hip_l_x_m, hip_l_y_m: the left hip, the right one shifted half a stride like the other left columns.",
+        "# *_marker_length_m: distance between a segment's markers (A.2; thigh: hip-knee, shank: knee-ankle), left shifted.",
         "# Reference moments (N m): Winter's A.5, net internal, ankle plantarflexor +, knee extensor +, hip extensor +.",
         "# Reference GRF (N) on the right foot (force plate, A.5) and its point of force relative to the",
         "# right ankle marker (m); empty where the right foot is off the ground.",
@@ -189,13 +196,16 @@ def main():
         "#  x forward, y up when the foot is flat; heel/toe = heel and toe markers projected to the floor.)",
     ]
     cols = ["time_s", "trunk_deg", "thigh_r_deg", "shank_r_deg", "foot_r_deg", "thigh_l_deg", "shank_l_deg",
-            "foot_l_deg", "hip_x_m", "hip_y_m", "hip_l_x_m", "hip_l_y_m", "ref_ankle_moment_r_nm", "ref_knee_moment_r_nm", "ref_hip_moment_r_nm",
+            "foot_l_deg", "hip_x_m", "hip_y_m", "hip_l_x_m", "hip_l_y_m",
+            "thigh_r_marker_length_m", "shank_r_marker_length_m", "thigh_l_marker_length_m", "shank_l_marker_length_m",
+            "ref_ankle_moment_r_nm", "ref_knee_moment_r_nm", "ref_hip_moment_r_nm",
             "ref_grf_r_fx_n", "ref_grf_r_fy_n", "ref_cop_r_rel_ankle_x_m", "ref_cop_r_rel_ankle_y_m"]
     lines = head + [",".join(cols)]
     for k in range(n + 1):
         row = [k * DT, ang["trunk"][k], ang["thigh"][k], ang["shank"][k], ang["foot"][k],
                left["thigh"][k], left["shank"][k], left["foot"][k], hip_pos[0][k], hip_pos[1][k],
-               hip_l[0][k], hip_l[1][k], ank_m[k], knee_m[k], hip_m[k], fx[k] if in_contact[k] else None,
+               hip_l[0][k], hip_l[1][k], marker_len["thigh"][k], marker_len["shank"][k], left_len["thigh"][k],
+               left_len["shank"][k], ank_m[k], knee_m[k], hip_m[k], fx[k] if in_contact[k] else None,
                fy[k] if in_contact[k] else None, cop_x[k], cop_y[k]]
         lines.append(",".join(fmt(v) for v in row))
     write("winter_default_gait.csv", lines)

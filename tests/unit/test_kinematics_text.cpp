@@ -418,10 +418,15 @@ TEST(KinematicsText, SampleFilesGiveTheMomentsOfTheArrays) {
 // analysis scales them) is the default analysis; with the right path only, the left stance
 // changes (the left leg then hangs from the right hip's path).
 TEST(KinematicsText, BothHipPathsGiveTheDefaultAnalysis) {
+  // The arrays carry no marker lengths: the default gait with rigid segments is their twin.
   json arrays = default_gait_arrays(1.65 / winter().height_m, true);
+  json options = no_fit();
+  options["segment_lengths"] = "rigid";
   const json defaults = og::api::to_json(
-      og::api::analyze(og::api::parse_request({{"subject", subject()}, {"options", no_fit()}})));
+      og::api::analyze(og::api::parse_request({{"subject", subject()}, {"options", options}})));
+  EXPECT_EQ(defaults["model"]["segment_lengths"], "rigid");
   const json both = analyze(arrays);
+  EXPECT_EQ(both["model"]["segment_lengths"], "rigid");
   for (const char* j : kJoints) EXPECT_LT(rms_difference(both, defaults, j), 1e-6) << j;
   arrays.erase("left_hip_position_m");
   const json right_only = analyze(arrays);

@@ -26,6 +26,7 @@ TEST(Pipeline, DefaultAnalysisHasTheContractShape) {
     ASSERT_EQ(r["moments"]["inverse_dynamics_nm_per_kg"][j].size(), 101u) << j;
   }
   EXPECT_EQ(r["phases"].size(), 4u);
+  EXPECT_EQ(r["model"]["segment_lengths"], "markers");  // Winter's gait carries them
   EXPECT_EQ(r["reference"]["moments_nm_per_kg"]["ankle_r"].size(), 101u);
   // Winter's plantarflexor peak is positive in our convention (DESIGN.md §2): about 1.6 N m/kg.
   double peak = 0;

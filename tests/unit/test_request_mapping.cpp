@@ -76,6 +76,8 @@ TEST(RequestMapping, ChecksKinematics) {
   b["options"] = {{"hat_com_calibration", "cop"}};
   b["kinematics"] = kinematics(50);
   EXPECT_EQ(error_field(b), "options.hat_com_calibration");
+  b["options"] = {{"segment_lengths", "elastic"}};
+  EXPECT_EQ(error_field(b), "options.segment_lengths");
   b["kinematics"] = kinematics(10);
   EXPECT_EQ(error_field(b), "kinematics.time_s");  // too few samples
   b["kinematics"] = kinematics(50);
