@@ -8,21 +8,15 @@
 #include <random>
 #include <vector>
 
+#include "chain_configs.hpp"
 #include "core/chain.hpp"
 #include "core/newton_euler.hpp"
 
 namespace og {
 namespace {
 
-struct Config {
-  Preset preset;
-  Side root;
-  Pivot pivot;
-};
-const Config kConfigs[] = {{Preset::kFoot7, Side::kRight, Pivot::kHeel},
-                           {Preset::kFoot7, Side::kLeft, Pivot::kToe},
-                           {Preset::kPaper6, Side::kRight, Pivot::kAnkle},
-                           {Preset::kPaper6, Side::kLeft, Pivot::kAnkle}};
+using Config = test::ChainConfig;
+constexpr const auto& kConfigs = test::kChainConfigs;
 
 Chain make(const Config& k) {
   return build_chain(scale_body(1.65, 65.0), k.preset, k.root, k.pivot);

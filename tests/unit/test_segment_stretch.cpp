@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "chain_configs.hpp"
 #include "core/chain_evaluation.hpp"
 
 namespace og {
@@ -36,15 +37,8 @@ SegmentAngles synthetic(bool with_hips) {
 
 const GaitEvents kEvents{0, 0.12 * kStride, 0.5 * kStride, 0.62 * kStride, kStride};
 
-struct Config {
-  Preset preset;
-  Side root;
-  Pivot pivot;
-};
-const Config kConfigs[] = {{Preset::kFoot7, Side::kRight, Pivot::kHeel},
-                           {Preset::kFoot7, Side::kLeft, Pivot::kToe},
-                           {Preset::kPaper6, Side::kRight, Pivot::kAnkle},
-                           {Preset::kPaper6, Side::kLeft, Pivot::kAnkle}};
+using Config = test::ChainConfig;
+constexpr const auto& kConfigs = test::kChainConfigs;
 
 // Position of link i's COM (or, with com false, of its root-side joint) relative to link `from`'s
 // root-side joint, with every link vector scaled by 1 + its stretch.
