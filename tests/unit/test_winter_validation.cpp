@@ -69,7 +69,7 @@ TEST_P(BothPresets, EachStanceIdeaBuysWhatReadmeSays) {
   const double both = rms(m, "kinematics_only_uncalibrated_hat", ss, "hip_r");
   const double calibrated = rms(m, "kinematics_only_rigid_segments", ss, "hip_r");
   EXPECT_LT(both, one - 0.08);         // 0.59 -> 0.48
-  EXPECT_LT(calibrated, both - 0.06);  // 0.48 -> 0.39
+  EXPECT_LT(calibrated, both - 0.06);  // 0.48 -> 0.39 (rigid segments)
   EXPECT_LT(
       rms(m, "kinematics_only_min_effort", "right_swing", "hip_r"),
       rms(m, "kinematics_only_rigid_segments", "right_swing", "hip_r") - 0.01);  // 0.056 -> 0.041
