@@ -259,13 +259,25 @@ KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format
     fail("kinematics.hip_position_m",
          "'kinematics.left_hip_position_m' needs 'kinematics.hip_position_m' (the right hip)",
          "missing_field");
+  if (j.contains("marker_lengths_m")) {
+    const std::string path = "kinematics.marker_lengths_m";
+    const json& m = object_at(j["marker_lengths_m"], path);
+    only_keys(m, path, {"thigh_r", "shank_r", "thigh_l", "shank_l"});
+    for (const auto& [key, value] : m.items()) {
+      const std::string field = join(path, key);
+      auto v = numbers(value, field, 0.05, 2.0);
+      if (v.size() != k.time_s.size())
+        fail(field, quoted(field) + " must have one value per time sample");
+      k.marker_lengths_m[key] = std::move(v);
+    }
+  }
   return k;
 }
 
 // A clinic file in "text" (api/kinematics_text): csv, or OpenSim mot/sto.
 KinematicsInput parse_kinematics_file(const json& j, const std::string& format) {
-  for (const char* key :
-       {"time_s", "percent_gait_cycle", "angles_deg", "hip_position_m", "left_hip_position_m"})
+  for (const char* key : {"time_s", "percent_gait_cycle", "angles_deg", "hip_position_m",
+                          "left_hip_position_m", "marker_lengths_m"})
     if (j.contains(key))
       fail(join("kinematics", key), quoted(join("kinematics", key)) +
                                         " goes with the array formats; with format " + format +
@@ -292,9 +304,10 @@ KinematicsInput parse_kinematics_file(const json& j, const std::string& format) 
 KinematicsInput parse_kinematics(const json& j) {
   const std::string path = "kinematics";
   object_at(j, path);
-  only_keys(j, path,
-            {"format", "time_s", "percent_gait_cycle", "stride_time_s", "angles_deg",
-             "hip_position_m", "left_hip_position_m", "events", "text", "stride_index"});
+  only_keys(
+      j, path,
+      {"format", "time_s", "percent_gait_cycle", "stride_time_s", "angles_deg", "hip_position_m",
+       "left_hip_position_m", "marker_lengths_m", "events", "text", "stride_index"});
   const std::string format =
       j.contains("format") ? text(j["format"], "kinematics.format") : "segment_angles";
   KinematicsInput k;
@@ -734,11 +747,13 @@ json to_json(const std::vector<ValidationFigure>& figures) {
 
 json reference_json() {
   const DefaultGait& g = default_gait();
-  json angles;
+  json angles, marker_lengths;
   for (int s = 0; s < kSegmentCount; ++s) {
     json a = json::array();
     for (double v : g.angles.angle_rad[s]) a.push_back(deg(v));
     angles[kSegmentNames[s]] = a;
+    if (!g.angles.marker_length_m[s].empty())
+      marker_lengths[kSegmentNames[s]] = g.angles.marker_length_m[s];
   }
   const double bw = g.mass_kg * kGravity;
   json pct = json::array();
@@ -759,6 +774,7 @@ json reference_json() {
       {"segment_angles_deg", angles},
       {"hip_position_m", {{"x", g.angles.hip_x_m}, {"y", g.angles.hip_y_m}}},
       {"left_hip_position_m", {{"x", g.angles.hip_l_x_m}, {"y", g.angles.hip_l_y_m}}},
+      {"marker_lengths_m", marker_lengths},
       {"moments_nm_per_kg",
        {{"ankle_r", series_or_null(g.ref_moment_nm[0], 1 / g.mass_kg)},
         {"knee_r", series_or_null(g.ref_moment_nm[1], 1 / g.mass_kg)},

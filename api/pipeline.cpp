@@ -26,6 +26,9 @@ SegmentAngles segment_angles(const KinematicsInput& k) {
   a.hip_y_m = k.hip_y_m;
   a.hip_l_x_m = k.hip_l_x_m;
   a.hip_l_y_m = k.hip_l_y_m;
+  for (int s = 0; s < kSegmentCount; ++s)
+    if (const auto it = k.marker_lengths_m.find(kSegmentNames[s]); it != k.marker_lengths_m.end())
+      a.marker_length_m[s] = it->second;
   const double t0 = k.time_s.front();
   for (double t : k.time_s) a.time_s.push_back(t - t0);
   if (k.format == AngleFormat::kSegmentAngles) {
@@ -69,6 +72,7 @@ KinematicsInput cut(const KinematicsInput& k, double t0, double t1) {
   for (const auto& [name, series] : k.angles_deg) out.angles_deg[name] = at(series);
   if (!k.hip_x_m.empty()) out.hip_x_m = at(k.hip_x_m), out.hip_y_m = at(k.hip_y_m);
   if (!k.hip_l_x_m.empty()) out.hip_l_x_m = at(k.hip_l_x_m), out.hip_l_y_m = at(k.hip_l_y_m);
+  for (const auto& [name, series] : k.marker_lengths_m) out.marker_lengths_m[name] = at(series);
   return out;
 }
 

@@ -44,6 +44,9 @@ struct KinematicsInput {
   // Optional hip paths (lab frame): the right hip, whose markers the trunk angle shares, and the
   // left one (absent: the right one stands for both).
   std::vector<double> hip_x_m, hip_y_m, hip_l_x_m, hip_l_y_m;
+  // Optional distances between a thigh's or shank's markers (thigh_r, shank_r, thigh_l, shank_l):
+  // with them those segments stretch as the markers do (options.segment_lengths).
+  std::map<std::string, std::vector<double>> marker_lengths_m;
   // Given events, in the series' time base (stride_time_s: to the next right heel strike);
   // absent: detected from the angles (core/gait_events).
   std::optional<GaitEvents> events;

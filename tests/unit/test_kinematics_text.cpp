@@ -418,19 +418,27 @@ TEST(KinematicsText, SampleFilesGiveTheMomentsOfTheArrays) {
 // analysis scales them) is the default analysis; with the right path only, the left stance
 // changes (the left leg then hangs from the right hip's path).
 TEST(KinematicsText, BothHipPathsGiveTheDefaultAnalysis) {
-  // The arrays carry no marker lengths: the default gait with rigid segments is their twin.
+  // With the marker lengths too, the arrays are the default gait; without them, its rigid twin.
   json arrays = default_gait_arrays(1.65 / winter().height_m, true);
-  json options = no_fit();
-  options["segment_lengths"] = "rigid";
-  const json defaults = og::api::to_json(
-      og::api::analyze(og::api::parse_request({{"subject", subject()}, {"options", options}})));
-  EXPECT_EQ(defaults["model"]["segment_lengths"], "rigid");
+  for (int s : {og::kThighR, og::kShankR, og::kThighL, og::kShankL})
+    arrays["marker_lengths_m"][og::kSegmentNames[s]] = winter().angles.marker_length_m[s];
+  const auto defaults_with = [&](const char* lengths) {
+    json options = no_fit();
+    options["segment_lengths"] = lengths;
+    return og::api::to_json(
+        og::api::analyze(og::api::parse_request({{"subject", subject()}, {"options", options}})));
+  };
+  const json defaults = defaults_with("markers");
+  EXPECT_EQ(defaults["model"]["segment_lengths"], "markers");
+  for (const char* j : kJoints) EXPECT_LT(rms_difference(analyze(arrays), defaults, j), 1e-6) << j;
+  arrays.erase("marker_lengths_m");
   const json both = analyze(arrays);
   EXPECT_EQ(both["model"]["segment_lengths"], "rigid");
-  for (const char* j : kJoints) EXPECT_LT(rms_difference(both, defaults, j), 1e-6) << j;
+  const json rigid = defaults_with("rigid");
+  for (const char* j : kJoints) EXPECT_LT(rms_difference(both, rigid, j), 1e-6) << j;
   arrays.erase("left_hip_position_m");
   const json right_only = analyze(arrays);
-  EXPECT_GT(rms_difference(right_only, defaults, "ankle_l"), 0.05);
+  EXPECT_GT(rms_difference(right_only, rigid, "ankle_l"), 0.05);
 }
 
 TEST(KinematicsText, SamplesAreWhatTheScriptMakes) {

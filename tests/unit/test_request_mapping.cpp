@@ -78,6 +78,15 @@ TEST(RequestMapping, ChecksKinematics) {
   EXPECT_EQ(error_field(b), "options.hat_com_calibration");
   b["options"] = {{"segment_lengths", "elastic"}};
   EXPECT_EQ(error_field(b), "options.segment_lengths");
+  b["options"] = json::object();
+  b["kinematics"]["marker_lengths_m"] = {{"shank_r", std::vector<double>(50, 0.4)}};
+  EXPECT_EQ(error_field(b), "<accepted>");
+  b["kinematics"]["marker_lengths_m"] = {{"foot_r", std::vector<double>(50, 0.2)}};
+  EXPECT_EQ(error_field(b), "kinematics.marker_lengths_m.foot_r");
+  b["kinematics"]["marker_lengths_m"] = {{"shank_l", std::vector<double>(49, 0.4)}};
+  EXPECT_EQ(error_field(b), "kinematics.marker_lengths_m.shank_l");
+  b["kinematics"]["marker_lengths_m"] = {{"thigh_l", std::vector<double>(50, 0.0)}};
+  EXPECT_EQ(error_field(b), "kinematics.marker_lengths_m.thigh_l[0]");
   b["kinematics"] = kinematics(10);
   EXPECT_EQ(error_field(b), "kinematics.time_s");  // too few samples
   b["kinematics"] = kinematics(50);
