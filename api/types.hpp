@@ -80,7 +80,7 @@ struct AnalysisOptions {
   double filter_cutoff_hz = 6.0;
   DoubleSupportSplit double_support = DoubleSupportSplit::kMinEffort;
   bool calibrate_hat_com = true;      // core/hat_com_calibration: the CoP kept on the stance foot
-  bool follow_marker_lengths = true;  // thighs and shanks stretch as their markers (default gait)
+  bool follow_marker_lengths = true;  // thighs and shanks stretch as their markers, when known
   int samples = 101;
   FitOptions fit;  // progress, cancel and threads come from AnalysisControl
   StiffnessOptions stiffness;

@@ -60,8 +60,9 @@ struct ChainState {
 
 // Prescribed accelerations of links relative to the rigid chain, one per link (m/s^2): with both
 // hips measured, the HAT and the other leg follow their own hips' paths while the chain keeps one
-// hip point, and foot7's stance foot stays on the floor (chain_evaluation.hpp). Positions are the
-// chain's; only accelerations are offset.
+// hip point, foot7's stance foot stays on the floor, and stretching thighs and shanks carry what
+// lies outward of them (chain_evaluation.hpp). Positions are the chain's; only accelerations are
+// offset.
 using LinkOffsets = std::array<Vec2, kMaxLinks>;
 
 // gravity_m_s2: the field acting on the masses; a root accelerating at a0 is the same as a pinned

@@ -12,10 +12,6 @@ int hat_link(const Chain& c) {
   return h;
 }
 
-}  // namespace
-
-namespace {
-
 // The motion the segments' stretch adds to the rigid chain (gait_kinematics.hpp): link p's
 // vectors scale by 1 + e_p, so its root-side joint moves by D_p = sum_{k<p} e_k W_k and its COM by
 // D_p + e_p C_p, with V' = q' perp(V) and V'' = q'' perp(V) - q'^2 V for a link vector V.

@@ -35,11 +35,13 @@ Vec2 root_acceleration(const Chain& chain, const KinematicSample& ks, ChainState
 // path with another part's angles breaks the balance (README, validation). Zero offsets when one
 // path stands for both hips. The stance foot (foot7's root link) rolls on the floor: it does not
 // take the root's acceleration (root_acc), which only carries the hip path's mismatch with the
-// chain.
+// chain. Thighs and shanks with marker lengths stretch as the markers do (gait_kinematics.hpp):
+// everything outward of a stretching link moves with it, and the root accelerates so that the
+// stretched chain's hip follows the path.
 LinkOffsets link_offsets(const Chain& chain, const KinematicSample& ks, const Vec2& root_acc);
 
 // The velocity of the frame the chain's end link moves in: the root's plus the end link's offset,
-// that is the other leg's hip path (zero without a hip path).
+// that is the other leg's hip path plus that leg's stretch (zero for rigid links and no hip path).
 Vec2 end_frame_velocity(const Chain& chain, const KinematicSample& ks, ChainState& scratch);
 
 SegmentId foot_of(Side s);

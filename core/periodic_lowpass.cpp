@@ -40,12 +40,17 @@ PeriodicSignal::PeriodicSignal(const std::vector<double>& x, double period_s, do
 SignalSample PeriodicSignal::at(double t) const {
   SignalSample s{x0_ + trend_ * t + mean_, trend_, 0.0};
   const double w0 = 2 * kPi / period_;
+  // cos and sin of each harmonic by the angle-addition recurrence: one pair of trig calls.
+  const double c1 = std::cos(w0 * t), s1 = std::sin(w0 * t);
+  double c = c1, sn = s1;
   for (std::size_t i = 0; i < cos_.size(); ++i) {
     const double w = w0 * static_cast<double>(i + 1);
-    const double c = std::cos(w * t), sn = std::sin(w * t);
     s.value += cos_[i] * c + sin_[i] * sn;
     s.rate += w * (-cos_[i] * sn + sin_[i] * c);
     s.accel += -w * w * (cos_[i] * c + sin_[i] * sn);
+    const double next_c = c * c1 - sn * s1;
+    sn = sn * c1 + c * s1;
+    c = next_c;
   }
   return s;
 }
