@@ -265,7 +265,7 @@ KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format
     only_keys(m, path, {"thigh_r", "shank_r", "thigh_l", "shank_l"});
     for (const auto& [key, value] : m.items()) {
       const std::string field = join(path, key);
-      auto v = numbers(value, field, 0.05, 2.0);
+      auto v = numbers(value, field, kMinMarkerLengthM, kMaxMarkerLengthM);
       if (v.size() != k.time_s.size())
         fail(field, quoted(field) + " must have one value per time sample");
       k.marker_lengths_m[key] = std::move(v);

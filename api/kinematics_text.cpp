@@ -142,12 +142,19 @@ void check_rows(const Table& t) {
                        422);
 }
 
-// Every value of a column within [-limit, limit], named by line and column when not.
-void check_range(const Table& t, std::size_t c, double limit, const char* unit) {
+// Every value of a column within [lo, hi], named by line and column when not.
+void check_range(const Table& t, std::size_t c, double lo, double hi, const char* unit) {
   for (std::size_t i = 0; i < t.columns[c].size(); ++i)
-    if (std::abs(t.columns[c][i]) > limit)
+    if (!(t.columns[c][i] >= lo && t.columns[c][i] <= hi))
       fail(at_cell(t.row_lines[i], c, t.names[c]),
-           num(t.columns[c][i]) + " " + unit + " is outside -" + num(limit) + " to " + num(limit));
+           num(t.columns[c][i]) + " " + unit + " is outside " + num(lo) + " to " + num(hi));
+}
+
+// Optional columns beyond the angles: the hip paths and the marker lengths (m).
+const std::vector<std::string> kHipColumns = {"hip_x_m", "hip_y_m", "hip_l_x_m", "hip_l_y_m"};
+const std::vector<std::string> kMarkerLengthSegments = {"thigh_r", "shank_r", "thigh_l", "shank_l"};
+std::string marker_length_column(const std::string& segment) {
+  return segment + "_marker_length_m";
 }
 
 // What the columns of a CSV header are.
@@ -163,8 +170,9 @@ const std::string& columns_help() {
   static const std::string help =
       "the columns are time_s or percent_gait_cycle, the segment angles (" + joined(kSegmentSet) +
       ") or the joint angles (" + joined(kJointSet) +
-      ") in degrees, optionally with _deg, and optionally hip_x_m, hip_y_m (right hip) and "
-      "hip_l_x_m, hip_l_y_m (left hip)";
+      ") in degrees, optionally with _deg, and optionally hip_x_m, hip_y_m (right hip), "
+      "hip_l_x_m, hip_l_y_m (left hip) and thigh_r_marker_length_m, shank_r_marker_length_m, "
+      "thigh_l_marker_length_m, shank_l_marker_length_m";
   return help;
 }
 
@@ -187,12 +195,14 @@ CsvHeader read_csv_header(const Line& line) {
     }
     std::string canonical = name;
     if (canonical.size() > 4 && canonical.ends_with("_deg")) canonical.resize(canonical.size() - 4);
-    const bool is_hip =
-        name == "hip_x_m" || name == "hip_y_m" || name == "hip_l_x_m" || name == "hip_l_y_m";
+    const bool is_extra = contains(kHipColumns, name) ||
+                          std::ranges::any_of(kMarkerLengthSegments, [&](const std::string& s) {
+                            return name == marker_length_column(s);
+                          });
     const bool in_segments = contains(kSegmentSet, canonical);
-    if (!is_hip && !in_segments && !contains(kJointSet, canonical))
+    if (!is_extra && !in_segments && !contains(kJointSet, canonical))
       fail(where, "unknown column '" + name + "'; " + columns_help(), "unknown_column");
-    if (!is_hip && canonical != "trunk") {  // trunk is in both sets
+    if (!is_extra && canonical != "trunk") {  // trunk is in both sets
       const auto* mine = in_segments ? &kSegmentSet : &kJointSet;
       if (h.set && h.set != mine)
         fail(where,
@@ -305,7 +315,7 @@ KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double
   KinematicsInput k;
   k.format = h.set == &kSegmentSet ? AngleFormat::kSegmentAngles : AngleFormat::kJointAngles;
   for (const auto& n : *h.set) {
-    check_range(t, h.column_of.at(n), kMaxAngleDeg, "deg");
+    check_range(t, h.column_of.at(n), -kMaxAngleDeg, kMaxAngleDeg, "deg");
     k.angles_deg[n] = t.columns[h.column_of.at(n)];
   }
   const std::pair<const char*, std::vector<double>*> hips[4] = {{"hip_x_m", &k.hip_x_m},
@@ -314,8 +324,14 @@ KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double
                                                                 {"hip_l_y_m", &k.hip_l_y_m}};
   for (const auto& [name, series] : hips) {
     if (!h.column_of.contains(name)) continue;
-    check_range(t, h.column_of.at(name), kMaxPositionM, "m");
+    check_range(t, h.column_of.at(name), -kMaxPositionM, kMaxPositionM, "m");
     *series = t.columns[h.column_of.at(name)];
+  }
+  for (const auto& segment : kMarkerLengthSegments) {
+    const auto it = h.column_of.find(marker_length_column(segment));
+    if (it == h.column_of.end()) continue;
+    check_range(t, it->second, kMinMarkerLengthM, kMaxMarkerLengthM, "m");
+    k.marker_lengths_m[segment] = t.columns[it->second];
   }
   const auto& time = t.columns[h.time_column];
   if (!h.percent) {

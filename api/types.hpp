@@ -37,6 +37,8 @@ struct SubjectInput {
 
 enum class AngleFormat { kSegmentAngles, kJointAngles };
 
+inline constexpr double kMinMarkerLengthM = 0.05, kMaxMarkerLengthM = 2.0;
+
 struct KinematicsInput {
   AngleFormat format = AngleFormat::kSegmentAngles;
   std::vector<double> time_s;  // from percent_gait_cycle and stride_time_s when given that way
@@ -46,7 +48,7 @@ struct KinematicsInput {
   std::vector<double> hip_x_m, hip_y_m, hip_l_x_m, hip_l_y_m;
   // Optional distances between a thigh's or shank's markers (thigh_r, shank_r, thigh_l, shank_l):
   // with them those segments stretch as the markers do (options.segment_lengths).
-  std::map<std::string, std::vector<double>> marker_lengths_m;
+  std::map<std::string, std::vector<double>> marker_lengths_m;  // each within the range below
   // Given events, in the series' time base (stride_time_s: to the next right heel strike);
   // absent: detected from the angles (core/gait_events).
   std::optional<GaitEvents> events;

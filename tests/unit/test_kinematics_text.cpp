@@ -130,6 +130,26 @@ TEST(KinematicsText, CsvOfJointAnglesInPercentIsOneStride) {
   EXPECT_DOUBLE_EQ(value_at(k, "knee_r", 3), 20.0);
 }
 
+TEST(KinematicsText, CsvCarriesMarkerLengths) {
+  const auto table = [](const std::string& shank_value) {
+    std::string text =
+        "percent_gait_cycle,trunk,hip_r,knee_r,ankle_r,hip_l,knee_l,ankle_l,"
+        "shank_r_marker_length_m,thigh_l_marker_length_m\n";
+    for (int i = 0; i <= 20; ++i)
+      text += std::to_string(5 * i) + ",5,10,20,3,-10,5,2," + shank_value + ",0.39\n";
+    json kin = file("csv", text);
+    kin["stride_time_s"] = 1.2;
+    return kin;
+  };
+  const auto k = parsed(table("0.41"));
+  ASSERT_EQ(k.marker_lengths_m.size(), 2u);
+  EXPECT_EQ(k.marker_lengths_m.at("shank_r"), std::vector<double>(21, 0.41));
+  EXPECT_EQ(k.marker_lengths_m.at("thigh_l"), std::vector<double>(21, 0.39));
+  const RequestError e = error_of(table("0.01"));
+  EXPECT_EQ(e.field, "kinematics.text");
+  EXPECT_NE(std::string(e.what()).find("shank_r_marker_length_m"), std::string::npos) << e.what();
+}
+
 // OpenSim: every rotation about +z, counter-clockwise + in our sagittal view, as our angles.
 TEST(KinematicsText, MotConvertsOpenSimSignsToSegmentAngles) {
   // Pelvis tilted 10 deg forward, lumbar extended 5; right hip flexed 30, knee flexed 20 (OpenSim
