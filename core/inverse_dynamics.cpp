@@ -120,33 +120,43 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
     const Phase& phase = phase_at(ph, t);
     const KinematicSample ks = kin.at(t);
     evaluate_chain(model, ks, phase.root, e);
-    const Chain& chain = *e.chain;
-    const int n = chain.size();
-    const Side root = phase.root, end = other(root);
-    const bool ds = phase.kind == PhaseKind::kDoubleSupport;
+    Side root = phase.root;
+    bool ds = phase.kind == PhaseKind::kDoubleSupport;
     const MeasuredGrf measured = opt.measured ? opt.measured(t) : MeasuredGrf{};
-
     VecN Q = e.s.B * e.qdd - e.s.c;
     Vec2 end_force(0, 0);
     bool free_split = false, unloaded = false;
+    const bool min_effort =
+        ds && !measured[0] && !measured[1] && opt.split == DoubleSupportSplit::kMinEffort;
+    if (min_effort) {
+      end_force = min_effort_end_force(e, Q, true, &unloaded);
+      free_split = !unloaded;
+      if (unloaded && end_force.y() > 0) {  // the root foot carries nothing: root the other one
+        root = other(root);                 // and open the loop, as the fit does (moment_fit)
+        evaluate_chain(model, ks, root, e);
+        Q = e.s.B * e.qdd - e.s.c;
+        end_force.setZero();
+        ds = false;
+      }
+    }
+    const Chain& chain = *e.chain;
+    const int n = chain.size();
+    const Side end = other(root);
     Vec2 end_point = rotate(e.q[n - 1], chain.links[n - 1].next_m);  // toe, from the end ankle
-    if (ds) {
+    if (ds && !min_effort) {
       if (measured[static_cast<int>(end)]) {
         end_force = measured[static_cast<int>(end)]->force_n;
         end_point = measured[static_cast<int>(end)]->cop_rel_ankle_m;
       } else if (measured[static_cast<int>(root)]) {
         end_force = e.total - measured[static_cast<int>(root)]->force_n;
-      } else if (opt.split == DoubleSupportSplit::kMinEffort) {
-        end_force = min_effort_end_force(e, Q, true, &unloaded);
-        free_split = !unloaded;
       } else {
         ChainEvaluation before;  // just before the heel strike the trailing foot carried everything
         evaluate_chain(model, kin.at(phase.start_s), end, before);
         end_force = before.total *
                     smooth_transition_factor((t - phase.start_s) / (phase.end_s - phase.start_s));
       }
-      Q -= end_generalised_force(e, end_force, end_point);
     }
+    if (ds) Q -= end_generalised_force(e, end_force, end_point);
     const VecN M = moments_from_generalised(Q);
 
     InverseDynamicsSample r;
