@@ -200,8 +200,9 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
   const Body body = scale_body(g.height_m, g.mass_kg, g.lengths, g.geometry);
   const GaitKinematics kin(g.angles, g.events, cutoff_hz);
   // What each idea buys, one added at a time to rigid segments: the root pinned (no hip path), one
-  // hip path for everything (the right one), both hips, the HAT calibration; then the segments
-  // stretching as their markers do (the default).
+  // hip path for everything (the right one), both hips with the HAT on the right one, the HAT
+  // vertically on the pelvis centre, the HAT calibration; then the segments stretching as their
+  // markers do (the default).
   SegmentAngles rigid = g.angles;
   for (auto& len : rigid.marker_length_m) len.clear();
   SegmentAngles without_hip = rigid, one_hip = rigid;
@@ -211,6 +212,7 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
   const GaitKinematics kin_pinned(without_hip, g.events, cutoff_hz);
   const GaitKinematics kin_one_hip(one_hip, g.events, cutoff_hz);
   const GaitKinematics kin_rigid(rigid, g.events, cutoff_hz);
+  const GaitKinematics kin_hat_on_right(rigid, g.events, cutoff_hz, HatPath::kRightHip);
   const auto& t = g.angles.time_s;
   const GaitEvents& e = g.events;
   const Interval stance = [&](double x) { return x < e.toe_off_r_s; };
@@ -259,9 +261,10 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
       const GaitKinematics* kin;
       const Model* model;
     };
-    const std::array<Step, 4> steps = {
+    const std::array<Step, 5> steps = {
         {{"kinematics_only_pinned_root", &kin_pinned, &table_model},  // no hip path, as the paper
          {"kinematics_only_one_hip_path", &kin_one_hip, &table_model},
+         {"kinematics_only_hat_on_right_hip", &kin_hat_on_right, &table_model},
          {"kinematics_only_uncalibrated_hat", &kin_rigid, &table_model},
          {"kinematics_only_rigid_segments", &kin_rigid, &rigid_model}}};
     for (const auto& [method, k, with] : steps) {

@@ -52,7 +52,7 @@ LinkOffsets link_offsets(const Chain& c, const KinematicSample& ks, const Vec2& 
     const auto root = static_cast<int>(c.root);
     const Vec2& root_hip = ks.hip_acc_m_s2[root];
     const int h = hat_link(c);
-    o[h] += ks.hip_acc_m_s2[static_cast<int>(Side::kRight)] - root_hip;
+    o[h] += ks.hat_acc_m_s2 - root_hip;
     for (int i = h + 1; i < c.size(); ++i) o[i] += ks.hip_acc_m_s2[1 - root] - root_hip;
   }
   if (c.links[0].joint == JointKind::kGround) o[0] = -root_acc;  // foot7's foot on the floor

@@ -28,14 +28,15 @@ void evaluate_chain(const Chain& chain, const KinematicSample& ks, ChainEvaluati
 Vec2 root_acceleration(const Chain& chain, const KinematicSample& ks, ChainState& scratch);
 
 // Each part moves with the markers that define it. The chain has one hip point, which follows the
-// root leg's hip; the other leg hangs from its own hip, and the HAT moves with the right hip, the
+// root leg's hip; the other leg hangs from its own hip, and the HAT rides on the right hip, the
 // path its angle is measured from (Winter's trunk line runs from the right trochanter to the rib
-// cage). The differences enter as offset accelerations of those links (chain.hpp). A trochanter
-// marker moves with its thigh, so the two differ by up to 8 m/s^2 at push-off: mixing one hip's
-// path with another part's angles breaks the balance (README, validation). Zero offsets when one
-// path stands for both hips. The stance foot (foot7's root link) rolls on the floor: it does not
-// take the root's acceleration (root_acc), which only carries the hip path's mismatch with the
-// chain. Thighs and shanks with marker lengths stretch as the markers do (gait_kinematics.hpp):
+// cage), fore-aft and, by default, on the pelvis centre vertically (HatPath in
+// gait_kinematics.hpp). The differences enter as offset accelerations of those links (chain.hpp). A
+// trochanter marker moves with its thigh, so the two differ by up to 8 m/s^2 at push-off: mixing
+// one hip's path with another part's angles breaks the balance (README, validation). Zero offsets
+// when one path stands for both hips. The stance foot (foot7's root link) rolls on the floor: it
+// does not take the root's acceleration (root_acc), which only carries the hip path's mismatch with
+// the chain. Thighs and shanks with marker lengths stretch as the markers do (gait_kinematics.hpp):
 // everything outward of a stretching link moves with it, and the root accelerates so that the
 // stretched chain's hip follows the path.
 LinkOffsets link_offsets(const Chain& chain, const KinematicSample& ks, const Vec2& root_acc);

@@ -5,8 +5,9 @@
 
 namespace og {
 
-GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events, double cutoff_hz)
-    : events_(events) {
+GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events, double cutoff_hz,
+                               HatPath hat)
+    : events_(events), hat_(hat) {
   const int n = static_cast<int>(a.time_s.size()) - 1;
   signals_.reserve(kSegmentCount);
   for (const auto& series : a.angle_rad)
@@ -42,11 +43,18 @@ KinematicSample GaitKinematics::at(double t) const {
   if (hip_.size() >= 2) {
     s.has_hip = true;
     for (int side = 0; side < 2; ++side) {
-      const std::size_t i = hip_.size() == 4 ? 2 * side : 0;
-      const auto x = hip_[i].at(t), y = hip_[i + 1].at(t);
+      if (side == 1 && hip_.size() == 2) {  // the right hip stands for both
+        s.hip_vel_m_s[1] = s.hip_vel_m_s[0];
+        s.hip_acc_m_s2[1] = s.hip_acc_m_s2[0];
+        break;
+      }
+      const auto x = hip_[2 * side].at(t), y = hip_[2 * side + 1].at(t);
       s.hip_vel_m_s[side] = Vec2(x.rate, y.rate);
       s.hip_acc_m_s2[side] = Vec2(x.accel, y.accel);
     }
+    const auto& [right, left] = s.hip_acc_m_s2;
+    s.hat_acc_m_s2 =
+        hat_ == HatPath::kRightHip ? right : Vec2(right.x(), 0.5 * (right.y() + left.y()));
   }
   for (const auto& [seg, signal] : stretch_) {
     const auto v = signal.at(t);

@@ -31,20 +31,30 @@ struct KinematicSample {
   bool has_hip = false;
   std::array<Vec2, 2> hip_vel_m_s{Vec2(0, 0), Vec2(0, 0)};  // [right, left], when has_hip
   std::array<Vec2, 2> hip_acc_m_s2{Vec2(0, 0), Vec2(0, 0)};
+  Vec2 hat_acc_m_s2{0, 0};  // the point the HAT rides on (HatPath), when has_hip
   // Relative stretch of each segment (marker length / its mean - 1) and its rates; zero: rigid.
   std::array<double, kSegmentCount> stretch{}, stretch_rate_1_s{}, stretch_acc_1_s2{};
 };
+
+// What the HAT (a midline body) rides on. Its fore-aft path is the right hip's: Winter's trunk
+// line, which gives the HAT's angle, runs from the right trochanter to the rib cage. Vertically a
+// trochanter also rises and falls with the pelvic list, a frontal-plane tilt the sagittal model
+// does not have (Winter's right trochanter is 1.7 cm below to 1.5 cm above the mean of the two
+// hips), so by default the HAT follows the pelvis centre, the mean of the hips, there.
+enum class HatPath { kPelvisCentreVertical, kRightHip };
 
 class GaitKinematics {
  public:
   // Throws std::invalid_argument for a marker length on a segment other than a thigh or shank, or
   // one that is not positive.
-  GaitKinematics(const SegmentAngles& angles, const GaitEvents& events, double cutoff_hz);
+  GaitKinematics(const SegmentAngles& angles, const GaitEvents& events, double cutoff_hz,
+                 HatPath hat = HatPath::kPelvisCentreVertical);
   KinematicSample at(double t_s) const;
   const GaitEvents& events() const { return events_; }
 
  private:
   GaitEvents events_;
+  HatPath hat_;
   std::vector<PeriodicSignal> signals_;
   std::vector<PeriodicSignal> hip_;                      // right x, y (then left x, y) when given
   std::vector<std::pair<int, PeriodicSignal>> stretch_;  // segment, relative stretch

@@ -107,13 +107,15 @@ TEST(SegmentStretch, WithHipPathsEachPartFollowsItsOwnHip) {
       evaluate_chain(c, ks, e);
       for (int i = 0; i < c.size(); ++i) {
         const bool foot_on_floor = i == 0 && k.preset == Preset::kFoot7;
-        // The root leg hangs below the root hip, the HAT rides the right hip and the other leg
-        // hangs from its own hip; foot7's stance foot turns about its fixed pivot.
-        const int hip = i < h ? root : i == h ? 0 : 1 - root;
-        const Vec2 fd = foot_on_floor
-                            ? d2([&](double s) { return stretched(c, kin.at(s), 0, 0); }, t)
-                            : Vec2(ks.hip_acc_m_s2[hip] +
-                                   d2([&](double s) { return stretched(c, kin.at(s), h, i); }, t));
+        // The root leg hangs below the root hip, the HAT rides on its own point (HatPath) and
+        // the other leg hangs from its own hip; foot7's stance foot turns about its fixed pivot.
+        const Vec2 base = i < h    ? ks.hip_acc_m_s2[root]
+                          : i == h ? ks.hat_acc_m_s2
+                                   : ks.hip_acc_m_s2[1 - root];
+        const Vec2 fd =
+            foot_on_floor
+                ? d2([&](double s) { return stretched(c, kin.at(s), 0, 0); }, t)
+                : Vec2(base + d2([&](double s) { return stretched(c, kin.at(s), h, i); }, t));
         EXPECT_LT((e.acc[i] - fd).norm(), 2e-4 * std::max(1.0, fd.norm())) << "link " << i;
       }
       ChainState s;
@@ -125,6 +127,17 @@ TEST(SegmentStretch, WithHipPathsEachPartFollowsItsOwnHip) {
       EXPECT_LT((v - fd).norm(), 1e-6 * std::max(1.0, fd.norm()));
     }
   }
+}
+
+TEST(SegmentStretch, HatRidesOnTheRightHipForeAftAndThePelvisCentreVertically) {
+  const GaitKinematics centre(synthetic(true), kEvents, 6.0);
+  const GaitKinematics right(synthetic(true), kEvents, 6.0, HatPath::kRightHip);
+  const double t = 0.37;
+  const auto& hips = centre.at(t).hip_acc_m_s2;
+  EXPECT_DOUBLE_EQ(centre.at(t).hat_acc_m_s2.x(), hips[0].x());
+  EXPECT_DOUBLE_EQ(centre.at(t).hat_acc_m_s2.y(), 0.5 * (hips[0].y() + hips[1].y()));
+  EXPECT_GT(std::abs(hips[0].y() - hips[1].y()), 0.1);  // the two hips differ here
+  EXPECT_EQ(right.at(t).hat_acc_m_s2, hips[0]);
 }
 
 TEST(SegmentStretch, StretchIsRelativeToTheMeanLength) {

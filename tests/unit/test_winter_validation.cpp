@@ -49,31 +49,33 @@ TEST_P(BothPresets, KinematicsOnlySingleSupportAgainstDataBaseline) {
   const auto m = GetParam();
   const std::string k = "kinematics_only_min_effort", ss = "right_single_support";
   const auto base = [&](const char* q) { return rms("winter_a3_data", "top_down_a3", ss, q); };
-  // Issue floor: no joint worse than Winter's own data (0.63 / 0.47 / 0.37 against 0.75 / 0.58 /
+  // Issue floor: no joint worse than Winter's own data (0.59 / 0.40 / 0.33 against 0.75 / 0.58 /
   // 0.47).
   for (const char* joint : {"ankle_r", "knee_r", "hip_r"})
     EXPECT_LE(rms(m, k, ss, joint), base(joint)) << joint;
-  // Vertical force: paper6 0.102, foot7 0.105 BW (guard; the issue floor 0.10 is missed, by as
-  // much as Winter's own data miss it: 0.102).
-  EXPECT_LE(rms(m, k, ss, "grf_r_fy"), 0.106);
+  // Issue floor for the vertical force (paper6 0.070, foot7 0.080 BW; Winter's own data 0.102).
+  EXPECT_LE(rms(m, k, ss, "grf_r_fy"), 0.10);
 }
 
 TEST_P(BothPresets, EachStanceIdeaBuysWhatReadmeSays) {
   // Both hips (each leg on its own hip, the HAT on the right one) over one hip path for
-  // everything, the CoP-on-foot HAT calibration over none: single-support hip moment and
-  // vertical force; segments stretching with their markers over rigid ones: the swing hip
-  // (README, validation).
+  // everything, the HAT vertically on the pelvis centre over the right hip, the CoP-on-foot HAT
+  // calibration over none: single-support hip moment and vertical force; segments stretching with
+  // their markers over rigid ones: the swing hip (README, validation).
   const auto m = GetParam();
   const std::string ss = "right_single_support";
   const double one = rms(m, "kinematics_only_one_hip_path", ss, "hip_r");
-  const double both = rms(m, "kinematics_only_uncalibrated_hat", ss, "hip_r");
+  const double both = rms(m, "kinematics_only_hat_on_right_hip", ss, "hip_r");
   const double calibrated = rms(m, "kinematics_only_rigid_segments", ss, "hip_r");
-  EXPECT_LT(both, one - 0.08);         // 0.59 -> 0.48
-  EXPECT_LT(calibrated, both - 0.06);  // 0.48 -> 0.39 (rigid segments)
+  EXPECT_LT(both, one - 0.08);  // 0.59 -> 0.48
+  EXPECT_LT(rms(m, "kinematics_only_uncalibrated_hat", ss, "grf_r_fy"),
+            rms(m, "kinematics_only_hat_on_right_hip", ss, "grf_r_fy") - 0.005);  // 0.102 -> 0.092
+  EXPECT_LT(calibrated,
+            rms(m, "kinematics_only_uncalibrated_hat", ss, "hip_r") - 0.1);  // 0.49 -> 0.34
   EXPECT_LT(
       rms(m, "kinematics_only_min_effort", "right_swing", "hip_r"),
       rms(m, "kinematics_only_rigid_segments", "right_swing", "hip_r") - 0.01);  // 0.056 -> 0.041
-  EXPECT_LT(rms(m, "kinematics_only_uncalibrated_hat", ss, "grf_r_fy"),
+  EXPECT_LT(rms(m, "kinematics_only_hat_on_right_hip", ss, "grf_r_fy"),
             rms(m, "kinematics_only_one_hip_path", ss, "grf_r_fy") - 0.04);  // 0.154 -> 0.10
 }
 
