@@ -96,9 +96,9 @@ TEST(Stiffness, FindingsOnWinterGait) {
   };
   const auto bilateral = run(nlohmann::json::object());
   const double k = bilateral["recommended_k_nm_per_rad"];
-  // The paper's headline: an interior minimum, within 2-8 N m/rad (7.1 here, the paper about 4),
+  // The paper's headline: an interior minimum, within 2-8 N m/rad (7.4 here, the paper about 4),
   // with phi0 = 0 in Winter's published ankle angle. In the model's own foot - shank zero (2.5
-  // deg more dorsiflexed) it is 8.8: the recommended K moves by about 0.65 N m/rad per degree of
+  // deg more dorsiflexed) it is 9.0: the recommended K moves by about 0.7 N m/rad per degree of
   // the zero (README).
   EXPECT_GE(k, 2.0);
   EXPECT_LE(k, 8.0);
