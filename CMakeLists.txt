@@ -31,7 +31,8 @@ set(EMBED_FILES
   foot_geometry_csv=${CMAKE_SOURCE_DIR}/data/foot_geometry_winter.csv
   winter_default_gait_csv=${CMAKE_SOURCE_DIR}/data/winter_default_gait.csv
   winter_appendix_a3_csv=${CMAKE_SOURCE_DIR}/data/winter_appendix_a3_stride.csv
-  winter1991_csv=${CMAKE_SOURCE_DIR}/data/winter1991_normal_gait.csv)
+  winter1991_csv=${CMAKE_SOURCE_DIR}/data/winter1991_normal_gait.csv
+  td_child_csv=${CMAKE_SOURCE_DIR}/data/td_child_gait.csv)
 set(EMBED_DEPS)
 foreach(pair IN LISTS EMBED_FILES)
   string(REGEX REPLACE "^[^=]*=" "" path "${pair}")
@@ -49,7 +50,7 @@ add_library(og_core STATIC
   core/anthropometry.cpp core/chain.cpp core/chain_evaluation.cpp core/csv_table.cpp
   core/hat_com_calibration.cpp
   core/forward_dynamics.cpp core/moment_fit.cpp core/stiffness.cpp core/gait_cycle.cpp
-  core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/joints.cpp core/model.cpp
+  core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/joints.cpp core/support.cpp core/cop_prior.cpp core/model.cpp
   core/newton_euler.cpp core/passive_element.cpp core/periodic_lowpass.cpp core/quasi_stiffness.cpp
   ${EMBED_OUT})
 target_include_directories(og_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core)
@@ -57,7 +58,8 @@ target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads
 
 add_library(og_api STATIC
   api/default_gait.cpp api/json_mapping.cpp api/kinematics_text.cpp api/names.cpp
-  api/pipeline.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp)
+  api/pipeline.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp
+  api/force_plate_sets.cpp api/support_validation.cpp)
 target_link_libraries(og_api PUBLIC og_core nlohmann_json::nlohmann_json)
 
 set(OPENAPI_OUT ${CMAKE_BINARY_DIR}/generated/embedded_openapi.cpp)

@@ -461,7 +461,7 @@ AnalysisOptions parse_options(const json& j) {
   object_at(j, "options");
   only_keys(j, "options",
             {"model", "filter_cutoff_hz", "double_support", "hat_com_calibration",
-             "segment_lengths", "samples", "fit", "stiffness"});
+             "residual_reduction", "segment_lengths", "samples", "fit", "stiffness"});
   AnalysisOptions o;
   if (j.contains("model")) {
     const auto p = parse_preset(text(j["model"], "options.model"));
@@ -474,7 +474,7 @@ AnalysisOptions parse_options(const json& j) {
     const auto s = parse_split(text(j["double_support"], "options.double_support"));
     if (!s)
       fail("options.double_support",
-           "'options.double_support' must be min_effort or smooth_transition");
+           "'options.double_support' must be min_effort, smooth_transition or foot_contact");
     o.double_support = *s;
   }
   if (j.contains("hat_com_calibration")) {
@@ -483,6 +483,12 @@ AnalysisOptions parse_options(const json& j) {
       fail("options.hat_com_calibration",
            "'options.hat_com_calibration' must be cop_on_foot or none");
     o.calibrate_hat_com = c == "cop_on_foot";
+  }
+  if (j.contains("residual_reduction")) {
+    const std::string c = text(j["residual_reduction"], "options.residual_reduction");
+    if (c != "cop_prior" && c != "none")
+      fail("options.residual_reduction", "'options.residual_reduction' must be cop_prior or none");
+    o.cop_prior = c == "cop_prior";
   }
   if (j.contains("segment_lengths")) {
     const std::string c = text(j["segment_lengths"], "options.segment_lengths");
@@ -914,6 +920,15 @@ json to_json(const AnalysisResult& r) {
         {"cop_excursion_rms_before_m", r.hat_com->excursion_rms_before_m},
         {"cop_excursion_rms_after_m", r.hat_com->excursion_rms_after_m}};
   }
+  out["model"]["residual_reduction"] =
+      r.hat_correction
+          ? json{{"method",
+                  "cop_prior: the HAT's fore-aft acceleration corrected so that each "
+                  "single-support CoP agrees with where the foot can bear weight, weighted by "
+                  "their uncertainties (0.03 m, 1 m/s^2); interpolated across double support"},
+                 {"hat_acceleration_correction_rms_m_s2", r.hat_correction->rms_m_s2},
+                 {"cop_shift_rms_m", r.hat_correction->cop_shift_rms_m}}
+          : json{{"method", "none"}};
   if (r.reference) {
     const auto& ref = *r.reference;
     out["reference"] = {
@@ -940,7 +955,19 @@ json to_json(const AnalysisResult& r) {
   return out;
 }
 
-json to_json(const std::vector<ValidationFigure>& figures) {
+json to_json(const std::vector<ValidationFigure>& figures,
+             const std::vector<SupportFigure>& support) {
+  json support_rows = json::array();
+  for (const auto& f : support)
+    support_rows.push_back({{"data_set", f.data_set},
+                            {"model", f.model},
+                            {"split", f.split},
+                            {"residual_reduction", f.residual_reduction},
+                            {"interval", f.interval},
+                            {"quantity", f.quantity},
+                            {"value", std::isfinite(f.value) ? json(f.value) : json(nullptr)},
+                            {"unit", f.unit},
+                            {"samples", f.samples}});
   json rows = json::array();
   for (const auto& f : figures)
     rows.push_back({{"model", f.model},
@@ -953,7 +980,12 @@ json to_json(const std::vector<ValidationFigure>& figures) {
   return {{"source",
            "Winter (2009) Appendix A, subject 1.62 m / 56.7 kg, segment lengths from his markers, "
            "6 Hz cutoff; left side = right shifted half a stride"},
-          {"figures", rows}};
+          {"figures", rows},
+          {"support_source",
+           "every recording with force plates: Winter (2009) Appendix A (right foot), Winter "
+           "(1991) group mean (both feet), a typically developing child (Falisse et al. 2020, "
+           "both feet and the lab's inverse dynamics)"},
+          {"support", support_rows}};
 }
 
 json reference_json() {

@@ -6,6 +6,7 @@
 
 #include "default_gait.hpp"
 #include "types.hpp"
+#include "support_validation.hpp"
 #include "validation.hpp"
 
 namespace og::api {
@@ -13,7 +14,8 @@ namespace og::api {
 // Throws RequestError naming the offending field (unknown fields are errors too).
 AnalysisRequest parse_request(const nlohmann::json& body);
 nlohmann::json to_json(const AnalysisResult& result);
-nlohmann::json to_json(const std::vector<ValidationFigure>& figures);
+nlohmann::json to_json(const std::vector<ValidationFigure>& figures,
+                       const std::vector<SupportFigure>& support);
 nlohmann::json error_json(const RequestError& error);
 // GET /api/v1/reference: the shipped default gait and Winter's measured moments and GRF.
 nlohmann::json reference_json();

@@ -13,16 +13,6 @@ std::optional<Preset> parse_preset(const std::string& s) {
   return std::nullopt;
 }
 
-std::string split_name(DoubleSupportSplit s) {
-  return s == DoubleSupportSplit::kMinEffort ? "min_effort" : "smooth_transition";
-}
-
-std::optional<DoubleSupportSplit> parse_split(const std::string& s) {
-  if (s == "min_effort") return DoubleSupportSplit::kMinEffort;
-  if (s == "smooth_transition") return DoubleSupportSplit::kSmoothTransition;
-  return std::nullopt;
-}
-
 namespace {
 
 template <class E, std::size_t N>
@@ -40,6 +30,10 @@ std::string name_of(const std::array<std::pair<E, const char*>, N>& table, E e) 
   return "?";
 }
 
+constexpr std::array<std::pair<DoubleSupportSplit, const char*>, 3> kSplits{
+    {{DoubleSupportSplit::kMinEffort, "min_effort"},
+     {DoubleSupportSplit::kSmoothTransition, "smooth_transition"},
+     {DoubleSupportSplit::kFootContact, "foot_contact"}}};
 constexpr std::array<std::pair<FitMethod, const char*>, 4> kFitMethods{
     {{FitMethod::kNone, "none"},
      {FitMethod::kLocal, "local"},
@@ -83,6 +77,8 @@ std::optional<JointKind> parse_orthosis_joint(const std::string& s) {
 std::string spring_side_name(SpringSide s) { return name_of(kSides, s); }
 std::optional<SpringSide> parse_spring_side(const std::string& s) { return lookup(kSides, s); }
 
+std::string split_name(DoubleSupportSplit s) { return name_of(kSplits, s); }
+std::optional<DoubleSupportSplit> parse_split(const std::string& s) { return lookup(kSplits, s); }
 std::string fit_method_name(FitMethod m) { return name_of(kFitMethods, m); }
 std::optional<FitMethod> parse_fit_method(const std::string& s) { return lookup(kFitMethods, s); }
 std::string global_name(GlobalAlgorithm g) { return name_of(kGlobals, g); }

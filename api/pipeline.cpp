@@ -215,7 +215,7 @@ double published_minus_model_ankle(const KinematicSource& source, double stride_
 // study_samples carry the study's angle zero; on the default gait the simulation's spring deflects
 // with the model's joint angle shifted to that zero frame by frame.
 void run_refits(const AnalysisRequest& req, const FitOptions& base, const Model& model,
-                const KinematicSource& source,
+                const KinematicSource& source, const std::vector<InverseDynamicsSample>& id,
                 const std::vector<InverseDynamicsSample>& study_samples, AnalysisResult& r) {
   if (req.options.refit_points <= 0) return;
   const StiffnessStudy& st = r.stiffness;
@@ -232,6 +232,7 @@ void run_refits(const AnalysisRequest& req, const FitOptions& base, const Model&
     FitOptions fo = base;
     if (fo.method == FitMethod::kNone) fo.method = FitMethod::kLocal;
     fo.orthosis = element;
+    fo.support = &id;  // the analysis's support and split, as the fast path keeps them
     if (r.default_gait && element.joint == JointKind::kAnkle)
       fo.orthosis_zero_shift = [&](double t, Side side) {
         return published_minus_model_ankle(source, r.events.stride_time_s, t, side);
@@ -339,7 +340,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     throw RequestError("invalid_events", "kinematics.events", bad_events,
                        ErrorKind::kUnprocessable);
 
-  const GaitKinematics kin(angles, r.events, req.options.filter_cutoff_hz);
+  const GaitKinematics measured_kin(angles, r.events, req.options.filter_cutoff_hz);
   const int n = req.options.samples;
   const double stride = r.events.stride_time_s;
   for (int k = 0; k < n; ++k) {
@@ -347,9 +348,17 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     r.time_s.push_back(stride * k / (n - 1));
   }
   if (req.options.calibrate_hat_com)
-    r.hat_com = calibrate_hat_com(table_body, req.options.model, kin, r.time_s);
+    r.hat_com = calibrate_hat_com(table_body, req.options.model, measured_kin, r.time_s);
   const Body body = with_hat_com_offset(table_body, r.hat_com ? r.hat_com->offset_x_m : 0.0);
   const Model model = make_model(body, req.options.model);
+  // Force plates measure what the prior would guess: with any, the kinematics stay as measured.
+  const bool any_grf = req.grf[0] || req.grf[1];
+  if (req.options.cop_prior && !any_grf)
+    r.hat_correction = estimate_hat_correction(model, measured_kin, r.time_s);
+  const GaitKinematics kin =
+      r.hat_correction
+          ? measured_kin.with_hat_correction(r.hat_correction->time_s, r.hat_correction->ax_m_s2)
+          : measured_kin;
   for (const auto& p : phases(r.events))
     r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
 
@@ -403,7 +412,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   base_fit.deadline = control.deadline;
   const auto source = [&kin](double t) { return kin.at(t); };
   try {
-    run_refits(req, base_fit, model, source, study_samples, r);
+    run_refits(req, base_fit, model, source, id, study_samples, r);
     if (base_fit.method != FitMethod::kNone) {
       FitOptions fo = base_fit;
       fo.progress = control.progress;

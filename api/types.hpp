@@ -12,6 +12,7 @@
 #include "core/anthropometry.hpp"
 #include "core/chain.hpp"
 #include "core/gait_cycle.hpp"
+#include "core/cop_prior.hpp"
 #include "core/hat_com_calibration.hpp"
 #include "core/inverse_dynamics.hpp"
 #include "core/moment_fit.hpp"
@@ -97,8 +98,9 @@ struct GrfInput {
 struct AnalysisOptions {
   Preset model = Preset::kFoot7;
   double filter_cutoff_hz = 6.0;
-  DoubleSupportSplit double_support = DoubleSupportSplit::kMinEffort;
+  DoubleSupportSplit double_support = DoubleSupportSplit::kFootContact;
   bool calibrate_hat_com = true;      // core/hat_com_calibration: the CoP kept on the stance foot
+  bool cop_prior = true;  // core/cop_prior: the HAT's acceleration reconciled with the foot's CoP
   bool follow_marker_lengths = true;  // thighs and shanks stretch as their markers, when known
   int samples = 101;
   FitOptions fit;  // progress, cancel and threads come from AnalysisControl
@@ -145,6 +147,7 @@ struct AnalysisResult {
   DoubleSupportSplit double_support;
   bool default_gait = false;
   std::optional<HatComCalibration> hat_com;  // when calibrated
+  std::optional<HatCorrection> hat_correction;  // when the CoP prior was applied
   bool segments_follow_markers = false;      // the stretch of SegmentAngles::marker_length_m
   GaitEvents events;
   StrideOrigin stride;

@@ -69,7 +69,8 @@ int validate(const std::vector<std::string>& args) {
   } catch (const api::RequestError& e) {
     return fail(e);
   }
-  std::cout << api::to_json(api::validate(cutoff_hz)).dump(1) << "\n";
+  std::cout << api::to_json(api::validate(cutoff_hz), api::support_validation(cutoff_hz)).dump(1)
+            << "\n";
   return 0;
 }
 

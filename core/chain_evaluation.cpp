@@ -48,6 +48,7 @@ StretchMotion stretch_motion(const Chain& c, const KinematicSample& ks) {
 
 LinkOffsets link_offsets(const Chain& c, const KinematicSample& ks, const Vec2& root_acc) {
   LinkOffsets o = stretch_motion(c, ks).com_acc;
+  o[hat_link(c)] += ks.hat_correction_m_s2;
   if (ks.has_hip) {
     const auto root = static_cast<int>(c.root);
     const Vec2& root_hip = ks.hip_acc_m_s2[root];

@@ -1,5 +1,7 @@
 #include "gait_kinematics.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +58,7 @@ KinematicSample GaitKinematics::at(double t) const {
     s.hat_acc_m_s2 =
         hat_ == HatPath::kRightHip ? right : Vec2(right.x(), 0.5 * (right.y() + left.y()));
   }
+  if (!correction_t_.empty()) s.hat_correction_m_s2 = Vec2(periodic_linear(t), 0);
   for (const auto& [seg, signal] : stretch_) {
     const auto v = signal.at(t);
     s.stretch[seg] = v.value;
@@ -63,6 +66,29 @@ KinematicSample GaitKinematics::at(double t) const {
     s.stretch_acc_1_s2[seg] = v.accel;
   }
   return s;
+}
+
+GaitKinematics GaitKinematics::with_hat_correction(const std::vector<double>& times_s,
+                                                   const std::vector<double>& ax_m_s2) const {
+  GaitKinematics k = *this;
+  k.correction_t_ = times_s;
+  k.correction_ax_ = ax_m_s2;
+  return k;
+}
+
+double GaitKinematics::periodic_linear(double t) const {
+  const auto& x = correction_t_;
+  const double T = events_.stride_time_s;
+  t = std::fmod(t, T);
+  if (t < 0) t += T;
+  const auto hi = std::upper_bound(x.begin(), x.end(), t);
+  const std::size_t n = x.size();
+  const std::size_t j = hi == x.end() ? 0 : static_cast<std::size_t>(hi - x.begin());
+  const std::size_t i = j == 0 ? n - 1 : j - 1;
+  const double t0 = x[i], t1 = j == 0 ? x[0] + T : x[j];
+  const double tt = t < t0 ? t + T : t;
+  const double w = t1 > t0 ? (tt - t0) / (t1 - t0) : 0.0;
+  return correction_ax_[i] + w * (correction_ax_[j] - correction_ax_[i]);
 }
 
 }  // namespace og

@@ -34,6 +34,9 @@ struct KinematicSample {
   Vec2 hat_acc_m_s2{0, 0};  // the point the HAT rides on (HatPath), when has_hip
   // Relative stretch of each segment (marker length / its mean - 1) and its rates; zero: rigid.
   std::array<double, kSegmentCount> stretch{}, stretch_rate_1_s{}, stretch_acc_1_s2{};
+  // A correction of the HAT's centre-of-mass acceleration (residual reduction, cop_prior.hpp);
+  // zero unless one was estimated. It moves nothing: accelerations only, like the offsets.
+  Vec2 hat_correction_m_s2{0, 0};
 };
 
 // What the HAT (a midline body) rides on. Its fore-aft path is the right hip's: Winter's trunk
@@ -51,6 +54,10 @@ class GaitKinematics {
                  HatPath hat = HatPath::kPelvisCentreVertical);
   KinematicSample at(double t_s) const;
   const GaitEvents& events() const { return events_; }
+  // The same kinematics with a HAT acceleration correction, fore-aft, given at times over the
+  // cycle (linear between them, periodic).
+  GaitKinematics with_hat_correction(const std::vector<double>& times_s,
+                                     const std::vector<double>& ax_m_s2) const;
 
  private:
   GaitEvents events_;
@@ -58,6 +65,8 @@ class GaitKinematics {
   std::vector<PeriodicSignal> signals_;
   std::vector<PeriodicSignal> hip_;                      // right x, y (then left x, y) when given
   std::vector<std::pair<int, PeriodicSignal>> stretch_;  // segment, relative stretch
+  std::vector<double> correction_t_, correction_ax_;     // empty: none
+  double periodic_linear(double t_s) const;
 };
 
 }  // namespace og

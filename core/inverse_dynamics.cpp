@@ -69,31 +69,6 @@ VecN end_generalised_force(const ChainEvaluation& e, const Vec2& f, const Vec2& 
 
 }  // namespace
 
-Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q, bool keep_feet_on_floor,
-                          bool* unloaded) {
-  const int n = e.chain->size();
-  const VecN M0 = moments_from_generalised(Q);
-  Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxLinks, 2> G(n, 2);
-  for (int k = 0; k < 2; ++k) G.col(k) = moments_from_generalised(e.s.J.row(k).transpose());
-  VecN w(n);
-  for (int j = 0; j < n; ++j) w[j] = e.chain->links[j].joint == JointKind::kGround ? 0.0 : 1.0;
-  const Eigen::Matrix2d A = G.transpose() * w.asDiagonal() * G;
-  const Eigen::Vector2d b = G.transpose() * w.asDiagonal() * M0;
-  const Vec2 f = A.ldlt().solve(b);
-  if (unloaded) *unloaded = false;
-  if (!keep_feet_on_floor || (f.y() >= 0 && f.y() <= e.total.y())) return f;
-  // A foot would pull on the floor: it carries nothing (no friction without a normal force), the
-  // other one everything.
-  if (unloaded) *unloaded = true;
-  return f.y() < 0 ? Vec2(0, 0) : e.total;
-}
-
-namespace {
-
-double smooth_transition_factor(double tau) { return std::exp(-(tau / 0.4) * (tau / 0.4)); }
-
-}  // namespace
-
 std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const GaitKinematics& kin,
                                                     const std::vector<double>& times,
                                                     const InverseDynamicsOptions& opt) {
@@ -102,46 +77,22 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
   std::vector<InverseDynamicsSample> out;
   out.reserve(times.size());
   ChainEvaluation e;
+  const KinematicSource source = [&kin](double t_s) { return kin.at(t_s); };
   for (double t : times) {
     const Phase& phase = phase_at(ph, t);
     const KinematicSample ks = kin.at(t);
-    evaluate_chain(model, ks, phase.root, e);
-    Side root = phase.root;
-    bool ds = phase.kind == PhaseKind::kDoubleSupport;
     const MeasuredGrf measured = opt.measured ? opt.measured(t) : MeasuredGrf{};
-    VecN Q = e.s.B * e.qdd - e.s.c;
-    Vec2 end_force(0, 0);
-    bool free_split = false, unloaded = false;
-    const bool min_effort =
-        ds && !measured[0] && !measured[1] && opt.split == DoubleSupportSplit::kMinEffort;
-    if (min_effort) {
-      end_force = min_effort_end_force(e, Q, true, &unloaded);
-      free_split = !unloaded;
-      if (unloaded && end_force.y() > 0) {  // the root foot carries nothing: root the other one
-        root = other(root);                 // and open the loop, as the fit does (moment_fit)
-        evaluate_chain(model, ks, root, e);
-        Q = e.s.B * e.qdd - e.s.c;
-        end_force.setZero();
-      }
-      if (unloaded) ds = false;  // one foot carries nothing: the loop is open
-    }
+    const SupportChoice support =
+        choose_support(model, ks, phase, t, opt.split, measured, source, e);
+    const Side root = support.root;
+    const bool ds = support.loop_closed;
+    const bool free_split = support.split_free;
+    const Vec2 end_force = support.end_force_n;
+    const Vec2 end_point = support.end_point_m;
     const Chain& chain = *e.chain;
     const int n = chain.size();
     const Side end = other(root);
-    Vec2 end_point = rotate(e.q[n - 1], chain.links[n - 1].next_m);  // toe, from the end ankle
-    if (ds && !min_effort) {
-      if (measured[static_cast<int>(end)]) {
-        end_force = measured[static_cast<int>(end)]->force_n;
-        end_point = measured[static_cast<int>(end)]->cop_rel_ankle_m;
-      } else if (measured[static_cast<int>(root)]) {
-        end_force = e.total - measured[static_cast<int>(root)]->force_n;
-      } else {
-        ChainEvaluation before;  // just before the heel strike the trailing foot carried everything
-        evaluate_chain(model, kin.at(phase.start_s), end, before);
-        end_force = before.total *
-                    smooth_transition_factor((t - phase.start_s) / (phase.end_s - phase.start_s));
-      }
-    }
+    VecN Q = e.s.B * e.qdd - e.s.c;
     if (ds) Q -= end_generalised_force(e, end_force, end_point);
     const VecN M = moments_from_generalised(Q);
 

@@ -13,23 +13,9 @@
 #include "gait_kinematics.hpp"
 #include "joints.hpp"
 #include "model.hpp"
+#include "support.hpp"
 
 namespace og {
-
-enum class DoubleSupportSplit {
-  kMinEffort,         // min sum of squared joint moments (all six joints weight 1 N^-2 m^-2;
-                      // foot7's ground pivot moment is not an effort and has weight 0), neither
-                      // foot's vertical force negative
-  kSmoothTransition,  // after Ren et al. 2008: the trailing foot's force decays from its value
-                      // at the leading heel strike as exp(-(tau/0.4)^2), tau = fraction of the
-                      // double-support time elapsed
-};
-
-struct MeasuredContact {
-  Vec2 force_n{0, 0};          // ground on foot
-  Vec2 cop_rel_ankle_m{0, 0};  // point of force relative to that ankle's joint centre
-};
-using MeasuredGrf = std::array<std::optional<MeasuredContact>, 2>;  // [right, left]
 
 struct InverseDynamicsSample {
   double time_s = 0;
@@ -61,13 +47,5 @@ struct InverseDynamicsOptions {
 std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const GaitKinematics& kin,
                                                     const std::vector<double>& times_s,
                                                     const InverseDynamicsOptions& options);
-
-// The least-effort ground force on the end point (DoubleSupportSplit::kMinEffort) for the
-// generalised forces Q = B q'' - c of an evaluated chain. keep_feet_on_floor: where the least
-// effort would have a foot pull on the floor (negative vertical force), that foot carries nothing
-// and the other everything (*unloaded says so).
-struct ChainEvaluation;
-Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q, bool keep_feet_on_floor = false,
-                          bool* unloaded = nullptr);
 
 }  // namespace og

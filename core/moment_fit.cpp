@@ -38,7 +38,7 @@ struct Interval {
   // so the optimiser never wanders along directions the cost cannot see; then the split the
   // analysis chose is added back, (I - Pi) times its moments (zero for least effort).
   MatN Pi;
-  VecN split;
+  VecN split, split_rate;      // per s
   std::vector<bool> actuated;  // links whose root joint is a muscle joint (not the ground)
   // The end link's frame velocity at t_c - dt/2, for a forward pass over [t_c - dt/2, t_c].
   Vec2 end_frame_vel_start{0, 0};
@@ -100,21 +100,20 @@ Half make_half(const KinematicSource& kin, const Chain& chain, bool constrained,
 
 Interval prepare(const Model& model, const KinematicSource& kin, const std::array<Phase, 4>& ph,
                  double stride, double tc, double dt, const FitOptions& opt,
-                 const InverseDynamicsSample* support, ChainState& scratch) {
+                 const InverseDynamicsSample* support,
+                 std::pair<const InverseDynamicsSample*, const InverseDynamicsSample*> neighbours,
+                 ChainState& scratch) {
   const Phase& phase = phase_at(ph, tc < 0 ? tc + stride : tc);
   const KinematicSample centre_ks = kin(tc);
-  bool constrained = phase.kind == PhaseKind::kDoubleSupport;
   ChainEvaluation centre;
-  evaluate_chain(model, centre_ks, support ? support->root : phase.root, centre);
+  bool constrained = false;
   if (support) {
+    evaluate_chain(model, centre_ks, support->root, centre);
     constrained = support->loop_closed;
-  } else if (constrained) {  // where least effort unloads a foot (inverse_dynamics), the loop is
-                             // open
-    bool unloaded = false;
-    const Vec2 f =
-        min_effort_end_force(centre, centre.s.B * centre.qdd - centre.s.c, true, &unloaded);
-    constrained = !unloaded;
-    if (unloaded && f.y() > 0) evaluate_chain(model, centre_ks, other(phase.root), centre);
+  } else {  // without the analysis's own support, least effort decides it (support.hpp)
+    constrained =
+        choose_support(model, centre_ks, phase, tc, DoubleSupportSplit::kMinEffort, {}, kin, centre)
+            .loop_closed;
   }
   const Chain& chain = *centre.chain;
   Interval iv;
@@ -156,14 +155,29 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
     iv.Pi -= G * A.ldlt().solve(G.transpose() * w.asDiagonal());
   }
   iv.split = VecN::Zero(n);
+  iv.split_rate = VecN::Zero(n);
   if (constrained && support) {
-    VecN M_ref = VecN::Zero(n);  // the analysis's active moments in chain order
-    for (int j = 0; j < n; ++j)
-      if (iv.actuated[j]) {
-        const Link& L = chain.links[j];
-        M_ref[j] = L.clinical_sign * support->moment_nm[joint_index(L.joint, L.joint_side)];
-      }
-    iv.split = (MatN::Identity(n, n) - iv.Pi) * (M_ref - spring);
+    const auto in_chain_order = [&](const InverseDynamicsSample& ref) {
+      VecN M = VecN::Zero(n);  // the analysis's active moments in chain order
+      for (int j = 0; j < n; ++j)
+        if (iv.actuated[j]) {
+          const Link& L = chain.links[j];
+          M[j] = L.clinical_sign * ref.moment_nm[joint_index(L.joint, L.joint_side)];
+        }
+      return M;
+    };
+    const MatN null_space = MatN::Identity(n, n) - iv.Pi;
+    iv.split = null_space * (in_chain_order(*support) - spring);
+    // The split changes within the interval as the analysis's does: its rate from the
+    // neighbouring samples on the same support (one-sided next to a change of support).
+    const auto same = [&](const InverseDynamicsSample* s) {
+      return s && s->loop_closed && s->root == support->root;
+    };
+    const InverseDynamicsSample* a = same(neighbours.first) ? neighbours.first : support;
+    const InverseDynamicsSample* b = same(neighbours.second) ? neighbours.second : support;
+    if (b->time_s > a->time_s)
+      iv.split_rate =
+          null_space * (in_chain_order(*b) - in_chain_order(*a)) / (b->time_s - a->time_s);
   }
   return iv;
 }
@@ -212,7 +226,8 @@ TorqueRamp ramp(const Interval& iv, const TorqueRamp& base, const std::vector<do
   const int n = static_cast<int>(iv.P.rows());
   VecN a(n), b(n);
   for (int i = 0; i < n; ++i) a[i] = x[i], b[i] = x[n + i];
-  return {iv.Pi * (base.at0 + iv.P * a) + iv.split, iv.Pi * (base.slope + iv.P * b)};
+  return {iv.Pi * (base.at0 + iv.P * a) + iv.split,
+          iv.Pi * (base.slope + iv.P * b) + iv.split_rate};
 }
 
 double objective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
@@ -418,7 +433,11 @@ FitResult fit_moments(const Model& model, const GaitEvents& events, const Kinema
         const double tc = k < count ? times[k] : times[0] - dt;
         const InverseDynamicsSample* support =
             opt.support && k < count ? &(*opt.support)[k] : nullptr;
-        intervals[k] = prepare(model, kin, ph, stride, tc, dt, opt, support, s);
+        const auto at = [&](std::size_t i) {
+          return opt.support && i < count ? &(*opt.support)[i] : nullptr;
+        };
+        const std::pair neighbours{k > 0 ? at(k - 1) : nullptr, at(k + 1)};
+        intervals[k] = prepare(model, kin, ph, stride, tc, dt, opt, support, neighbours, s);
         results[k] = solve_interval(model, intervals[k], k, opt, budget, s);
       } catch (const nlopt::forced_stop&) {
         stopped = true;

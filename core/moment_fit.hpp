@@ -88,9 +88,6 @@ struct FitCancelled : std::runtime_error {
         deadline(by_deadline) {}
 };
 
-// The reference motion: segment angles, rates, accelerations (and hip path) at any time.
-using KinematicSource = std::function<KinematicSample(double t_s)>;
-
 // times_s: the output samples, equally spaced (the gait cycle's, or any stretch of it); the source
 // must also cover one sample before the first (the forward check starts there).
 FitResult fit_moments(const Model& model, const GaitEvents& events, const KinematicSource& source,

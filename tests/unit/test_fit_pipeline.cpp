@@ -101,10 +101,10 @@ TEST(FitPipeline, ReportsProgressAndCancels) {
 }  // namespace
 
 // The fit takes the analysis's support choice and double-support split: its moments are the
-// inverse dynamics' for every criterion (exactly for least effort; the smooth transition's split
-// changes faster than one interval's torque ramp follows, which costs up to 0.21 N m/kg at the
-// support changes, from 2.27 when the fit ignored the criterion). Legs solved bottom-up from a
-// measured plate are left out: the tracking of the top-down chain cannot see their residual.
+// inverse dynamics' for every criterion (exactly for least effort, whose split is the fit's own
+// projection; the other criteria's split changes within an interval, which the fit follows with a
+// linear ramp: README, the moment fit). Legs solved bottom-up from a measured plate are left out:
+// the tracking of the top-down chain cannot see their residual.
 TEST(FitPipeline, FittedMomentsFollowTheSplitCriterion) {
   const auto worst_difference = [](const og::api::AnalysisRequest& req) {
     const auto r = og::api::analyze(req);
@@ -119,7 +119,11 @@ TEST(FitPipeline, FittedMomentsFollowTheSplitCriterion) {
   og::api::AnalysisRequest req;
   req.subject.height_m = 1.65;
   req.subject.mass_kg = 65;
+  req.options.double_support = og::DoubleSupportSplit::kMinEffort;
   EXPECT_LT(worst_difference(req), 1e-3);
+  req.options.double_support = og::DoubleSupportSplit::kFootContact;
+  EXPECT_LE(worst_difference(req), 0.05);  // issue: 0.05 (0.027)
+  // Guard: the smooth transition's split changes fastest (0.144; the issue's 0.05 not reached).
   req.options.double_support = og::DoubleSupportSplit::kSmoothTransition;
-  EXPECT_LT(worst_difference(req), 0.25);
+  EXPECT_LE(worst_difference(req), 0.16);
 }

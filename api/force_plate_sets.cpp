@@ -1,0 +1,122 @@
+#include "force_plate_sets.hpp"
+
+#include <cmath>
+
+#include "core/csv_table.hpp"
+#include "core/embedded_data.hpp"
+#include "default_gait.hpp"
+
+namespace og::api {
+namespace {
+
+GaitEvents events_of(const CsvTable& t) {
+  return {t.meta_number("heel_strike_r_s"), t.meta_number("toe_off_l_s"),
+          t.meta_number("heel_strike_l_s"), t.meta_number("toe_off_r_s"),
+          t.meta_number("stride_time_s")};
+}
+
+// Segment angles from clinical joint angles (docs/model.md §1) under a given pelvis angle; the
+// trunk is taken upright where the set has no trunk angle.
+SegmentAngles segment_angles_from_joints(const CsvTable& t, const std::vector<double>& pelvis_deg) {
+  SegmentAngles a;
+  a.time_s = t.numbers("time_s");
+  const std::size_t n = a.time_s.size();
+  a.angle_rad[kTrunk].assign(n, 0.0);
+  for (const Side side : {Side::kRight, Side::kLeft}) {
+    const std::string s = suffix(side);
+    const auto hip = t.numbers("hip_" + s + "_deg"), knee = t.numbers("knee_" + s + "_deg"),
+               ankle = t.numbers("ankle_" + s + "_deg");
+    const bool r = side == Side::kRight;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double thigh = rad(pelvis_deg[i] + hip[i]), shank = thigh - rad(knee[i]);
+      a.angle_rad[r ? kThighR : kThighL].push_back(thigh);
+      a.angle_rad[r ? kShankR : kShankL].push_back(shank);
+      a.angle_rad[r ? kFootR : kFootL].push_back(shank + rad(ankle[i]));
+    }
+  }
+  return a;
+}
+
+ForcePlateSet winter_appendix_a() {
+  const DefaultGait& g = default_gait();
+  ForcePlateSet s;
+  s.name = "winter_a";
+  s.body = scale_body(g.height_m, g.mass_kg, g.lengths, g.geometry);
+  s.angles = g.angles;
+  s.events = g.events;
+  s.fx_n[0] = g.ref_fx_n;
+  s.fy_n[0] = g.ref_fy_n;
+  s.cop_rel_ankle_x_m[0] = g.ref_cop_x_m;
+  s.moment_nm[0] = g.ref_moment_nm;
+  return s;
+}
+
+// Group mean: no trunk angle, hip path or centre of pressure; the left side is the right one
+// shifted by half a cycle in the source.
+ForcePlateSet winter1991() {
+  const CsvTable t = parse_csv(embedded::winter1991_csv());
+  ForcePlateSet s;
+  s.name = "winter1991";
+  const double mass = t.meta_number("subject_mass_kg");
+  s.body = scale_body(t.meta_number("subject_height_m"), mass);
+  s.events = events_of(t);
+  s.angles = segment_angles_from_joints(t, std::vector<double>(t.numbers("time_s").size(), 0.0));
+  for (const Side side : {Side::kRight, Side::kLeft}) {
+    const int i = static_cast<int>(side);
+    const std::string p = std::string("grf_") + suffix(side) + "_f";
+    s.fx_n[i] = t.numbers(p + "x_bw");
+    s.fy_n[i] = t.numbers(p + "y_bw");
+    for (auto* v : {&s.fx_n[i], &s.fy_n[i]})
+      for (double& x : *v) x *= mass * kGravity;
+  }
+  return s;
+}
+
+// The child: leg lengths fitted to its kinematics, the height only for the other segments'
+// proportions; estimated hip-centre paths; the lab CoP made relative to each ankle with the
+// model's own leg geometry on that hip path.
+ForcePlateSet td_child() {
+  const CsvTable t = parse_csv(embedded::td_child_csv());
+  ForcePlateSet s;
+  s.name = "td_child";
+  SegmentLengthOverrides lengths;
+  lengths.thigh_m = t.meta_number("thigh_length_m");
+  lengths.shank_m = t.meta_number("shank_length_m");
+  s.body = scale_body(t.meta_number("subject_height_m"), t.meta_number("subject_mass_kg"), lengths);
+  s.events = events_of(t);
+  s.angles = segment_angles_from_joints(t, t.numbers("pelvis_tilt_deg"));
+  s.angles.hip_x_m = t.numbers("est_hip_r_x_m");
+  s.angles.hip_y_m = t.numbers("est_hip_r_y_m");
+  s.angles.hip_l_x_m = t.numbers("est_hip_l_x_m");
+  s.angles.hip_l_y_m = t.numbers("est_hip_l_y_m");
+  for (const Side side : {Side::kRight, Side::kLeft}) {
+    const int i = static_cast<int>(side);
+    const std::string sx = suffix(side);
+    s.fx_n[i] = t.numbers("grf_" + sx + "_fx_n");
+    s.fy_n[i] = t.numbers("grf_" + sx + "_fy_n");
+    const auto cop = t.numbers("grf_" + sx + "_cop_x_m");
+    const auto& hip_x = side == Side::kRight ? s.angles.hip_x_m : s.angles.hip_l_x_m;
+    const bool r = side == Side::kRight;
+    const auto& thigh = s.angles.angle_rad[r ? kThighR : kThighL];
+    const auto& shank = s.angles.angle_rad[r ? kShankR : kShankL];
+    for (std::size_t k = 0; k < cop.size(); ++k) {
+      const double ankle_x = hip_x[k] + s.body.thigh.length_m * std::sin(thigh[k]) +
+                             s.body.shank.length_m * std::sin(shank[k]);
+      const bool loaded = std::isfinite(cop[k]) && s.fy_n[i][k] > 0;
+      s.cop_rel_ankle_x_m[i].push_back(loaded ? cop[k] - ankle_x : std::nan(""));
+    }
+    int j = 0;
+    for (const char* joint : {"ankle_", "knee_", "hip_"})
+      s.moment_nm[i][j++] = t.numbers(joint + sx + "_moment_nm");
+  }
+  return s;
+}
+
+}  // namespace
+
+const std::vector<ForcePlateSet>& force_plate_sets() {
+  static const std::vector<ForcePlateSet> sets = {winter_appendix_a(), winter1991(), td_child()};
+  return sets;
+}
+
+}  // namespace og::api

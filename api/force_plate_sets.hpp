@@ -1,0 +1,28 @@
+#pragma once
+// The recordings with force plates that the support policy is measured on: Winter's Appendix A
+// subject (right foot), Winter's 1991 group mean (both feet) and a typically developing child's
+// stride (both feet, with the lab's inverse dynamics). Each is read from data/ into one form.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/anthropometry.hpp"
+#include "core/gait_kinematics.hpp"
+
+namespace og::api {
+
+struct ForcePlateSet {
+  std::string name;
+  Body body;  // scaled from the set's subject, before any HAT calibration
+  SegmentAngles angles;
+  GaitEvents events;
+  // At angles.time_s, per foot [right, left]: the measured force (N) and centre of pressure
+  // relative to that ankle (m), and the lab's joint moments [ankle, knee, hip] (N m, plantarflexor
+  // and extensor +). Empty where the set has none; NaN where the foot is off its plate.
+  std::array<std::vector<double>, 2> fx_n, fy_n, cop_rel_ankle_x_m;
+  std::array<std::array<std::vector<double>, 3>, 2> moment_nm;
+};
+
+const std::vector<ForcePlateSet>& force_plate_sets();
+
+}  // namespace og::api

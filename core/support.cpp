@@ -1,0 +1,189 @@
+#include "support.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace og {
+namespace {
+
+constexpr double kFriction = 0.8;  // shoe on floor; walking needs about 0.2-0.3
+
+// The six clinical moments as a function of the end force f: M(f) = M0 - G f.
+struct EffortLine {
+  VecN M0, w;
+  Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxLinks, 2> G;
+};
+
+EffortLine effort_line(const ChainEvaluation& e, const VecN& Q) {
+  const int n = e.chain->size();
+  EffortLine l;
+  l.M0 = moments_from_generalised(Q);
+  l.G.resize(n, 2);
+  for (int k = 0; k < 2; ++k) l.G.col(k) = moments_from_generalised(e.s.J.row(k).transpose());
+  l.w.resize(n);
+  for (int j = 0; j < n; ++j) l.w[j] = e.chain->links[j].joint == JointKind::kGround ? 0.0 : 1.0;
+  return l;
+}
+
+// min f^T A f - 2 b^T f subject to C f <= d, two unknowns: the optimum is the free minimum, or
+// lies on one constraint line or at a corner of two; the feasible candidate with the least cost
+// wins. Returns nothing when no candidate is feasible.
+struct HalfPlane {
+  Eigen::Vector2d c;
+  double d;
+};
+
+std::optional<Eigen::Vector2d> minimise_on_polygon(const Eigen::Matrix2d& A,
+                                                   const Eigen::Vector2d& b,
+                                                   const std::vector<HalfPlane>& constraints) {
+  const Eigen::Matrix2d A_inv = A.inverse();
+  const auto cost = [&](const Eigen::Vector2d& f) { return f.dot(A * f) - 2 * b.dot(f); };
+  const auto feasible = [&](const Eigen::Vector2d& f) {
+    for (const auto& h : constraints)
+      if (h.c.dot(f) > h.d + 1e-7 * (1 + std::abs(h.d))) return false;
+    return true;
+  };
+  std::vector<Eigen::Vector2d> candidates;
+  const Eigen::Vector2d free = A_inv * b;
+  candidates.push_back(free);
+  for (const auto& h : constraints) {
+    const double s = h.c.dot(A_inv * h.c);
+    if (s > 0) candidates.push_back(free - A_inv * h.c * ((h.c.dot(free) - h.d) / s));
+  }
+  for (std::size_t i = 0; i < constraints.size(); ++i)
+    for (std::size_t j = i + 1; j < constraints.size(); ++j) {
+      Eigen::Matrix2d C;
+      C << constraints[i].c.transpose(), constraints[j].c.transpose();
+      const double scale = constraints[i].c.norm() * constraints[j].c.norm();
+      if (std::abs(C.determinant()) <= 1e-12 * scale) continue;
+      candidates.push_back(C.inverse() * Eigen::Vector2d(constraints[i].d, constraints[j].d));
+    }
+  std::optional<Eigen::Vector2d> best;
+  for (const auto& f : candidates)
+    if (feasible(f) && (!best || cost(f) < cost(*best))) best = f;
+  return best;
+}
+
+}  // namespace
+
+std::array<double, 2> contact_interval_rel_ankle_m(const Foot& foot, double foot_angle_rad) {
+  const double heel = rotate(foot_angle_rad, foot.heel_m).x();
+  const double toe = rotate(foot_angle_rad, foot.toe_m).x();
+  const double s = std::clamp(foot_angle_rad / kFlatFootToleranceRad, -1.0, 1.0);
+  if (s >= 0) return {heel, heel + (toe - heel) * (1 - s)};  // rolling onto the heel
+  return {heel + (toe - heel) * (-s), toe};                  // rolling onto the toe
+}
+
+Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q, bool keep_feet_on_floor,
+                          bool* unloaded) {
+  const EffortLine l = effort_line(e, Q);
+  const Eigen::Matrix2d A = l.G.transpose() * l.w.asDiagonal() * l.G;
+  const Eigen::Vector2d b = l.G.transpose() * l.w.asDiagonal() * l.M0;
+  const Vec2 f = A.ldlt().solve(b);
+  if (unloaded) *unloaded = false;
+  if (!keep_feet_on_floor || (f.y() >= 0 && f.y() <= e.total.y())) return f;
+  // A foot would pull on the floor: it carries nothing (no friction without a normal force), the
+  // other one everything.
+  if (unloaded) *unloaded = true;
+  return f.y() < 0 ? Vec2(0, 0) : e.total;
+}
+
+Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,
+                            const KinematicSample& ks) {
+  const EffortLine l = effort_line(e, Q);
+  const Eigen::Matrix2d A = l.G.transpose() * l.w.asDiagonal() * l.G +
+                            1e-12 * Eigen::Matrix2d::Identity();  // never singular
+  const Eigen::Vector2d b = l.G.transpose() * l.w.asDiagonal() * l.M0;
+  const Vec2 F = e.total;
+  // The leading foot's CoP x its vertical force is linear in f: N(f) = n0 - nvec . f, with the
+  // root torque M_0(f) about foot7's pivot (CoP = pivot + M_0 / F_root,y) or paper6's pinned
+  // ankle (CoP = (M_0 + floor_y F_root,x) / F_root,y).
+  const Side root = e.chain->root;
+  const double th = ks.q[foot_of(root)];
+  const Foot& foot = model.body.foot;
+  double h = 0, p = 0;
+  if (model.preset == Preset::kFoot7) {
+    p = e.s.joint_pos[1].x();  // ankle relative to the pivot
+  } else {
+    h = std::min(rotate(th, foot.heel_m).y(), rotate(th, foot.toe_m).y());
+  }
+  const double n0 = l.M0[0] + h * F.x() - p * F.y();
+  const Eigen::Vector2d nvec = l.G.row(0).transpose() + Eigen::Vector2d(h, -p);
+  const auto [lo, hi] = contact_interval_rel_ankle_m(foot, th);
+
+  std::vector<HalfPlane> floor = {{{0, -1}, 0}, {{0, 1}, F.y()}};
+  const std::vector<HalfPlane> friction = {{{1, -kFriction}, 0},
+                                           {{-1, -kFriction}, 0},
+                                           {{-1, kFriction}, kFriction * F.y() - F.x()},
+                                           {{1, kFriction}, kFriction * F.y() + F.x()}};
+  const std::vector<HalfPlane> cop = {{nvec - Eigen::Vector2d(0, lo), n0 - lo * F.y()},
+                                      {-nvec + Eigen::Vector2d(0, hi), hi * F.y() - n0}};
+  std::vector<HalfPlane> all = floor;
+  all.insert(all.end(), friction.begin(), friction.end());
+  std::vector<HalfPlane> without_cop = all;
+  all.insert(all.end(), cop.begin(), cop.end());
+  for (const std::vector<HalfPlane>* set : {&all, &without_cop, &floor})
+    if (const auto f = minimise_on_polygon(A, b, *set)) return Vec2(f->x(), f->y());
+  return Vec2(0, 0);  // no vertical load at all
+}
+
+SupportChoice choose_support(const Model& model, const KinematicSample& ks, const Phase& phase,
+                             double t, DoubleSupportSplit split, const MeasuredGrf& measured,
+                             const KinematicSource& kin, ChainEvaluation& e) {
+  SupportChoice c;
+  c.root = phase.root;
+  evaluate_chain(model, ks, c.root, e);
+  if (phase.kind != PhaseKind::kDoubleSupport) return c;
+  const int n = e.chain->size();
+  const Side end = other(c.root);
+  c.loop_closed = true;
+  c.end_point_m = rotate(e.q[n - 1], e.chain->links[n - 1].next_m);  // toe, from the end ankle
+  const auto& on_end = measured[static_cast<int>(end)];
+  const auto& on_root = measured[static_cast<int>(c.root)];
+  if (on_end) {
+    c.end_force_n = on_end->force_n;
+    c.end_point_m = on_end->cop_rel_ankle_m;
+    return c;
+  }
+  if (on_root) {
+    c.end_force_n = e.total - on_root->force_n;
+    return c;
+  }
+  const VecN Q = e.s.B * e.qdd - e.s.c;
+  switch (split) {
+    case DoubleSupportSplit::kSmoothTransition: {
+      ChainEvaluation before;  // just before the heel strike the trailing foot carried everything
+      evaluate_chain(model, kin(phase.start_s), end, before);
+      const double tau = (t - phase.start_s) / (phase.end_s - phase.start_s);
+      c.end_force_n = before.total * std::exp(-(tau / 0.4) * (tau / 0.4));
+      return c;
+    }
+    case DoubleSupportSplit::kMinEffort: {
+      bool unloaded = false;
+      c.end_force_n = min_effort_end_force(e, Q, true, &unloaded);
+      c.split_free = !unloaded;
+      break;
+    }
+    case DoubleSupportSplit::kFootContact:
+      c.end_force_n = foot_contact_end_force(model, e, Q, ks);
+      break;
+  }
+  // One foot carries (almost) nothing: the loop is open, rooted at the foot that carries the load.
+  const double tiny_n = 1e-9 * std::max(1.0, e.total.y());
+  if (c.end_force_n.y() <= tiny_n) {
+    c.loop_closed = false;
+    c.end_force_n.setZero();
+  } else if (c.end_force_n.y() >= e.total.y() - tiny_n) {
+    c.loop_closed = false;
+    c.split_free = false;
+    c.end_force_n.setZero();
+    c.root = end;
+    evaluate_chain(model, ks, c.root, e);
+  }
+  return c;
+}
+
+}  // namespace og

@@ -1,0 +1,71 @@
+#pragma once
+// The support policy (docs/model.md §3): for one kinematic sample, which foot roots the chain,
+// whether the double-support loop is closed, and the ground force on the trailing foot (the
+// split). Inverse dynamics and the moment fit both take their chain and split from here, so they
+// agree by construction.
+#include <array>
+#include <functional>
+#include <optional>
+
+#include "chain_evaluation.hpp"
+#include "gait_cycle.hpp"
+#include "model.hpp"
+
+namespace og {
+
+enum class DoubleSupportSplit {
+  kMinEffort,         // min sum of squared joint moments (all six joints weight 1 N^-2 m^-2;
+                      // foot7's ground pivot moment is not an effort and has weight 0), neither
+                      // foot's vertical force negative
+  kSmoothTransition,  // after Ren et al. 2008: the trailing foot's force decays from its value
+                      // at the leading heel strike as exp(-(tau/0.4)^2), tau = fraction of the
+                      // double-support time elapsed
+  kFootContact,       // least effort where the feet's contact allows it: no foot pulls on the
+                      // floor or slips (friction 0.8), and the leading foot's centre of pressure
+                      // lies where that foot touches the floor (its heel while it rolls on the
+                      // heel, anywhere under it when flat); the trailing foot pushes at its toe
+};
+
+struct MeasuredContact {
+  Vec2 force_n{0, 0};          // ground on foot
+  Vec2 cop_rel_ankle_m{0, 0};  // point of force relative to that ankle's joint centre
+};
+using MeasuredGrf = std::array<std::optional<MeasuredContact>, 2>;  // [right, left]
+
+// The reference motion at any time of the cycle.
+using KinematicSource = std::function<KinematicSample(double t_s)>;
+
+struct SupportChoice {
+  Side root = Side::kRight;
+  bool loop_closed = false;  // both feet carry load: the chain's end is held
+  Vec2 end_force_n{0, 0};    // ground on the end (trailing) foot, zero when the loop is open
+  Vec2 end_point_m{0, 0};    // where it acts, relative to the end ankle (world axes)
+  bool split_free = false;   // least effort chose it freely (no bound active)
+};
+
+// Decides the support at one sample and leaves `e` evaluated with the chosen root. `kin` is only
+// read by the smooth transition (the load at the leading heel strike).
+SupportChoice choose_support(const Model& model, const KinematicSample& ks, const Phase& phase,
+                             double t_s, DoubleSupportSplit split, const MeasuredGrf& measured,
+                             const KinematicSource& kin, ChainEvaluation& e);
+
+// The least-effort ground force on the end point (DoubleSupportSplit::kMinEffort) for the
+// generalised forces Q = B q'' - c of an evaluated chain. keep_feet_on_floor: where the least
+// effort would have a foot pull on the floor (negative vertical force), that foot carries nothing
+// and the other everything (*unloaded says so).
+Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q, bool keep_feet_on_floor = false,
+                          bool* unloaded = nullptr);
+
+// The foot-contact split (DoubleSupportSplit::kFootContact) for an evaluated chain rooted at the
+// leading foot, whose sample `ks` gives the foot's angle. Constraints that the kinematics cannot
+// meet together are dropped in order: the centre of pressure first, then friction.
+Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,
+                            const KinematicSample& ks);
+
+// Where the root foot can bear weight, as its centre of pressure relative to its ankle (world x):
+// the heel point while the foot is turned toes-up by kFlatFootTolerance or more, the toe point
+// when turned toes-down as far, the whole sole in between, narrowing linearly.
+inline constexpr double kFlatFootToleranceRad = 5.0 * 3.14159265358979323846 / 180.0;
+std::array<double, 2> contact_interval_rel_ankle_m(const Foot& foot, double foot_angle_rad);
+
+}  // namespace og
