@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 
+#include "core/cop_prior.hpp"
 #include "core/csv_table.hpp"
 #include "core/embedded_data.hpp"
 #include "core/hat_com_calibration.hpp"
@@ -10,6 +11,7 @@
 #include "core/newton_euler.hpp"
 #include "default_gait.hpp"
 #include "names.hpp"
+#include "types.hpp"
 
 namespace og::api {
 namespace {
@@ -205,6 +207,20 @@ MeasuredGrf winter_force_plate(double time) {
   return mg;
 }
 
+// The analysis's default support policy, kinematics only (AnalysisOptions).
+InverseDynamicsOptions default_policy() {
+  InverseDynamicsOptions opt;
+  opt.split = AnalysisOptions{}.double_support;
+  return opt;
+}
+
+GaitKinematics with_default_residual_reduction(const Model& model, const GaitKinematics& kin) {
+  if (!AnalysisOptions{}.cop_prior) return kin;
+  const auto& t = default_gait().angles.time_s;
+  const HatCorrection c = estimate_hat_correction(model, kin, t);
+  return kin.with_hat_correction(c.time_s, c.ax_m_s2);
+}
+
 // The model of Winter's subject with the HAT calibration the analysis applies.
 Model calibrated_model(const Body& body, Preset preset, const GaitKinematics& kin) {
   const auto& t = default_gait().angles.time_s;
@@ -224,9 +240,11 @@ MomentResiduals moment_residuals(Preset preset, double cutoff_hz) {
   r.events = g.events;
   InverseDynamicsOptions bottom_up;
   bottom_up.measured = winter_force_plate;
-  for (auto [series, opt] : {std::pair{&r.kinematics_only, InverseDynamicsOptions{}},
-                             std::pair{&r.bottom_up, bottom_up}}) {
-    const auto id = inverse_dynamics(model, kin, r.time_s, opt);
+  const GaitKinematics default_kin = with_default_residual_reduction(model, kin);
+  for (auto [series, opt] :
+       {std::pair{&r.kinematics_only, default_policy()}, std::pair{&r.bottom_up, bottom_up}}) {
+    const auto id =
+        inverse_dynamics(model, series == &r.kinematics_only ? default_kin : kin, r.time_s, opt);
     for (std::size_t i = 0; i < id.size(); ++i)
       for (int j = 0; j < 3; ++j) {
         const double error = (id[i].moment_nm[j] - g.ref_moment_nm[j][i]) / g.mass_kg;
@@ -321,6 +339,16 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
         compare(out, set, "right_swing", swing, t, m, fx, fy, false);
         compare(out, set, "right_single_support", single, t, m, fx, fy, true);
       }
+      compare(out, set, "double_support", dbl, t, m, fx, fy, true);
+    }
+    {  // The analysis's default: the foot-contact split on the CoP-prior kinematics.
+      const GaitKinematics k = with_default_residual_reduction(model, kin);
+      std::array<std::vector<double>, 3> m;
+      std::vector<double> fx, fy;
+      run(default_policy(), m, fx, fy, &k);
+      const Setting set{name, "kinematics_only_default"};
+      compare(out, set, "right_swing", swing, t, m, fx, fy, false);
+      compare(out, set, "right_single_support", single, t, m, fx, fy, true);
       compare(out, set, "double_support", dbl, t, m, fx, fy, true);
     }
   }

@@ -23,8 +23,9 @@ struct ValidationFigure {
 std::vector<ValidationFigure> validate(double cutoff_hz = 6.0);
 
 // The right leg's moment residuals (model - Winter's measured, N m/kg; ankle, knee, hip) at
-// Winter's frames over his stride, for one preset: kinematics only (least effort, the default
-// analysis) and bottom-up from his force plate (NaN where his foot is off the plate).
+// Winter's frames over his stride, for one preset: kinematics only (the analysis's default
+// support policy and residual reduction) and bottom-up from his force plate (NaN where his foot is
+// off the plate).
 struct MomentResiduals {
   std::vector<double> time_s;
   GaitEvents events;

@@ -143,12 +143,11 @@ TEST_P(BothPresets, UncertaintyTableMatchesTheValidation) {
     n_ds += phase == og::api::LegPhase::kDoubleSupport;
   }
   for (int j = 0; j < 3; ++j) {
-    const double method_ss =
-        rms(m, "kinematics_only_min_effort", "right_single_support", joints[j]);
+    const double method_ss = rms(m, "kinematics_only_default", "right_single_support", joints[j]);
     EXPECT_NEAR(table[kin][ss][j], method_ss, 1e-9) << joints[j];
-    EXPECT_NEAR(table[kin][ds][j],
-                rms(m, "kinematics_only_min_effort", "double_support", joints[j]), 1e-9);
-    EXPECT_NEAR(table[kin][sw][j], rms(m, "kinematics_only_min_effort", "right_swing", joints[j]),
+    EXPECT_NEAR(table[kin][ds][j], rms(m, "kinematics_only_default", "double_support", joints[j]),
+                1e-9);
+    EXPECT_NEAR(table[kin][sw][j], rms(m, "kinematics_only_default", "right_swing", joints[j]),
                 1e-9);
     const double stance = std::sqrt(
         (n_ss * table[bu][ss][j] * table[bu][ss][j] + n_ds * table[bu][ds][j] * table[bu][ds][j]) /
