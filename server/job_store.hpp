@@ -1,48 +1,44 @@
 #pragma once
-// Asynchronous analyses (POST /api/v1/jobs): queued on the compute pool, with progress, the cost so
-// far and cancellation; finished jobs are kept for a stated time and up to a bounded count.
-#include <atomic>
-#include <chrono>
-#include <map>
+// Asynchronous analyses (POST /api/v1/jobs): where their state lives. A job runs on the compute
+// pool of the replica that accepted it; its status, progress, cost so far, result and cancel
+// request go through the store, so with a shared store any replica answers for any job.
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "api/types.hpp"
 #include "compute_pool.hpp"
+#include "job_runner.hpp"
 
 namespace og::server {
 
-struct JobLimits {
-  std::chrono::seconds keep_finished{600};
-  std::size_t max_jobs = 100;    // kept at once, finished or not
-  api::AnalysisControl control;  // threads, deadline offset (see deadline_s), evaluation cap
-  double deadline_s = 300;
+// The store cannot be reached (e.g. Redis is down): the routes answer 503.
+struct JobStoreUnavailable : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 class JobStore {
  public:
-  JobStore(ComputePool& pool, JobLimits limits);
-  ~JobStore();  // cancels what is still running
-
+  virtual ~JobStore() = default;
   // The new job's id, or nullopt when the store or the compute queue is full.
-  std::optional<std::string> submit(api::AnalysisRequest request);
-  std::optional<nlohmann::json> status(const std::string& id);
-  bool cancel(const std::string& id);
-  void cancel_all();
-  std::size_t running() const;
-
- private:
-  struct Job;
-  void expire_locked();
-
-  ComputePool& pool_;
-  JobLimits limits_;
-  mutable std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<Job>> jobs_;
-  unsigned long long next_id_ = 1;
+  virtual std::optional<std::string> submit(api::AnalysisRequest request) = 0;
+  virtual std::optional<nlohmann::json> status(const std::string& id) = 0;
+  virtual bool cancel(const std::string& id) = 0;
+  virtual void cancel_all() = 0;            // this replica's jobs (shutdown)
+  virtual std::size_t running() const = 0;  // on this replica
+  virtual bool reachable() = 0;             // readiness: false when the store cannot be used
 };
+
+struct JobStoreOptions {
+  std::string url = "memory";  // "memory" or redis://host:port[/db]
+  JobLimits limits;
+  double lease_s = 10;  // a worker's lease on its job, renewed while it runs (Redis store)
+};
+
+// The store named by options.url; throws std::invalid_argument for a malformed URL and
+// JobStoreUnavailable when a Redis store cannot be reached at start.
+std::unique_ptr<JobStore> make_job_store(ComputePool& pool, const JobStoreOptions& options);
 
 }  // namespace og::server

@@ -113,7 +113,7 @@ HttpResponse delete_job(ServiceState& s, const HttpRequest& req) {
 }
 
 HttpResponse get_ready(ServiceState& s) {
-  const bool ok = s.ready && s.pool.queued() < s.options.max_queue;
+  const bool ok = s.ready && s.pool.queued() < s.options.max_queue && s.jobs.reachable();
   return json_response(ok ? 200 : 503, json{{"status", ok ? "ready" : "not_ready"}}.dump());
 }
 
@@ -124,6 +124,20 @@ HttpResponse get_metrics(ServiceState& s) {
                              {"orthogait_jobs_running", static_cast<double>(s.jobs.running())}}));
   res.content_type = "text/plain; version=0.0.4";
   return res;
+}
+
+// The job endpoints answer 503 while a shared job store cannot be reached, as for a full queue:
+// the client retries, and readiness takes the replica out of rotation meanwhile.
+HttpResponse with_job_store(ServiceState& s, const HttpRequest& req,
+                            HttpResponse (*f)(ServiceState&, const HttpRequest&)) {
+  try {
+    return f(s, req);
+  } catch (const JobStoreUnavailable&) {
+    HttpResponse res =
+        error_response(503, "job_store_unavailable", "the job store cannot be reached; retry");
+    res.headers.emplace("Retry-After", "1");
+    return res;
+  }
 }
 
 // A handler that always answers the same JSON document.
@@ -139,9 +153,12 @@ Router make_routes(ServiceState& s) {
     return [&s, f](const HttpRequest& req) { return f(s, req); };
   };
   r.add("POST", "/api/v1/analyses", "/api/v1/analyses", with_state(post_analysis));
-  r.add("POST", "/api/v1/jobs", "/api/v1/jobs", with_state(post_job));
-  r.add("GET", "/api/v1/jobs/{id}", "/api/v1/jobs/([^/]+)", with_state(get_job));
-  r.add("DELETE", "/api/v1/jobs/{id}", "/api/v1/jobs/([^/]+)", with_state(delete_job));
+  const auto with_jobs = [&s](HttpResponse (*f)(ServiceState&, const HttpRequest&)) {
+    return [&s, f](const HttpRequest& req) { return with_job_store(s, req, f); };
+  };
+  r.add("POST", "/api/v1/jobs", "/api/v1/jobs", with_jobs(post_job));
+  r.add("GET", "/api/v1/jobs/{id}", "/api/v1/jobs/([^/]+)", with_jobs(get_job));
+  r.add("DELETE", "/api/v1/jobs/{id}", "/api/v1/jobs/([^/]+)", with_jobs(delete_job));
   r.add("GET", "/api/v1/reference", "/api/v1/reference", constant(api::reference_json().dump()));
   r.add("GET", "/api/v1/openapi.json", "/api/v1/openapi.json",
         constant(std::string(embedded::openapi_json())));

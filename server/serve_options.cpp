@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "redis_job_store.hpp"
+
 namespace og::server {
 namespace {
 
@@ -36,7 +38,8 @@ std::string serve_usage() {
          "         [--max-queue 8] [--web-root DIR] [--max-body-bytes 4194304]\n"
          "         [--api-token-file FILE] [--tls-cert FILE --tls-key FILE] [--deadline-s 30]\n"
          "         [--job-deadline-s 600] [--max-evaluations 2000000] [--job-ttl-s 600]\n"
-         "         [--max-jobs 100] [--cors-origin https://clinic.example ...]\n";
+         "         [--max-jobs 100] [--cors-origin https://clinic.example ...]\n"
+         "         [--job-store memory|redis://host:port[/db]] [--job-lease-s 10]\n";
 }
 
 std::optional<std::string> parse_serve_options(const std::vector<std::string>& args,
@@ -97,6 +100,12 @@ std::optional<std::string> parse_serve_options(const std::vector<std::string>& a
       // to every site.
       if (v.find("://") == std::string::npos || v.back() == '/') return bad();
       o.cors_origins.push_back(v);
+    } else if (flag == "--job-store") {
+      if (v != "memory" && !parse_redis_url(v)) return bad();
+      o.job_store = v;
+    } else if (flag == "--job-lease-s") {
+      if (!to_double(v, 0.2, 3600, d)) return bad();
+      o.job_lease_s = d;
     } else if (flag == "--max-jobs") {
       if (!to_long(v, 1, 100000, n)) return bad();
       o.max_jobs = static_cast<std::size_t>(n);

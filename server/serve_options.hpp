@@ -22,6 +22,8 @@ struct ServeOptions {
   int job_ttl_s = 600;                    // finished jobs are kept this long
   std::size_t max_jobs = 100;             // and at most this many jobs at once
   std::vector<std::string> cors_origins;  // --cors-origin, repeatable; none = no CORS headers
+  std::string job_store = "memory";       // or redis://host:port[/db], shared by replicas
+  double job_lease_s = 10;  // a Redis job's lease: a dead replica's job fails after it
 };
 
 // Parses argv[first..]; returns an error message, or nothing on success.

@@ -89,13 +89,15 @@ HttpHooks service_hooks(const ServeOptions& o, const Router& router, Metrics& me
   return h;
 }
 
-JobLimits job_limits(const ServeOptions& o) {
-  JobLimits l;
-  l.keep_finished = std::chrono::seconds(o.job_ttl_s);
-  l.max_jobs = o.max_jobs;
-  l.deadline_s = o.job_deadline_s;
-  l.control.max_evaluations_cap = o.max_evaluations;
-  return l;
+JobStoreOptions job_store_options(const ServeOptions& o) {
+  JobStoreOptions s;
+  s.url = o.job_store;
+  s.lease_s = o.job_lease_s;
+  s.limits.keep_finished = std::chrono::seconds(o.job_ttl_s);
+  s.limits.max_jobs = o.max_jobs;
+  s.limits.deadline_s = o.job_deadline_s;
+  s.limits.control.max_evaluations_cap = o.max_evaluations;
+  return s;
 }
 
 }  // namespace
@@ -103,7 +105,14 @@ JobLimits job_limits(const ServeOptions& o) {
 int serve(const ServeOptions& o) {
   sigset_t signals = block_stop_signals();
   ComputePool pool(o.threads, o.max_queue);
-  JobStore jobs(pool, job_limits(o));
+  std::unique_ptr<JobStore> store;
+  try {
+    store = make_job_store(pool, job_store_options(o));
+  } catch (const std::exception& e) {
+    std::cerr << "job store: " << e.what() << "\n";
+    return 2;
+  }
+  JobStore& jobs = *store;
   Metrics metrics;
   std::atomic<bool> ready{true};
   ServiceState state{o, pool, jobs, metrics, ready};

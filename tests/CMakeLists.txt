@@ -23,6 +23,10 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME api COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/run.sh $<TARGET_FILE:orthogait>)
 set_tests_properties(api PROPERTIES TIMEOUT 600)
 
+# Jobs shared through a real redis-server by two replicas, one killed mid-job.
+add_test(NAME api_redis_jobs COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/redis_jobs.sh $<TARGET_FILE:orthogait>)
+set_tests_properties(api_redis_jobs PROPERTIES TIMEOUT 300)
+
 # Browser tests: the page on the real server in headless Chromium (tests/browser/page.test.mjs).
 add_test(NAME browser COMMAND node --test ${CMAKE_SOURCE_DIR}/tests/browser/page.test.mjs)
 set_tests_properties(browser PROPERTIES TIMEOUT 600

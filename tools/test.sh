@@ -6,8 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 # Test-only packages: Debian's Chromium (browser tests, driven by playwright-core from npm) and
-# clang with its sanitizer/fuzzer runtime.
+# clang with its sanitizer/fuzzer runtime; redis-server (with redis-cli) for the shared job store's
+# test.
 need=()
+command -v redis-server > /dev/null || need+=(redis-server)
 command -v chromium > /dev/null || need+=(chromium)
 command -v clang++ > /dev/null || need+=(clang)
 dpkg-query -W -f='${Status}' libclang-rt-14-dev 2>/dev/null | grep -q "install ok installed" || need+=(libclang-rt-14-dev)

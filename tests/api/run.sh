@@ -3,23 +3,7 @@
 # job life cycle, every error status with its field, a concurrent burst, a hostile corpus, auth,
 # TLS and graceful shutdown. Servers run on free loopback ports and are stopped at exit.
 # Usage: tests/api/run.sh [path/to/orthogait]
-set -uo pipefail
-here="$(cd "$(dirname "$0")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
-bin="${1:-$root/build/bin/orthogait}"
-work="$(mktemp -d)"
-pids=()
-passed=0
-failed=0
-trap 'for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$work"' EXIT
-export no_proxy='*'  # loopback only, never a proxy
-
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*" >&2; }
-check() {  # check "what" condition...
-  local what="$1"; shift
-  if "$@"; then ok; else bad "$what"; fi
-}
+source "$(dirname "$0")/common.sh" "$@"
 
 # start_server NAME [flags...]: sets BASE and PID (the URL scheme follows the TLS flags).
 start_server() {
@@ -41,10 +25,6 @@ post() {  # post PATH BODY_FILE [curl args...] -> status in $status, body in $wo
   status=$(curl -s -o "$work/body" -w '%{http_code}' -X POST -H 'Content-Type: application/json' \
     --data-binary "@$file" "$@" "$BASE$path")
 }
-get() {
-  status=$(curl -s -o "$work/body" -w '%{http_code}' "$@")
-}
-body_has() { jq -e "$1" "$work/body" > /dev/null 2>&1; }
 error_field_is() { [ "$(jq -r '.error.field' "$work/body" 2>/dev/null)" = "$1" ]; }
 
 echo '{"subject": {"height_m": 1.65, "mass_kg": 65}}' > "$work/default.json"
@@ -193,16 +173,7 @@ post /api/v1/jobs "$work/ga.json" -D "$work/headers"
 check "job 202" [ "$status" = 202 ]
 check "job Location" grep -qi '^Location: /api/v1/jobs/' "$work/headers"
 job=$(jq -r .id "$work/body")
-last=-1
-moved=0
-for _ in $(seq 1200); do  # up to 60 s: the sanitizer build is several times slower
-  get "$BASE/api/v1/jobs/$job"
-  state=$(jq -r .status "$work/body"); progress=$(jq -r .progress "$work/body")
-  if awk "BEGIN { exit !($progress > $last && $progress < 1) }"; then moved=$((moved + 1)); fi
-  last=$progress
-  [ "$state" = done ] && break
-  sleep 0.05
-done
+watch_job "$BASE/api/v1/jobs/$job"
 check "job progress moved (seen $moved rising values)" [ "$moved" -ge 2 ]
 check "job done with a result" body_has '.status == "done" and .progress == 1 and (.result.fit.method == "ga")'
 check "job reports cost_so_far, and best_cost as its alias" body_has '(.cost_so_far | type == "number") and .cost_so_far > 0 and .best_cost == .cost_so_far'

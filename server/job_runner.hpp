@@ -1,0 +1,30 @@
+#pragma once
+// One job's analysis, run on a compute thread: the same for every job store, which only differ in
+// where they keep the state this reports.
+#include <atomic>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "api/types.hpp"
+#include "job_state.hpp"
+
+namespace og::server {
+
+struct JobLimits {
+  std::chrono::seconds keep_finished{600};  // finished jobs (their results) are kept this long
+  std::size_t max_jobs = 100;               // kept at once, finished or not (memory store)
+  api::AnalysisControl control;  // threads, deadline offset (see deadline_s), evaluation cap
+  double deadline_s = 300;
+};
+
+struct JobOutcome {
+  JobState state = JobState::kDone;  // done, failed or cancelled
+  nlohmann::json result, error;
+};
+
+// progress(fraction done, cost so far) is called from the compute threads of the fit.
+JobOutcome run_job(const api::AnalysisRequest& request, const JobLimits& limits,
+                   const std::atomic<bool>& cancel,
+                   const std::function<void(double, double)>& progress);
+
+}  // namespace og::server
