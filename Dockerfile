@@ -1,13 +1,29 @@
-# OrthoGait service image: built with the same set-up script as README's commands.
-FROM debian:12
-WORKDIR /opt/orthogait
+# OrthoGait service image. Build: buildah bud -t orthogait . (or docker build -t orthogait .)
+# Stage 1 builds with the same set-up script as README's commands; stage 2 is Debian 12 slim with
+# only the runtime libraries, the binary and the page.
+FROM debian:12 AS build
+WORKDIR /src
 COPY . .
 RUN bash tools/setup.sh \
- && useradd --system --uid 10001 --no-create-home orthogait \
- && rm -rf /var/lib/apt/lists/*
-USER orthogait
+ && strip build/bin/orthogait
+
+FROM debian:12-slim
+# The shared libraries the binary links (ldd build/bin/orthogait): NLopt, cpp-httplib (with
+# OpenSSL, zlib, brotli), hiredis; libstdc++ comes with the base image.
+RUN apt-get update -qq \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+      libnlopt0 libcpp-httplib0.11 libhiredis0.14 libssl3 libbrotli1 zlib1g \
+ && rm -rf /var/lib/apt/lists/* \
+ && useradd --system --uid 10001 --no-create-home --shell /usr/sbin/nologin orthogait
+COPY --from=build /src/build/bin/orthogait /usr/local/bin/orthogait
+COPY --from=build /src/web/index.html /src/web/app.js /src/web/style.css /opt/orthogait/web/
+COPY --from=build /src/web/vendor /opt/orthogait/web/vendor
+COPY --from=build /src/web/samples /opt/orthogait/web/samples
+USER 10001:10001
 EXPOSE 8080
+# No curl in the image: bash's /dev/tcp asks /healthz.
 HEALTHCHECK --interval=10s --timeout=3s --start-period=5s \
-  CMD curl -fsS http://127.0.0.1:8080/healthz || exit 1
-# Inside the container the service listens on all interfaces; the page is served when web/ exists.
-CMD ["bash", "-c", "exec ./build/bin/orthogait serve --host 0.0.0.0 --port 8080 --threads \"$(nproc)\" $([ -d web ] && echo --web-root web)"]
+  CMD ["bash", "-c", "exec 3<>/dev/tcp/127.0.0.1/8080 && printf 'GET /healthz HTTP/1.0\\r\\n\\r\\n' >&3 && head -1 <&3 | grep -q ' 200 '"]
+# All interfaces inside the container; compute threads from the container's CPU quota (no
+# --threads). Add --job-store redis://redis:6379 for several replicas.
+ENTRYPOINT ["/usr/local/bin/orthogait", "serve", "--host", "0.0.0.0", "--port", "8080", "--web-root", "/opt/orthogait/web"]

@@ -22,6 +22,7 @@ class ComputePool {
   bool submit(std::function<void()> task);
   std::size_t queued() const;
   std::size_t running() const;
+  std::size_t threads() const { return threads_.size(); }
 
  private:
   void work();

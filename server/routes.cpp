@@ -119,7 +119,8 @@ HttpResponse get_ready(ServiceState& s) {
 
 HttpResponse get_metrics(ServiceState& s) {
   HttpResponse res = json_response(
-      200, s.metrics.render({{"orthogait_compute_queued", static_cast<double>(s.pool.queued())},
+      200, s.metrics.render({{"orthogait_compute_threads", static_cast<double>(s.pool.threads())},
+                             {"orthogait_compute_queued", static_cast<double>(s.pool.queued())},
                              {"orthogait_compute_running", static_cast<double>(s.pool.running())},
                              {"orthogait_jobs_running", static_cast<double>(s.jobs.running())}}));
   res.content_type = "text/plain; version=0.0.4";

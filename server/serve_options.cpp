@@ -33,7 +33,7 @@ bool to_double(const std::string& s, double lo, double hi, double& out) {
 }  // namespace
 
 std::string serve_usage() {
-  return "usage: orthogait serve [--host 127.0.0.1] [--port 8080] [--threads 2] [--http-threads "
+  return "usage: orthogait serve [--host 127.0.0.1] [--port 8080] [--threads N] [--http-threads "
          "16]\n"
          "         [--max-queue 8] [--web-root DIR] [--max-body-bytes 4194304]\n"
          "         [--api-token-file FILE] [--tls-cert FILE --tls-key FILE] [--deadline-s 30]\n"

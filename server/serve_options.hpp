@@ -9,7 +9,7 @@ namespace og::server {
 struct ServeOptions {
   std::string host = "127.0.0.1";  // loopback unless told otherwise
   int port = 8080;                 // 0: any free port (printed)
-  int threads = 2;                 // compute threads (analyses, jobs)
+  int threads = 0;                 // compute threads (analyses, jobs); 0: the cgroup CPU quota
   int http_threads = 16;           // connection threads (they mostly wait on compute)
   std::size_t max_queue = 8;       // analyses waiting for a compute thread before 503
   std::string web_root;            // static files ("" = none)

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "compute_pool.hpp"
+#include "cpu_quota.hpp"
 #include "http_adapter.hpp"
 #include "job_store.hpp"
 #include "metrics.hpp"
@@ -104,7 +105,8 @@ JobStoreOptions job_store_options(const ServeOptions& o) {
 
 int serve(const ServeOptions& o) {
   sigset_t signals = block_stop_signals();
-  ComputePool pool(o.threads, o.max_queue);
+  const int threads = o.threads > 0 ? o.threads : default_compute_threads();
+  ComputePool pool(threads, o.max_queue);
   std::unique_ptr<JobStore> store;
   try {
     store = make_job_store(pool, job_store_options(o));
@@ -131,6 +133,9 @@ int serve(const ServeOptions& o) {
   }
   std::cout << "OrthoGait listening on " << (o.tls_cert.empty() ? "http" : "https") << "://"
             << o.host << ":" << port << "/" << std::endl;
+  std::cout << threads << " compute threads"
+            << (o.threads > 0 ? "" : " (the CPUs of the cgroup quota or the affinity mask)")
+            << std::endl;
 
   std::thread stopper([&] {
     int sig = 0;

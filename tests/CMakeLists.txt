@@ -19,6 +19,11 @@ target_link_libraries(unit_tests PRIVATE og_api GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ORTHOGAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
+# The service's own logic without a socket: the cgroup CPU quota, the job store's URL.
+add_executable(server_unit_tests unit/test_cpu_quota.cpp unit/test_redis_url.cpp)
+target_link_libraries(server_unit_tests PRIVATE og_server GTest::gtest_main)
+gtest_discover_tests(server_unit_tests DISCOVERY_TIMEOUT 60)
+
 # curl-based API tests against the real server (tests/api/run.sh starts it on free ports).
 add_test(NAME api COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/run.sh $<TARGET_FILE:orthogait>)
 set_tests_properties(api PROPERTIES TIMEOUT 600)
