@@ -32,6 +32,10 @@ set_tests_properties(api PROPERTIES TIMEOUT 600)
 add_test(NAME api_redis_jobs COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/redis_jobs.sh $<TARGET_FILE:orthogait>)
 set_tests_properties(api_redis_jobs PROPERTIES TIMEOUT 300)
 
+# deploy/*.yaml against the Kubernetes schemas and the restricted level (tests/schema, npm ci).
+add_test(NAME deploy_manifests COMMAND node --test ${CMAKE_SOURCE_DIR}/tests/schema/kubernetes.test.mjs)
+set_tests_properties(deploy_manifests PROPERTIES TIMEOUT 120)
+
 # Browser tests: the page on the real server in headless Chromium (tests/browser/page.test.mjs).
 add_test(NAME browser COMMAND node --test ${CMAKE_SOURCE_DIR}/tests/browser/page.test.mjs)
 set_tests_properties(browser PROPERTIES TIMEOUT 600

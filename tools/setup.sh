@@ -29,6 +29,10 @@ fi
 if [ ! -f web/node_modules/.package-lock.json ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
   (cd web && npm ci --no-audit --no-fund --loglevel=error)
 fi
+# The schema tests' validators (Kubernetes manifests, OpenAPI responses), pinned by their lockfile.
+if [ ! -f tests/schema/node_modules/.package-lock.json ] || [ tests/schema/package-lock.json -nt tests/schema/node_modules/.package-lock.json ]; then
+  (cd tests/schema && npm ci --no-audit --no-fund --loglevel=error)
+fi
 mkdir -p web/vendor web/samples
 cp web/node_modules/plotly.js-dist-min/plotly.min.js web/vendor/
 cp data/samples/* web/samples/
