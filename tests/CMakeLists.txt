@@ -36,6 +36,10 @@ set_tests_properties(api_redis_jobs PROPERTIES TIMEOUT 300)
 add_test(NAME deploy_manifests COMMAND node --test ${CMAKE_SOURCE_DIR}/tests/schema/kubernetes.test.mjs)
 set_tests_properties(deploy_manifests PROPERTIES TIMEOUT 120)
 
+# Real answers of every endpoint against server/openapi.json (Ajv; tests/schema, npm ci).
+add_test(NAME openapi_responses COMMAND node --test ${CMAKE_SOURCE_DIR}/tests/schema/openapi.test.mjs)
+set_tests_properties(openapi_responses PROPERTIES TIMEOUT 300 ENVIRONMENT "ORTHOGAIT_BIN=$<TARGET_FILE:orthogait>")
+
 # Browser tests: the page on the real server in headless Chromium (tests/browser/page.test.mjs).
 add_test(NAME browser COMMAND node --test ${CMAKE_SOURCE_DIR}/tests/browser/page.test.mjs)
 set_tests_properties(browser PROPERTIES TIMEOUT 600
