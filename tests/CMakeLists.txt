@@ -28,6 +28,10 @@ gtest_discover_tests(server_unit_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME api COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/run.sh $<TARGET_FILE:orthogait>)
 set_tests_properties(api PROPERTIES TIMEOUT 600)
 
+# SIGTERM while eight clients keep the queue full: every accepted request answered, exit 0.
+add_test(NAME api_sigterm_under_load COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/sigterm_under_load.sh $<TARGET_FILE:orthogait>)
+set_tests_properties(api_sigterm_under_load PROPERTIES TIMEOUT 120)
+
 # Jobs shared through a real redis-server by two replicas, one killed mid-job.
 add_test(NAME api_redis_jobs COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/redis_jobs.sh $<TARGET_FILE:orthogait>)
 set_tests_properties(api_redis_jobs PROPERTIES TIMEOUT 300)
