@@ -276,17 +276,16 @@ std::optional<std::string> RedisJobStore::submit(api::AnalysisRequest request) {
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
     if (impl_->local.size() >= impl_->limits.max_jobs) return std::nullopt;
-    impl_->local[id] = job;
   }
   auto& c = impl_->requests;
-  try {
-    c.command({"HSET", job_key(id), "status", "queued", "progress", "0", "cost_so_far", "0"});
-    c.command({"SET", lease_key(id), "1", "PX", std::to_string(impl_->lease_ms)});
-    c.command({"SADD", kActive, id});
-  } catch (const JobStoreUnavailable&) {
+  c.command({"HSET", job_key(id), "status", "queued", "progress", "0", "cost_so_far", "0"});
+  c.command({"SET", lease_key(id), "1", "PX", std::to_string(impl_->lease_ms)});
+  c.command({"SADD", kActive, id});
+  {
+    // Only now may the heartbeat renew it: a renewal before the lease exists would find none and
+    // cancel the job.
     std::lock_guard<std::mutex> lock(impl_->mutex);
-    impl_->local.erase(id);
-    throw;
+    impl_->local[id] = job;
   }
   const bool queued = impl_->pool.submit([impl = impl_, job, id, req = std::move(request)] {
     JobOutcome out;

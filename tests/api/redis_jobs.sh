@@ -70,6 +70,13 @@ check "the finished job expires in Redis ($ttl s of 30)" bash -c "[ $ttl -gt 0 ]
 get "$URL_a/api/v1/jobs/$job"
 check "a returns the same result" body_has '.status == "done" and .result.fit.method == "ga"'
 
+# --- a burst: every job of it ends done (none lost between its keys and its lease) ----------------
+burst=()
+for _ in $(seq 8); do submit "$URL_a" '{"subject": {"height_m": 1.65, "mass_kg": 65}}'; burst+=("$job"); done
+all_done=0
+for j in "${burst[@]}"; do wait_status "$URL_b" "$j" done 60 && all_done=$((all_done + 1)); done
+check "a burst of 8 jobs on a all done on b ($all_done)" [ "$all_done" = 8 ]
+
 # --- cancelled on b while it runs on a --------------------------------------------------------------
 long='{"subject": {"height_m": 1.65, "mass_kg": 65}, "options": {"fit": {"method": "ga", "max_evaluations": 5000000}}}'
 submit "$URL_a" "$long"
