@@ -25,7 +25,8 @@ for _ in $(seq 100); do grep -q listening "$work/out" && break; sleep 0.05; done
 url=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/$|\1|p' "$work/out")
 rss_kb() { awk '/^VmRSS/ { print $2 }' "/proc/$pid/status"; }
 start_kb=$(rss_kb)
-wrk -t 2 -c 4 -d "${duration}s" --latency -s "$work/post.lua" "$url/api/v1/analyses" > "$work/wrk" &
+# A 30 s timeout: on a shared machine an answer can take seconds, which is slow, not lost.
+wrk -t 2 -c 4 -d "${duration}s" --timeout 30s --latency -s "$work/post.lua" "$url/api/v1/analyses" > "$work/wrk" &
 wrk_pid=$!
 samples=()
 for ((t = 10; t <= duration; t += 10)); do
@@ -39,9 +40,10 @@ printf '%s\n' "${samples[@]}" > "$work/rss"
 requests=$(awk '/requests in/ { print $1 }' "$work/wrk")
 rps=$(awk '/Requests\/sec/ { print $2 }' "$work/wrk")
 non2xx=$(awk '/Non-2xx/ { print $NF }' "$work/wrk")
-errors=$(grep -c 'Socket errors' "$work/wrk" || true)
+# "Socket errors: connect 0, read 0, write 0, timeout 3" is printed only when there were some.
+errors=$(awk -F'[ ,]+' '/Socket errors/ { print $5 + $7 + $9 + $11 }' "$work/wrk")
 awk -v w="$warmup" -v start="$start_kb" -v n="$requests" -v rps="$rps" -v bad="${non2xx:-0}" \
-    -v errs="$errors" -v d="$duration" '
+    -v errs="${errors:-0}" -v d="$duration" '
   $1 >= w { if (!base) base = $2; if ($2 > max) max = $2; if (!min || $2 < min) min = $2; last = $2 }
   END {
     growth = (last - base) / base * 100; spread = (max - base) / base * 100
