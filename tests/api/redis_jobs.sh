@@ -21,10 +21,10 @@ for _ in $(seq 100); do rcli PING 2> /dev/null | grep -q PONG && break; sleep 0.
 check "redis-server started" bash -c "redis-cli -p $redis_port PING | grep -q PONG"
 
 store="redis://127.0.0.1:$redis_port/3"
-# start_replica NAME: sets URL_<NAME> and PID_<NAME>. A 1 s lease keeps the test short.
+# start_replica NAME: sets URL_<NAME> and PID_<NAME>. A 2 s lease keeps the test short.
 start_replica() {
   local name="$1" base=""
-  "$bin" serve --port 0 --threads 1 --job-store "$store" --job-lease-s 1 --job-ttl-s 30 --max-evaluations 5000000 \
+  "$bin" serve --port 0 --threads 1 --job-store "$store" --job-lease-s 2 --job-ttl-s 30 --max-evaluations 5000000 \
     > "$work/$name.out" 2> "$work/$name.err" &
   local pid=$!
   pids+=("$pid")
@@ -99,14 +99,14 @@ start=$(date +%s.%N)
 check "the dead replica's job ends failed on a poll of b" wait_status "$URL_b" "$job" failed 10
 took=$(awk "BEGIN { printf \"%.1f\", $(date +%s.%N) - $start }")
 check "with the reason (after $took s)" body_has '.error.code == "worker_lost" and (.error.message | test("lease"))'
-check "failed within 3 lease periods ($took s)" awk "BEGIN { exit !($took < 3) }"
+check "failed within 3 lease periods ($took s)" awk "BEGIN { exit !($took < 6) }"
 
 # --- the worker killed mid-job, nobody polls: b's sweep fails it ------------------------------------
 start_replica c
 submit "$URL_c" "$long"
 for _ in $(seq 200); do [ "$(rcli HGET "orthogait:job:$job" status)" = running ] && break; sleep 0.05; done
 kill -9 "$PID_c"; wait "$PID_c" 2> /dev/null
-for _ in $(seq 100); do [ "$(rcli HGET "orthogait:job:$job" status)" = failed ] && break; sleep 0.05; done
+for _ in $(seq 200); do [ "$(rcli HGET "orthogait:job:$job" status)" = failed ] && break; sleep 0.05; done
 check "the sweep failed the job without a poll" [ "$(rcli HGET "orthogait:job:$job" status)" = failed ]
 check "and took it off the active set" [ "$(rcli SISMEMBER orthogait:active "$job")" = 0 ]
 
