@@ -47,7 +47,8 @@ b inspect --type image docker.io/library/debian:12-slim > /dev/null 2>&1 ||
   b tag docker.io/library/debian:12 docker.io/library/debian:12-slim
 
 echo "== buildah bud -t $tag (vfs, chroot isolation)"
-b bud --pull=never --isolation chroot --layers=false -t "$tag" "$repo"
+# Docker format: OCI images have no HEALTHCHECK.
+b bud --pull=never --isolation chroot --layers=false --format docker -t "$tag" "$repo"
 size=$(b images --format '{{.Size}}' "$tag" | head -1)
 user=$(b inspect --type image --format '{{.OCIv1.Config.User}}' "$tag")
 health=$(b inspect --type image --format '{{.Docker.Config.Healthcheck.Test}}' "$tag" 2> /dev/null || true)
