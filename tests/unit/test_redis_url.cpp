@@ -1,24 +1,26 @@
-// --job-store's Redis URLs: host, port and database, and the malformed ones refused.
+// --job-store's Redis URLs: host, port and database (with their defaults), and the malformed ones
+// refused.
 #include <gtest/gtest.h>
 
 #include "server/redis_job_store.hpp"
 
 using og::server::parse_redis_url;
 
-TEST(RedisUrl, HostPortDb) {
-  const auto a = parse_redis_url("redis://127.0.0.1:6380/3");
-  ASSERT_TRUE(a);
-  EXPECT_EQ(a->host, "127.0.0.1");
-  EXPECT_EQ(a->port, 6380);
-  EXPECT_EQ(a->db, 3);
-}
-
-TEST(RedisUrl, Defaults) {
-  const auto a = parse_redis_url("redis://redis");
-  ASSERT_TRUE(a);
-  EXPECT_EQ(a->host, "redis");
-  EXPECT_EQ(a->port, 6379);
-  EXPECT_EQ(a->db, 0);
+TEST(RedisUrl, HostPortDbAndDefaults) {
+  struct Case {
+    const char* url;
+    const char* host;
+    int port, db;
+  };
+  for (const Case& c : {Case{"redis://127.0.0.1:6380/3", "127.0.0.1", 6380, 3},
+                        Case{"redis://redis", "redis", 6379, 0},
+                        Case{"redis://orthogait-redis/15", "orthogait-redis", 6379, 15}}) {
+    const auto a = parse_redis_url(c.url);
+    ASSERT_TRUE(a) << c.url;
+    EXPECT_EQ(a->host, c.host) << c.url;
+    EXPECT_EQ(a->port, c.port) << c.url;
+    EXPECT_EQ(a->db, c.db) << c.url;
+  }
 }
 
 TEST(RedisUrl, Malformed) {
