@@ -13,7 +13,8 @@ FROM debian:12-slim
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       libnlopt0 libcpp-httplib0.11 libhiredis0.14 libssl3 libbrotli1 zlib1g \
- && rm -rf /var/lib/apt/lists/* \
+ && apt-get clean \
+ && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /var/log/apt /var/log/dpkg.log \
  && useradd --system --uid 10001 --no-create-home --shell /usr/sbin/nologin orthogait
 COPY --from=build /src/build/bin/orthogait /usr/local/bin/orthogait
 COPY --from=build /src/web/index.html /src/web/app.js /src/web/style.css /opt/orthogait/web/
