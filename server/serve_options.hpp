@@ -9,7 +9,7 @@ namespace og::server {
 struct ServeOptions {
   std::string host = "127.0.0.1";  // loopback unless told otherwise
   int port = 8080;                 // 0: any free port (printed)
-  int threads = 2;                 // compute threads (analyses, jobs)
+  int threads = 0;                 // compute threads (analyses, jobs); 0: the cgroup CPU quota
   int http_threads = 16;           // connection threads (they mostly wait on compute)
   std::size_t max_queue = 8;       // analyses waiting for a compute thread before 503
   std::string web_root;            // static files ("" = none)
@@ -22,6 +22,8 @@ struct ServeOptions {
   int job_ttl_s = 600;                    // finished jobs are kept this long
   std::size_t max_jobs = 100;             // and at most this many jobs at once
   std::vector<std::string> cors_origins;  // --cors-origin, repeatable; none = no CORS headers
+  std::string job_store = "memory";       // or redis://host:port[/db], shared by replicas
+  double job_lease_s = 10;  // a Redis job's lease: a dead replica's job fails after it
 };
 
 // Parses argv[first..]; returns an error message, or nothing on success.

@@ -19,9 +19,30 @@ target_link_libraries(unit_tests PRIVATE og_api GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ORTHOGAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
+# The service's own logic without a socket: the cgroup CPU quota, the job store's URL.
+add_executable(server_unit_tests unit/test_cpu_quota.cpp unit/test_redis_url.cpp)
+target_link_libraries(server_unit_tests PRIVATE og_server GTest::gtest_main)
+gtest_discover_tests(server_unit_tests DISCOVERY_TIMEOUT 60)
+
 # curl-based API tests against the real server (tests/api/run.sh starts it on free ports).
 add_test(NAME api COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/run.sh $<TARGET_FILE:orthogait>)
 set_tests_properties(api PROPERTIES TIMEOUT 600)
+
+# SIGTERM while eight clients keep the queue full: every accepted request answered, exit 0.
+add_test(NAME api_sigterm_under_load COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/sigterm_under_load.sh $<TARGET_FILE:orthogait>)
+set_tests_properties(api_sigterm_under_load PROPERTIES TIMEOUT 120)
+
+# Jobs shared through a real redis-server by two replicas, one killed mid-job.
+add_test(NAME api_redis_jobs COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/redis_jobs.sh $<TARGET_FILE:orthogait>)
+set_tests_properties(api_redis_jobs PROPERTIES TIMEOUT 300)
+
+# deploy/*.yaml against the Kubernetes schemas and the restricted level (tests/schema, npm ci).
+add_test(NAME deploy_manifests COMMAND node --test ${CMAKE_SOURCE_DIR}/tests/schema/kubernetes.test.mjs)
+set_tests_properties(deploy_manifests PROPERTIES TIMEOUT 120)
+
+# Real answers of every endpoint against server/openapi.json (Ajv; tests/schema, npm ci).
+add_test(NAME openapi_responses COMMAND node --test ${CMAKE_SOURCE_DIR}/tests/schema/openapi.test.mjs)
+set_tests_properties(openapi_responses PROPERTIES TIMEOUT 300 ENVIRONMENT "ORTHOGAIT_BIN=$<TARGET_FILE:orthogait>")
 
 # Browser tests: the page on the real server in headless Chromium (tests/browser/page.test.mjs).
 add_test(NAME browser COMMAND node --test ${CMAKE_SOURCE_DIR}/tests/browser/page.test.mjs)

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libnlopt-cxx-dev nlohmann-json3-dev
-          libcpp-httplib-dev libssl-dev libgtest-dev python3 jq curl openssl ca-certificates)
+          libcpp-httplib-dev libhiredis-dev libssl-dev libgtest-dev python3 jq curl openssl ca-certificates)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -28,6 +28,10 @@ if ! command -v npm > /dev/null; then
 fi
 if [ ! -f web/node_modules/.package-lock.json ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
   (cd web && npm ci --no-audit --no-fund --loglevel=error)
+fi
+# The schema tests' validators (Kubernetes manifests, OpenAPI responses), pinned by their lockfile.
+if [ ! -f tests/schema/node_modules/.package-lock.json ] || [ tests/schema/package-lock.json -nt tests/schema/node_modules/.package-lock.json ]; then
+  (cd tests/schema && npm ci --no-audit --no-fund --loglevel=error)
 fi
 mkdir -p web/vendor web/samples
 cp web/node_modules/plotly.js-dist-min/plotly.min.js web/vendor/
