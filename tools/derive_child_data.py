@@ -10,7 +10,8 @@ What it does to the source, and why:
 - events are the source's 20 N crossings extrapolated along the force's slope (events.json),
   because the source zeroed forces below about 60-75 N; the right heel strike stays at 0;
 - no other change: angles, hip-centre estimates, forces, lab CoP and moments are copied.
-Usage: python3 tools/derive_child_data.py [SOURCE_DIR]  (default ../shared/data/td_child_predictcpgait)
+Usage: python3 tools/derive_child_data.py [SOURCE_DIR [OUT_FILE]]
+  (defaults: ../shared/data/td_child_predictcpgait, data/td_child_gait.csv)
 """
 import csv
 import json
@@ -20,7 +21,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "..", "shared", "data",
                                                          "td_child_predictcpgait")
-OUT = os.path.join(HERE, "..", "data", "td_child_gait.csv")
+OUT = sys.argv[2] if len(sys.argv) > 2 else os.path.join(HERE, "..", "data", "td_child_gait.csv")
 COLUMNS = ["hip_r_deg", "knee_r_deg", "ankle_r_deg", "hip_l_deg", "knee_l_deg", "ankle_l_deg",
            "pelvis_tilt_deg", "est_hip_r_x_m", "est_hip_r_y_m", "est_hip_l_x_m", "est_hip_l_y_m",
            "grf_r_fx_n", "grf_r_fy_n", "grf_r_cop_x_m", "grf_l_fx_n", "grf_l_fy_n",

@@ -39,4 +39,18 @@ TEST(DataRegeneration, ScriptReproducesCommittedFilesByteForByte) {
   fs::remove_all(out);
 }
 
+TEST(DataRegeneration, ChildStrideReproducesTheCommittedFile) {
+  const fs::path root = ORTHOGAIT_SOURCE_DIR;
+  const fs::path src = root / ".." / "shared" / "data" / "td_child_predictcpgait";
+  if (!fs::exists(src / "td_child_gait.csv"))
+    GTEST_SKIP() << "no ../shared/data/td_child_predictcpgait beside the project";
+  if (std::system("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
+  const fs::path out = fs::temp_directory_path() / ("og_child_" + std::to_string(::getpid()));
+  const std::string cmd = "python3 '" + (root / "tools" / "derive_child_data.py").string() + "' '" +
+                          src.string() + "' '" + out.string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(slurp(out), slurp(root / "data" / "td_child_gait.csv"));
+  fs::remove(out);
+}
+
 }  // namespace

@@ -1,0 +1,155 @@
+// The support policy's double-support split and the CoP-prior residual reduction, through core's
+// own functions, each against an independent check.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "api/default_gait.hpp"
+#include "core/chain_evaluation.hpp"
+#include "core/cop_prior.hpp"
+#include "core/inverse_dynamics.hpp"
+#include "core/support.hpp"
+
+namespace og {
+namespace {
+
+struct WinterGait {
+  Body body;
+  GaitKinematics kin;
+};
+
+const WinterGait& winter() {
+  static const WinterGait w = [] {
+    const auto& g = api::default_gait();
+    return WinterGait{scale_body(g.height_m, g.mass_kg, g.lengths, g.geometry),
+                      GaitKinematics(g.angles, g.events, 6.0)};
+  }();
+  return w;
+}
+
+// What a split does, computed the long way: the moments of the loop with the end force applied
+// at the toe, the root foot's centre of pressure from its pivot moment, and the effort.
+struct SplitOutcome {
+  double effort_n2m2, cop_root_rel_ankle_m;
+  Vec2 root_force_n;
+};
+
+SplitOutcome outcome(const Model& model, const ChainEvaluation& e, const Vec2& f) {
+  const int n = e.chain->size();
+  VecN Q = e.s.B * e.qdd - e.s.c;
+  for (int p = 0; p < n; ++p) Q[p] -= perp(e.s.W[p]).dot(f);  // the toe is the end point
+  const VecN M = moments_from_generalised(Q);
+  SplitOutcome o{0, 0, e.total - f};
+  for (int j = 0; j < n; ++j)
+    if (e.chain->links[j].joint != JointKind::kGround) o.effort_n2m2 += M[j] * M[j];
+  (void)model;
+  o.cop_root_rel_ankle_m = -e.s.joint_pos[1].x() + M[0] / o.root_force_n.y();
+  return o;
+}
+
+// Over a dense grid of trailing-foot forces, the feasible one with the least effort (the
+// constraints written out one by one) is where the foot-contact split lands.
+TEST(FootContactSplit, IsTheLeastEffortForceTheFeetCanTransmit) {
+  const Model model = make_model(winter().body, Preset::kFoot7);
+  const auto& g = api::default_gait();
+  const auto ph = phases(g.events);
+  int checked = 0;
+  for (const double pct : {2.0, 5.0, 51.0, 53.0, 56.0}) {
+    const double t = pct / 100 * g.events.stride_time_s;
+    const Phase& phase = phase_at(ph, t);
+    ASSERT_EQ(phase.kind, PhaseKind::kDoubleSupport) << pct;
+    const KinematicSample ks = winter().kin.at(t);
+    ChainEvaluation e;
+    evaluate_chain(model, ks, phase.root, e);
+    const Vec2 chosen = foot_contact_end_force(model, e, e.s.B * e.qdd - e.s.c, ks);
+    const auto [lo, hi] = contact_interval_rel_ankle_m(model.body.foot, ks.q[foot_of(phase.root)]);
+    const Vec2 F = e.total;
+    const auto feasible = [&](const Vec2& f, double slack) {
+      const SplitOutcome o = outcome(model, e, f);
+      return f.y() >= -slack && f.y() <= F.y() + slack && std::abs(f.x()) <= 0.8 * f.y() + slack &&
+             std::abs(F.x() - f.x()) <= 0.8 * (F.y() - f.y()) + slack &&
+             o.cop_root_rel_ankle_m >= lo - 1e-3 && o.cop_root_rel_ankle_m <= hi + 1e-3;
+    };
+    double best = std::numeric_limits<double>::infinity();
+    constexpr int kGrid = 400;
+    for (int i = 0; i <= kGrid; ++i)
+      for (int j = 0; j <= kGrid; ++j) {
+        const Vec2 f(F.x() + (2.0 * i / kGrid - 1) * 0.8 * F.y(), F.y() * j / kGrid);
+        if (feasible(f, 0)) best = std::min(best, outcome(model, e, f).effort_n2m2);
+      }
+    if (!std::isfinite(best)) continue;  // constraints dropped: no grid point to compare with
+    ++checked;
+    EXPECT_TRUE(feasible(chosen, 1e-6 * F.y())) << pct;
+    EXPECT_LE(outcome(model, e, chosen).effort_n2m2, best * (1 + 1e-9)) << pct;
+    EXPECT_GE(outcome(model, e, chosen).effort_n2m2, 0.98 * best) << pct;  // the grid's resolution
+  }
+  EXPECT_GE(checked, 3);
+}
+
+TEST(FootContactSplit, ContactNarrowsFromTheSoleToTheHeelOrToe) {
+  const Foot& foot = winter().body.foot;
+  const double heel = foot.heel_m.x(), toe = foot.toe_m.x();
+  const auto flat = contact_interval_rel_ankle_m(foot, 0.0);
+  EXPECT_NEAR(flat[0], heel, 1e-12);
+  EXPECT_NEAR(flat[1], toe, 1e-12);
+  const auto on_heel = contact_interval_rel_ankle_m(foot, kFlatFootToleranceRad);
+  EXPECT_NEAR(on_heel[0], on_heel[1], 1e-12);
+  EXPECT_NEAR(on_heel[0], rotate(kFlatFootToleranceRad, foot.heel_m).x(), 1e-12);
+  const auto on_toe = contact_interval_rel_ankle_m(foot, -2 * kFlatFootToleranceRad);
+  EXPECT_NEAR(on_toe[0], on_toe[1], 1e-12);
+  EXPECT_NEAR(on_toe[1], rotate(-2 * kFlatFootToleranceRad, foot.toe_m).x(), 1e-12);
+}
+
+// A fore-aft error in the HAT's acceleration, the kind marker noise makes (1.5 m/s^2 at four
+// times the stride frequency, 2.4 mm of motion), is what the CoP prior takes out: the
+// single-support moments with the error and the correction stay near those without the error.
+TEST(CopPrior, TakesOutAnInjectedHatAccelerationError) {
+  const Model model = make_model(winter().body, Preset::kFoot7);
+  const auto& g = api::default_gait();
+  const double T = g.events.stride_time_s;
+  std::vector<double> t;
+  for (int k = 0; k < 100; ++k) t.push_back(T * k / 100);
+  std::vector<double> error(t.size());
+  for (std::size_t k = 0; k < t.size(); ++k) error[k] = 1.5 * std::sin(2 * kPi * 4 * t[k] / T);
+  const GaitKinematics& clean = winter().kin;
+  const GaitKinematics disturbed = clean.with_hat_correction(t, error);
+  const auto corrected = [&](const GaitKinematics& k, const std::vector<double>& base) {
+    const HatCorrection c = estimate_hat_correction(model, k, t);
+    std::vector<double> total;
+    for (std::size_t i = 0; i < c.time_s.size(); ++i)
+      total.push_back(base.empty() ? c.ax_m_s2[i]
+                                   : c.ax_m_s2[i] + 1.5 * std::sin(2 * kPi * 4 * c.time_s[i] / T));
+    return clean.with_hat_correction(c.time_s, total);
+  };
+  const auto a = inverse_dynamics(model, clean, t, {});
+  const auto b = inverse_dynamics(model, disturbed, t, {});
+  const auto ca = inverse_dynamics(model, corrected(clean, {}), t, {});
+  const auto cb = inverse_dynamics(model, corrected(disturbed, error), t, {});
+  double raw = 0, left = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (a[k].phase != PhaseKind::kSingleSupport) continue;
+    for (int j = 0; j < kJointCount; ++j) {
+      raw += std::pow((b[k].moment_nm[j] - a[k].moment_nm[j]) / g.mass_kg, 2);
+      left += std::pow((cb[k].moment_nm[j] - ca[k].moment_nm[j]) / g.mass_kg, 2);
+      ++n;
+    }
+  }
+  raw = std::sqrt(raw / n);
+  left = std::sqrt(left / n);
+  EXPECT_GT(raw, 0.3);          // the error matters
+  EXPECT_LT(left, 0.25 * raw);  // and most of it is gone
+}
+
+TEST(CopPrior, PriorRunsHeelToToe) {
+  const Foot& foot = winter().body.foot;
+  EXPECT_NEAR(cop_prior_rel_ankle_m(foot, 0.0, 0.0), foot.heel_m.x(), 1e-12);
+  EXPECT_NEAR(cop_prior_rel_ankle_m(foot, 0.0, 1.0), foot.toe_m.x(), 1e-12);
+  EXPECT_NEAR(cop_prior_rel_ankle_m(foot, 0.0, 2.0), foot.toe_m.x(), 1e-12);
+  EXPECT_NEAR(cop_prior_rel_ankle_m(foot, 0.0, 0.5), 0.5 * (foot.heel_m.x() + foot.toe_m.x()),
+              1e-12);
+}
+
+}  // namespace
+}  // namespace og

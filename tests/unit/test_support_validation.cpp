@@ -1,0 +1,122 @@
+// The support policy against every recording with force plates (api/support_validation): the
+// default (foot contact on the CoP-prior kinematics) against least effort on the kinematics as
+// measured. Thresholds marked "issue" are the acceptance figures; "guard" holds today's measured
+// value (README, support table) where the goal is not reached, so that a regression shows.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "api/support_validation.hpp"
+
+namespace {
+
+using og::api::SupportFigure;
+
+const std::vector<SupportFigure>& figures() {
+  static const auto f = og::api::support_validation();
+  return f;
+}
+
+double value(const std::string& set, const std::string& model, const std::string& split,
+             const std::string& reduction, const std::string& interval,
+             const std::string& quantity) {
+  for (const auto& f : figures())
+    if (f.data_set == set && f.model == model && f.split == split &&
+        f.residual_reduction == reduction && f.interval == interval && f.quantity == quantity)
+      return f.value;
+  ADD_FAILURE() << "no figure " << set << " " << model << " " << split << " " << reduction << " "
+                << interval << " " << quantity;
+  return 1e9;
+}
+
+double by_default(const std::string& set, const std::string& model, const std::string& interval,
+                  const std::string& q) {
+  return value(set, model, "foot_contact", "cop_prior", interval, q);
+}
+double least_effort(const std::string& set, const std::string& model, const std::string& interval,
+                    const std::string& q) {
+  return value(set, model, "min_effort", "none", interval, q);
+}
+
+class BothModels : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BothModels, EachFootsCopStaysOnItsFoot) {  // issue: wherever it carries > 5 % BW
+  for (const char* set : {"winter_a", "td_child"})
+    for (const char* foot : {"cop_r_off_foot_max", "cop_l_off_foot_max"})
+      EXPECT_LE(by_default(set, GetParam(), "cycle", foot), 0.02) << set << " " << foot;
+}
+
+TEST_P(BothModels, SingleSupportMomentsComeNearerThePlate) {
+  // Winter A: 0.59 / 0.41 / 0.33 N m/kg -> 0.28 / 0.24 / 0.26 (foot7); the child: 1.81 / 1.28 /
+  // 0.81 -> 0.31 / 0.40 / 0.56 (right). Issue goal 0.25 at every joint: reached at Winter's knee.
+  const auto& m = GetParam();
+  for (const char* set : {"winter_a", "td_child"})
+    for (const char* j : {"ankle_r", "knee_r", "hip_r"})
+      EXPECT_LT(by_default(set, m, "single_support", j),
+                0.85 * least_effort(set, m, "single_support", j))
+          << set << " " << j;
+  for (const char* j : {"ankle_l", "knee_l", "hip_l"})
+    EXPECT_LT(by_default("td_child", m, "single_support", j),
+              0.85 * least_effort("td_child", m, "single_support", j))
+        << j;
+  EXPECT_LE(by_default("winter_a", m, "single_support", "ankle_r"), 0.30);  // guard (0.278)
+  EXPECT_LE(by_default("winter_a", m, "single_support", "knee_r"), 0.25);   // issue
+}
+
+TEST_P(BothModels, TheCorrectionAlsoMendsTheHorizontalForce) {
+  // The correction is fitted to the centre of pressure only; the fore-aft GRF it changes is an
+  // independent check of it (Winter 0.056 -> 0.043 BW, the child 0.161 -> 0.043).
+  const auto& m = GetParam();
+  for (const char* set : {"winter_a", "td_child", "winter1991"})
+    EXPECT_LT(by_default(set, m, "single_support", "grf_r_fx"),
+              least_effort(set, m, "single_support", "grf_r_fx"))
+        << set;
+}
+
+TEST_P(BothModels, DoubleSupportPerFootAgainstLeastEffort) {
+  const auto& m = GetParam();
+  // Better where the default is: Winter's right foot, the child's right foot, horizontal forces.
+  EXPECT_LT(by_default("winter_a", m, "double_support", "grf_r_fy"),
+            0.75 * least_effort("winter_a", m, "double_support", "grf_r_fy"));
+  EXPECT_LT(by_default("td_child", m, "double_support", "grf_r_fy"),
+            0.85 * least_effort("td_child", m, "double_support", "grf_r_fy"));
+  for (const char* set : {"td_child", "winter1991"})
+    EXPECT_LT(by_default(set, m, "double_support", "grf_l_fx"),
+              least_effort(set, m, "double_support", "grf_l_fx"))
+        << set;
+  // Guards: the child's left foot and Winter's 1991 mean, vertical, are not better (0.269 against
+  // 0.259, 0.556 against 0.540 BW): the issue's "beats least effort on each" is not met there.
+  EXPECT_LE(by_default("td_child", m, "double_support", "grf_l_fy"), 0.28);
+  EXPECT_LE(by_default("winter1991", m, "double_support", "grf_r_fy"), 0.57);
+}
+
+TEST_P(BothModels, PlantarflexorPeak) {
+  // Issue: within 15 % of the plate's. Reached on the child's right side (1.02); Winter 1.28
+  // (from 1.65), the child's left 1.35 (guards). Winter 1991 has no moments.
+  const auto& m = GetParam();
+  EXPECT_NEAR(by_default("td_child", m, "stance", "ankle_r_peak_ratio"), 1.0, 0.15);
+  EXPECT_LE(by_default("winter_a", m, "stance", "ankle_r_peak_ratio"), 1.30);
+  EXPECT_LE(by_default("td_child", m, "stance", "ankle_l_peak_ratio"), 1.37);
+}
+
+TEST_P(BothModels, MomentRatesAgainstTheForcePlates) {
+  // The physiological rate is the fastest change the labs' own moments show between neighbouring
+  // samples (Winter A and the child: ankle 40, knee 17, hip 40 N m/kg/s). The default's fastest
+  // changes are 1.4-2.8 times that (guards, the issue's limit not reached; README).
+  const auto& m = GetParam();
+  const auto measured = [&](const char* j) {
+    return std::max(by_default("winter_a", m, "cycle", std::string("measured_max_rate_") + j),
+                    by_default("td_child", m, "cycle", std::string("measured_max_rate_") + j));
+  };
+  EXPECT_NEAR(measured("ankle"), 40.0, 1.0);
+  EXPECT_NEAR(measured("knee"), 17.1, 1.0);
+  for (const char* set : {"winter_a", "td_child"}) {
+    EXPECT_LE(by_default(set, m, "cycle", "max_rate_ankle"), 2.8 * measured("ankle")) << set;
+    EXPECT_LE(by_default(set, m, "cycle", "max_rate_knee"), 3.0 * measured("knee")) << set;
+    EXPECT_LE(by_default(set, m, "cycle", "max_rate_hip"), 2.2 * measured("hip")) << set;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, BothModels, ::testing::Values("paper6", "foot7"));
+
+}  // namespace
