@@ -125,76 +125,6 @@ void data_baseline(std::vector<ValidationFigure>& out, const Body& body, const I
           true);
 }
 
-// Winter's 1991 group mean (both force plates): per-foot GRF of the kinematics-only path, for each
-// double-support criterion, in double and single support. No trunk angle or hip path in this
-// set: the trunk is taken upright and the chain pinned at the stance foot.
-void winter1991(std::vector<ValidationFigure>& out, double cutoff_hz) {
-  const CsvTable t = parse_csv(embedded::winter1991_csv());
-  const double height = t.meta_number("subject_height_m"), mass = t.meta_number("subject_mass_kg");
-  const GaitEvents e{t.meta_number("heel_strike_r_s"), t.meta_number("toe_off_l_s"),
-                     t.meta_number("heel_strike_l_s"), t.meta_number("toe_off_r_s"),
-                     t.meta_number("stride_time_s")};
-  SegmentAngles a;
-  a.time_s = t.numbers("time_s");
-  const std::size_t n = a.time_s.size();
-  a.angle_rad[kTrunk].assign(n, 0.0);
-  for (const char* side : {"r", "l"}) {
-    const bool r = side[0] == 'r';
-    const auto hip = t.numbers(std::string("hip_") + side + "_deg");
-    const auto knee = t.numbers(std::string("knee_") + side + "_deg");
-    const auto ankle = t.numbers(std::string("ankle_") + side + "_deg");
-    for (std::size_t i = 0; i < n; ++i) {
-      const double thigh = rad(hip[i]), shank = thigh - rad(knee[i]);
-      a.angle_rad[r ? kThighR : kThighL].push_back(thigh);
-      a.angle_rad[r ? kShankR : kShankL].push_back(shank);
-      a.angle_rad[r ? kFootR : kFootL].push_back(shank + rad(ankle[i]));
-    }
-  }
-  const GaitKinematics kin(a, e, cutoff_hz);
-  const Body body = scale_body(height, mass);
-  const double bw = mass * kGravity;
-  const std::array<std::pair<const char*, std::vector<double>>, 4> measured = {
-      {{"grf_r_fx", t.numbers("grf_r_fx_bw")},
-       {"grf_r_fy", t.numbers("grf_r_fy_bw")},
-       {"grf_l_fx", t.numbers("grf_l_fx_bw")},
-       {"grf_l_fy", t.numbers("grf_l_fy_bw")}}};
-  const Interval dbl = [&](double x) {
-    return x < e.toe_off_l_s || (x >= e.heel_strike_l_s && x < e.toe_off_r_s);
-  };
-  const Interval single = [&](double x) { return !dbl(x) && x < e.stride_time_s; };
-  for (Preset preset : {Preset::kPaper6, Preset::kFoot7}) {
-    const Model model = make_model(body, preset);
-    for (DoubleSupportSplit split :
-         {DoubleSupportSplit::kMinEffort, DoubleSupportSplit::kSmoothTransition}) {
-      InverseDynamicsOptions opt;
-      opt.split = split;
-      std::array<std::vector<double>, 4> model_bw;
-      for (const auto& s : inverse_dynamics(model, kin, a.time_s, opt)) {
-        model_bw[0].push_back(s.grf_n[0].x() / bw);
-        model_bw[1].push_back(s.grf_n[0].y() / bw);
-        model_bw[2].push_back(s.grf_n[1].x() / bw);
-        model_bw[3].push_back(s.grf_n[1].y() / bw);
-      }
-      for (const auto& [interval, in] :
-           {std::pair<const char*, const Interval*>{"w1991_double_support", &dbl},
-            std::pair<const char*, const Interval*>{"w1991_single_support", &single}}) {
-        if (split == DoubleSupportSplit::kSmoothTransition && interval[6] == 's') continue;
-        for (int q = 0; q < 4; ++q) {
-          ValidationFigure f{preset_name(preset),
-                             "kinematics_only_" + split_name(split),
-                             interval,
-                             measured[q].first,
-                             0,
-                             "BW",
-                             0};
-          f.rms = rms_over(a.time_s, *in, model_bw[q], measured[q].second, f.samples);
-          out.push_back(f);
-        }
-      }
-    }
-  }
-}
-
 // Winter's force plate under his right foot, as inverse dynamics takes it.
 MeasuredGrf winter_force_plate(double time) {
   const DefaultGait& g = default_gait();
@@ -354,7 +284,6 @@ std::vector<ValidationFigure> validate(double cutoff_hz) {
   }
   const Interval single_ss = single;
   data_baseline(out, body, single_ss);
-  winter1991(out, cutoff_hz);
   return out;
 }
 

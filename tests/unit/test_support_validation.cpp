@@ -48,7 +48,7 @@ TEST_P(BothModels, EachFootsCopStaysOnItsFoot) {  // issue: wherever it carries 
 
 TEST_P(BothModels, SingleSupportMomentsComeNearerThePlate) {
   // Winter A: 0.59 / 0.41 / 0.33 N m/kg -> 0.28 / 0.24 / 0.26 (foot7); the child: 1.81 / 1.28 /
-  // 0.81 -> 0.31 / 0.40 / 0.56 (right). Issue goal 0.25 at every joint: reached at Winter's knee.
+  // 0.81 -> 0.31 / 0.42 / 0.56 (right). Issue goal 0.25 at every joint: reached at Winter's knee.
   const auto& m = GetParam();
   for (const char* set : {"winter_a", "td_child"})
     for (const char* j : {"ankle_r", "knee_r", "hip_r"})

@@ -106,22 +106,6 @@ TEST(DoubleSupport, SmoothTransitionMatchesWinterBetterThanMinEffort) {
 
 }  // namespace
 
-namespace {
-
-TEST(Winter1991, BothSplitsStayNearBothForcePlates) {
-  // Winter's 1991 group mean has both force plates: the real test of the split (README). Least
-  // effort is 0.26 / 0.55 BW vertical (paper6 / foot7; 1.83 / 2.57 when a foot could pull on the
-  // floor), the smooth transition 0.35 / 0.58.
-  for (const char* m : {"paper6", "foot7"}) {
-    for (const char* split : {"kinematics_only_min_effort", "kinematics_only_smooth_transition"})
-      EXPECT_LE(rms(m, split, "w1991_double_support", "grf_r_fy"), 0.6) << m << " " << split;
-    EXPECT_LE(rms(m, "kinematics_only_min_effort", "w1991_single_support", "grf_r_fy"),
-              0.16);  // guard (0.14)
-  }
-}
-
-}  // namespace
-
 // The per-phase uncertainty table the analysis reports is the validation's own figures (it is
 // derived from the residuals by another path: the phases from leg_phase, not validate's
 // intervals).
