@@ -373,6 +373,22 @@ function gaitSource(r) {
   return `The gait is the uploaded kinematics file's (${subject.height_m.toFixed(2)} m, ${subject.mass_kg.toFixed(1)} kg).`;
 }
 
+// How the moments were obtained where no force plate measured them: the split and the correction.
+function supportMethod(r) {
+  const split = {
+    foot_contact: "least effort within what the feet can transmit (foot contact)",
+    min_effort: "least effort",
+    smooth_transition: "a smooth transition of the trailing foot's force",
+  }[r.model.double_support] || r.model.double_support;
+  const rr = r.model.residual_reduction || { method: "none" };
+  const correction = rr.method === "none"
+    ? "The kinematics are used as measured (no residual reduction)."
+    : `The HAT's fore-aft acceleration was corrected toward where the feet can bear weight ` +
+      `(CoP prior): ${rr.hat_acceleration_correction_rms_m_s2.toFixed(2)} m/s² RMS, moving the ` +
+      `single-support centre of pressure by ${(100 * rr.cop_shift_rms_m).toFixed(1)} cm RMS.`;
+  return `Double support is split by ${split}. ${correction}`;
+}
+
 function fitStatus(fit) {
   if (fit.deadline_hit) return { warn: true, text: "The moment fit hit the server's time limit: no fitted moments are shown." };
   if (fit.method === "none") return { warn: false, text: "No moment fit was asked for: the moments are inverse dynamics only." };
@@ -388,6 +404,7 @@ function render(r) {
   $("results").hidden = false;
   $("gait-source").textContent = gaitSource(r);
   $("gait-source").classList.toggle("notice", r.model.kinematics === "winter_default_gait");
+  $("support-method").textContent = supportMethod(r);
   const fit = fitStatus(r.fit || {});
   $("fit-status").textContent = fit.text;
   $("fit-status").classList.toggle("warning", fit.warn);

@@ -146,6 +146,8 @@ for (const [width, options] of WIDTHS) {
     assert.match(await page.textContent("#gait-source"),
       /^Not this subject's own gait: .*Winter's normal walking .*scaled to 1\.65 m and 65\.0 kg/);
     assert.ok(await page.isVisible("#gait-source.notice"), "the default-gait notice is not highlighted");
+    assert.match(await page.textContent("#support-method"),
+      /^Double support is split by least effort within what the feet can transmit \(foot contact\)\. The HAT's fore-aft acceleration was corrected .* \d+\.\d\d m\/s² RMS/);
     assert.match(await page.textContent("#fit-status"), /^The moment fit \(local\) converged in \d+ evaluations\.$/);
     await shot(page, `result-${width}`);
     for (const section of ["about", "moments", "grf", "stiffness", "tracking"])
