@@ -49,7 +49,7 @@ add_library(og_core STATIC
   core/anthropometry.cpp core/chain.cpp core/chain_evaluation.cpp core/csv_table.cpp
   core/hat_com_calibration.cpp
   core/forward_dynamics.cpp core/moment_fit.cpp core/stiffness.cpp core/gait_cycle.cpp
-  core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/joints.cpp core/model.cpp
+  core/foot_positions.cpp core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/joints.cpp core/model.cpp
   core/newton_euler.cpp core/passive_element.cpp core/periodic_lowpass.cpp core/quasi_stiffness.cpp
   ${EMBED_OUT})
 target_include_directories(og_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core)
@@ -57,7 +57,7 @@ target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads
 
 add_library(og_api STATIC
   api/default_gait.cpp api/json_mapping.cpp api/kinematics_text.cpp api/names.cpp
-  api/pipeline.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp)
+  api/opensim_convention.cpp api/text_table.cpp api/grf_text.cpp api/plate_grf.cpp api/pipeline.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp)
 target_link_libraries(og_api PUBLIC og_core nlohmann_json::nlohmann_json)
 
 set(OPENAPI_OUT ${CMAKE_BINARY_DIR}/generated/embedded_openapi.cpp)

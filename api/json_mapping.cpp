@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/vec2.hpp"
+#include "grf_text.hpp"
 #include "kinematics_text.hpp"
 #include "moment_uncertainty.hpp"
 #include "names.hpp"
@@ -301,7 +302,13 @@ KinematicsInput parse_kinematics_file(const json& j, const std::string& format) 
   if (j.contains("stride_time_s"))
     fail("kinematics.stride_time_s",
          "'kinematics.stride_time_s' goes with a percent_gait_cycle column, not a .mot file");
-  return parse_kinematics_mot(content);
+  std::optional<OpenSimConvention> convention;
+  if (j.contains("convention")) {
+    convention = parse_convention(text(j["convention"], "kinematics.convention"));
+    if (!convention)
+      fail("kinematics.convention", "'kinematics.convention' must be gait2392 or rajagopal");
+  }
+  return parse_kinematics_mot(content, convention);
 }
 
 KinematicsInput parse_kinematics(const json& j) {
@@ -310,10 +317,13 @@ KinematicsInput parse_kinematics(const json& j) {
   only_keys(
       j, path,
       {"format", "time_s", "percent_gait_cycle", "stride_time_s", "angles_deg", "hip_position_m",
-       "left_hip_position_m", "marker_lengths_m", "events", "text", "stride_index"});
+       "left_hip_position_m", "marker_lengths_m", "events", "text", "stride_index", "convention"});
   const std::string format =
       j.contains("format") ? text(j["format"], "kinematics.format") : "segment_angles";
   KinematicsInput k;
+  if (j.contains("convention") && format != "mot" && format != "sto")
+    fail("kinematics.convention",
+         "'kinematics.convention' (an OpenSim model family) goes with format mot or sto");
   if (format == "segment_angles" || format == "joint_angles") {
     k = parse_kinematics_arrays(j, format);
   } else if (format == "csv" || format == "mot" || format == "sto") {
@@ -361,6 +371,31 @@ GrfInput parse_grf_side(const json& j, const std::string& path) {
     if (v->size() != g.percent_gait_cycle.size())
       fail(path, "every series of '" + path + "' must have as many samples as percent_gait_cycle");
   return g;
+}
+
+// A force-plate file (api/grf_text): OpenSim external loads, and optionally which plate is whose.
+PlateGrfInput parse_grf_file(const json& g) {
+  only_keys(g, "grf", {"format", "text", "plate_to_foot"});
+  const std::string format = text(g["format"], "grf.format");
+  if (format != "mot" && format != "sto")
+    fail("grf.format", "'grf.format' must be mot or sto (or leave it out and give grf.right/left)");
+  if (!g.contains("text"))
+    fail("grf.text", "'grf.text' (the file's content) is required with grf.format",
+         "missing_field");
+  PlateGrfInput p = parse_grf_mot(text(g["text"], "grf.text"));
+  if (g.contains("plate_to_foot")) {
+    const json& m = object_at(g["plate_to_foot"], "grf.plate_to_foot");
+    for (const auto& [plate, foot] : m.items()) {
+      const std::string field = join("grf.plate_to_foot", plate);
+      const std::string f = text(foot, field);
+      if (f != "right" && f != "left" && f != "none")
+        fail(field, quoted(field) + " must be right, left or none");
+      p.plate_to_foot[plate] = f == "none"    ? std::nullopt
+                               : f == "right" ? std::optional<Side>(Side::kRight)
+                                              : std::optional<Side>(Side::kLeft);
+    }
+  }
+  return p;
 }
 
 int integer(const json& j, const std::string& field, double lo, double hi) {
@@ -510,6 +545,19 @@ json force_json(const ForceSeries& f, double bw) {
           {"cop_x_m", series_or_null(f.cop_rel_ankle_x_m)}};
 }
 
+// Which foot each loaded interval of a force plate went to.
+json plates_json(const std::vector<PlateAssignment>& plates) {
+  json out = json::array();
+  for (const auto& p : plates)
+    out.push_back({{"plate", p.plate},
+                   {"foot", p.foot ? (*p.foot == Side::kRight ? "right" : "left") : "none"},
+                   {"decided_by", p.decided_by},
+                   {"start_s", p.start_s},
+                   {"end_s", p.end_s},
+                   {"mean_distance_from_foot_m", p.mean_distance_m}});
+  return out;
+}
+
 }  // namespace
 
 AnalysisRequest parse_request(const json& body) {
@@ -521,9 +569,17 @@ AnalysisRequest parse_request(const json& body) {
   if (body.contains("kinematics")) r.kinematics = parse_kinematics(body["kinematics"]);
   if (body.contains("grf")) {
     const json& g = object_at(body["grf"], "grf");
-    only_keys(g, "grf", {"right", "left"});
-    if (g.contains("right")) r.grf[0] = parse_grf_side(g["right"], "grf.right");
-    if (g.contains("left")) r.grf[1] = parse_grf_side(g["left"], "grf.left");
+    if (g.contains("format")) {
+      r.grf_plates = parse_grf_file(g);
+      if (!r.kinematics)
+        fail("grf.format",
+             "a force-plate file needs the kinematics recorded with it ('kinematics'): the plates' "
+             "centres of pressure are in the lab frame and their times on the lab's clock");
+    } else {
+      only_keys(g, "grf", {"right", "left"});
+      if (g.contains("right")) r.grf[0] = parse_grf_side(g["right"], "grf.right");
+      if (g.contains("left")) r.grf[1] = parse_grf_side(g["left"], "grf.left");
+    }
   }
   if (body.contains("options")) r.options = parse_options(body["options"]);
   return r;
@@ -832,6 +888,11 @@ json to_json(const AnalysisResult& r) {
   out["kinematics"] = {{"reference", reference_angles}};
   if (!r.stride.ignored_columns.empty())
     out["kinematics"]["ignored_columns"] = r.stride.ignored_columns;
+  if (!r.stride.convention_used.empty()) {
+    out["kinematics"]["convention_used"] = r.stride.convention_used;
+    out["kinematics"]["convention_decided_by"] = r.stride.convention_decided_by;
+    out["kinematics"]["convention_evidence"] = r.stride.convention_evidence;
+  }
   json fit = {{"method", fit_method_name(r.fit_options.method)},
               {"deadline_hit", r.deadline_hit},
               {"evaluation_cap_hit", r.evaluation_cap_hit}};
@@ -900,6 +961,7 @@ json to_json(const AnalysisResult& r) {
   out["grf"] = {{"right", force_json(r.grf_right, bw)},
                 {"left", force_json(r.grf_left, bw)},
                 {"total", force_json(r.grf_total, bw)}};
+  if (!r.plates.empty()) out["grf"]["plates"] = plates_json(r.plates);
   out["model"] = {{"preset", preset_name(r.model)},
                   {"double_support", split_name(r.double_support)},
                   {"subject", {{"height_m", r.height_m}, {"mass_kg", r.body_mass_kg}}},

@@ -7,6 +7,8 @@
 #include <map>
 
 #include "core/vec2.hpp"
+#include "opensim_convention.hpp"
+#include "text_table.hpp"
 
 namespace og::api {
 namespace {
@@ -21,29 +23,16 @@ const std::vector<std::string> kSegmentSet = {"trunk",   "thigh_r", "shank_r", "
 const std::vector<std::string> kJointSet = {"trunk", "hip_r",  "knee_r", "ankle_r",
                                             "hip_l", "knee_l", "ankle_l"};
 
+using text::at_cell;
+using text::at_line;
+using text::Line;
+using text::num;
+using text::Table;
+using text::trim;
+
 [[noreturn]] void fail(const std::string& where, const std::string& message,
                        const std::string& code = "invalid_value") {
-  throw RequestError(code, kField, where + ": " + message);
-}
-
-// Shortest text that reads back as v.
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string at_line(int line) { return "line " + std::to_string(line); }
-
-std::string at_cell(int line, std::size_t column, const std::string& name) {
-  return at_line(line) + ", column " + std::to_string(column + 1) + " (" + name + ")";
-}
-
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(b, e - b + 1));
+  text::fail(kField, where, message, code);
 }
 
 bool contains(const std::vector<std::string>& v, const std::string& x) {
@@ -56,27 +45,6 @@ std::string joined(const std::vector<std::string>& v) {
   return out;
 }
 
-struct Line {
-  int number;  // 1-based
-  std::string text;
-};
-
-// The text's lines (without '\r'), numbered, and without a leading UTF-8 byte order mark.
-std::vector<Line> lines_of(std::string_view text) {
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  std::vector<Line> out;
-  std::size_t pos = 0;
-  for (int n = 1; pos <= text.size(); ++n) {
-    auto end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view l = text.substr(pos, end - pos);
-    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
-    out.push_back({n, std::string(l)});
-    pos = end + 1;
-  }
-  return out;
-}
-
 std::vector<std::string> split_commas(const std::string& line) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -86,60 +54,6 @@ std::vector<std::string> split_commas(const std::string& line) {
     if (comma == std::string::npos) return out;
     start = comma + 1;
   }
-}
-
-std::vector<std::string> split_blanks(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t pos = 0;
-  while (true) {
-    const auto b = line.find_first_not_of(" \t", pos);
-    if (b == std::string::npos) return out;
-    const auto e = line.find_first_of(" \t", b);
-    out.push_back(line.substr(b, e == std::string::npos ? std::string::npos : e - b));
-    if (e == std::string::npos) return out;
-    pos = e;
-  }
-}
-
-double cell_number(const std::string& cell, const std::string& where) {
-  if (cell.empty()) fail(where, "the cell is empty");
-  const char* first = cell.data() + (cell[0] == '+' ? 1 : 0);
-  const char* last = cell.data() + cell.size();
-  double v = 0;
-  const auto [end, ec] = std::from_chars(first, last, v);
-  if (ec != std::errc() || end != last || !std::isfinite(v))
-    fail(where, "'" + cell + "' is not a number");
-  return v;
-}
-
-// A table of numbers read row by row, with the checks both formats share.
-struct Table {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> columns;
-  std::vector<int> row_lines;
-};
-
-void add_row(Table& t, const std::vector<std::string>& cells, int line, std::size_t time_column) {
-  if (cells.size() != t.names.size())
-    fail(at_line(line), std::to_string(cells.size()) + " cells, but the header has " +
-                            std::to_string(t.names.size()) + " columns");
-  for (std::size_t c = 0; c < cells.size(); ++c)
-    t.columns[c].push_back(cell_number(cells[c], at_cell(line, c, t.names[c])));
-  const auto& time = t.columns[time_column];
-  if (time.size() > 1 && !(time.back() > time[time.size() - 2]))
-    fail(at_cell(line, time_column, t.names[time_column]),
-         "time must be strictly increasing: " + num(time.back()) + " follows " +
-             num(time.end()[-2]) + " (line " + std::to_string(t.row_lines.back()) + ")");
-  t.row_lines.push_back(line);
-}
-
-// A well-formed file that is too short to hold a stride: 422, as a file without a complete one.
-void check_rows(const Table& t) {
-  if (t.row_lines.size() < kMinRows)
-    throw RequestError("too_few_samples", kField,
-                       "the file: " + std::to_string(t.row_lines.size()) + " data rows; at least " +
-                           std::to_string(kMinRows) + " are needed",
-                       ErrorKind::kUnprocessable);
 }
 
 // Every value of a column within [lo, hi], named by line and column when not.
@@ -236,46 +150,13 @@ CsvHeader read_csv_header(const Line& line) {
   return h;
 }
 
-// What an OpenSim header says, and where the row of labels is.
-struct MotHeader {
-  bool in_degrees = true;
-  std::optional<long> n_rows;
-  std::size_t label_index = 0;  // into the lines
-};
-
-MotHeader read_mot_header(const std::vector<Line>& lines) {
-  MotHeader h;
-  std::optional<bool> in_degrees;
-  std::size_t i = 0;
-  for (; i < lines.size() && trim(lines[i].text) != "endheader"; ++i) {
-    const std::string l = trim(lines[i].text);
-    const auto eq = l.find('=');
-    if (eq == std::string::npos) continue;  // free text, e.g. "Units are S.I. units ..."
-    const std::string key = trim(std::string_view(l).substr(0, eq));
-    std::string value = trim(std::string_view(l).substr(eq + 1));
-    for (char& ch : value) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (key == "inDegrees") {
-      if (value != "yes" && value != "no")
-        fail(at_line(lines[i].number), "inDegrees must be yes or no, not '" + value + "'");
-      in_degrees = value == "yes";
-    } else if (key == "nRows") {
-      h.n_rows = static_cast<long>(cell_number(value, at_line(lines[i].number) + " (nRows)"));
-    }
-  }
-  if (i == lines.size())
-    fail("the file",
-         "no 'endheader' line: an OpenSim .mot/.sto file starts with a header that ends with "
-         "'endheader'",
-         "missing_column");
-  // Guessing would be off by a factor of 57 in every angle.
-  if (!in_degrees)
-    fail("the header (lines 1-" + std::to_string(lines[i].number) + ")",
+// The header, which must say the angle unit: guessing would be off by a factor of 57 in every
+// angle.
+text::OpenSimHeader read_mot_header(const std::vector<Line>& lines) {
+  text::OpenSimHeader h = text::read_opensim_header(kField, lines);
+  if (!h.in_degrees)
+    fail("the header (lines 1-" + std::to_string(h.endheader_line) + ")",
          "no inDegrees=yes or inDegrees=no line, so the angle unit is unknown", "missing_column");
-  h.in_degrees = *in_degrees;
-  for (++i; i < lines.size() && trim(lines[i].text).empty(); ++i) {
-  }
-  if (i == lines.size()) fail("the file", "no row of labels after 'endheader'", "missing_column");
-  h.label_index = i;
   return h;
 }
 
@@ -291,7 +172,7 @@ std::string coordinate_name(const std::string& label) {
 }  // namespace
 
 KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double> stride_time_s) {
-  const auto lines = lines_of(text);
+  const auto lines = text::lines_of(text);
   const auto skippable = [](const std::string& l) {
     const std::string s = trim(l);
     return s.empty() || s[0] == '#';
@@ -309,8 +190,8 @@ KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double
   t.columns.resize(t.names.size());
   for (++i; i < lines.size(); ++i)
     if (!skippable(lines[i].text))
-      add_row(t, split_commas(lines[i].text), lines[i].number, h.time_column);
-  check_rows(t);
+      text::add_row(kField, t, split_commas(lines[i].text), lines[i].number, h.time_column);
+  text::check_rows(kField, t, kMinRows);
 
   KinematicsInput k;
   k.format = h.set == &kSegmentSet ? AngleFormat::kSegmentAngles : AngleFormat::kJointAngles;
@@ -354,25 +235,27 @@ KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double
   return k;
 }
 
-KinematicsInput parse_kinematics_mot(std::string_view text) {
-  const auto lines = lines_of(text);
-  const MotHeader header = read_mot_header(lines);
+KinematicsInput parse_kinematics_mot(std::string_view text,
+                                     std::optional<OpenSimConvention> convention) {
+  const auto lines = text::lines_of(text);
+  const text::OpenSimHeader header = read_mot_header(lines);
   std::size_t i = header.label_index;
   const int label_line = lines[i].number;
 
   // The labels.
   Table t;
   std::map<std::string, std::size_t> column_of;
-  std::vector<std::string> ignored;
+  std::vector<std::string> ignored, coordinates;
   const std::vector<std::string> required = {"time",         "pelvis_tilt",   "hip_flexion_r",
                                              "knee_angle_r", "ankle_angle_r", "hip_flexion_l",
                                              "knee_angle_l", "ankle_angle_l"};
   const std::vector<std::string> optional = {"lumbar_extension", "pelvis_tx", "pelvis_ty",
                                              "pelvis_rotation"};
-  for (const std::string& label : split_blanks(lines[i].text)) {
+  for (const std::string& label : text::split_blanks(lines[i].text)) {
     const std::size_t c = t.names.size();
     t.names.push_back(label);
     const std::string name = coordinate_name(label);
+    coordinates.push_back(name);
     if (!contains(required, name) && !contains(optional, name)) {
       ignored.push_back(label);
       continue;
@@ -394,17 +277,10 @@ KinematicsInput parse_kinematics_mot(std::string_view text) {
          "missing_column");
 
   // The rows.
-  t.columns.resize(t.names.size());
-  for (++i; i < lines.size(); ++i)
-    if (!trim(lines[i].text).empty())
-      add_row(t, split_blanks(lines[i].text), lines[i].number, column_of["time"]);
-  check_rows(t);
-  if (header.n_rows && *header.n_rows != static_cast<long>(t.row_lines.size()))
-    fail("the file", "the header says nRows=" + std::to_string(*header.n_rows) + " but there are " +
-                         std::to_string(t.row_lines.size()) + " data rows (truncated?)");
+  text::read_opensim_rows(kField, lines, header, t, column_of["time"], kMinRows);
 
   // Rotations to degrees (translations stay in m), and the sagittal conversion.
-  const double to_deg = header.in_degrees ? 1.0 : 180.0 / kPi;
+  const double to_deg = *header.in_degrees ? 1.0 : 180.0 / kPi;
   const auto deg_column = [&](const std::string& n) {
     std::vector<double> v = t.columns[column_of[n]];
     for (double& x : v) x *= to_deg;
@@ -430,10 +306,23 @@ KinematicsInput parse_kinematics_mot(std::string_view text) {
   const auto lumbar =
       column_of.contains("lumbar_extension") ? deg_column("lumbar_extension") : zeros;
 
+  // The knees tell gait2392 (flexion negative) from Rajagopal (flexion positive) files apart.
+  std::vector<KneeColumn> knees;
+  for (const char* name : {"knee_angle_r", "knee_angle_l"})
+    knees.push_back(
+        {t.names[column_of[name]], static_cast<int>(column_of[name]) + 1, deg_column(name)});
+  const ConventionChoice choice =
+      decide_convention(convention, header.lines, coordinates, knees, kField);
+  const double flexion_sign = knee_flexion_sign(choice.convention);
+
   // OpenSim rotations are all about +z, counter-clockwise + in our sagittal view, as our angles:
-  // trunk = pelvis_tilt + lumbar_extension, thigh = pelvis_tilt + hip_flexion, shank = thigh +
-  // knee_angle (knee_angle = -flexion), foot = shank + ankle_angle (+ = dorsiflexion).
+  // trunk = pelvis_tilt + lumbar_extension, thigh = pelvis_tilt + hip_flexion, shank = thigh -
+  // knee flexion, foot = shank + ankle_angle (+ = dorsiflexion).
   KinematicsInput k;
+  k.convention_used = convention_name(choice.convention);
+  k.convention_decided_by = convention_source_name(choice.source);
+  k.convention_evidence = choice.evidence;
+  k.warnings = choice.warnings;
   k.format = AngleFormat::kSegmentAngles;
   k.recording = true;
   k.time_s = t.columns[column_of["time"]];
@@ -448,7 +337,7 @@ KinematicsInput parse_kinematics_mot(std::string_view text) {
     auto& foot = k.angles_deg[std::string("foot") + side];
     for (std::size_t r = 0; r < hip.size(); ++r) {
       thigh.push_back(pelvis[r] + hip[r]);
-      shank.push_back(thigh.back() + knee[r]);
+      shank.push_back(thigh.back() - flexion_sign * knee[r]);
       foot.push_back(shank.back() + ankle[r]);
     }
   }

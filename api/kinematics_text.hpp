@@ -7,6 +7,7 @@
 #include <optional>
 #include <string_view>
 
+#include "opensim_convention.hpp"
 #include "types.hpp"
 
 namespace og::api {
@@ -28,6 +29,9 @@ KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double
 // sample. Needs time, pelvis_tilt, hip_flexion_r/l, knee_angle_r/l and ankle_angle_r/l; uses
 // lumbar_extension, pelvis_tx and pelvis_ty when present; other coordinates (out of the sagittal
 // plane, or not in the model) are ignored and listed in ignored_columns. Gives segment angles.
-KinematicsInput parse_kinematics_mot(std::string_view text);
+// The knee's sign follows the model family (opensim_convention.hpp): `convention` when given,
+// else what the file says; the choice and its reason are in convention_used/_decided_by.
+KinematicsInput parse_kinematics_mot(std::string_view text,
+                                     std::optional<OpenSimConvention> convention = std::nullopt);
 
 }  // namespace og::api

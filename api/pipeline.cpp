@@ -9,6 +9,7 @@
 #include "default_gait.hpp"
 #include "grf_plausibility.hpp"
 #include "moment_uncertainty.hpp"
+#include "plate_grf.hpp"
 
 namespace og::api {
 namespace {
@@ -91,6 +92,9 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
   ChosenStride c;
   c.origin.events = k.events ? EventsSource::kGiven : EventsSource::kDetected;
   c.origin.ignored_columns = k.ignored_columns;
+  c.origin.convention_used = k.convention_used;
+  c.origin.convention_decided_by = k.convention_decided_by;
+  c.origin.convention_evidence = k.convention_evidence;
   if (!k.recording) {  // one stride by definition: it starts and ends at right heel strikes
     const double t0 = k.time_s.front();
     c.k = k;
@@ -353,15 +357,32 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   for (const auto& p : phases(r.events))
     r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
 
+  // A force-plate file becomes the per-foot series the array form gives.
+  AnalysisRequest with_plates;
+  std::vector<Warning> plate_warnings;
+  if (req.grf_plates) {
+    FeetFromPlates feet = grf_from_plates(*req.grf_plates, kin, table_body, r.stride.start_s,
+                                          req.options.filter_cutoff_hz);
+    with_plates = req;
+    with_plates.grf = std::move(feet.grf);
+    r.plates = std::move(feet.contacts);
+    plate_warnings = std::move(feet.warnings);
+  }
+  const AnalysisRequest& measured_req = req.grf_plates ? with_plates : req;
+
   InverseDynamicsOptions opt;
   opt.split = req.options.double_support;
-  opt.measured = measured_grf(req, stride);
+  opt.measured = measured_grf(measured_req, stride);
   for (double t : r.time_s) {
     const KinematicSample ks = kin.at(t);
     for (int s = 0; s < kSegmentCount; ++s) r.reference_angle_rad[s].push_back(ks.q[s]);
   }
   const GaitAtSamples gait{r.events, r.time_s, r.reference_angle_rad};
-  r.warnings = check_measured_grf(req, gait, body, opt.measured);
+  r.warnings = check_measured_grf(measured_req, gait, body, opt.measured);
+  r.warnings.insert(r.warnings.begin(), plate_warnings.begin(), plate_warnings.end());
+  if (req.kinematics)
+    r.warnings.insert(r.warnings.begin(), req.kinematics->warnings.begin(),
+                      req.kinematics->warnings.end());
   const auto id = inverse_dynamics(model, kin, r.time_s, opt);
   for (auto& w : check_predicted_cop(gait, body, id)) r.warnings.push_back(std::move(w));
   for (const auto& s : id) {

@@ -76,6 +76,10 @@ struct KinematicsInput {
   bool recording = false;
   std::optional<int> stride_index;
   std::vector<std::string> ignored_columns;  // .mot coordinates the planar model does not use
+  // .mot: the OpenSim model family whose signs were used (gait2392, rajagopal), what decided it
+  // (given, header, coordinate_set, knee_sign, default) and the evidence in words.
+  std::string convention_used, convention_decided_by, convention_evidence;
+  std::vector<Warning> warnings;  // suspicious but readable, found while reading the input
 };
 
 enum class EventsSource { kDefaultGait, kGiven, kDetected };
@@ -87,11 +91,36 @@ struct StrideOrigin {
   std::optional<int> index;  // detected in a recording: which complete stride
   int complete_strides = 0;  // detected in a recording: how many there were
   std::vector<std::string> ignored_columns;
+  std::string convention_used, convention_decided_by, convention_evidence;  // .mot only
 };
 
 // A measured ground reaction for one foot, over any part of the cycle.
 struct GrfInput {
   std::vector<double> percent_gait_cycle, fx_n, fy_n, cop_rel_ankle_x_m, cop_rel_ankle_y_m;
+};
+
+// One force plate of an OpenSim external-loads file, in the file's global (lab) frame: the force
+// of the ground on whatever stands on it and its point of application (m), at the file's times.
+struct PlateSeries {
+  std::string name;  // the columns' stem: "ground_force", "1_ground_force", "l_ground_force"
+  std::vector<double> fx_n, fy_n, cop_x_m, cop_y_m;
+};
+
+// A force-plate file with its plates named, and how they map to feet (empty: from the kinematics).
+struct PlateGrfInput {
+  std::vector<double> time_s;  // in the kinematics' time base
+  std::vector<PlateSeries> plates;
+  std::vector<std::string> ignored_columns;  // torques, out-of-plane components, unknown columns
+  std::map<std::string, std::optional<Side>> plate_to_foot;  // nullopt: the plate is not used
+};
+
+// One loaded interval of a plate within the analysed stride, the foot it was given to, and why.
+struct PlateAssignment {
+  std::string plate;
+  std::optional<Side> foot;       // nullopt: mapped to none
+  std::string decided_by;         // "given" (grf.plate_to_foot) or "nearest_foot"
+  double start_s = 0, end_s = 0;  // in the stride's time (0 = its right heel strike)
+  double mean_distance_m = 0;     // the CoP's mean fore-aft distance from that foot's centre
 };
 
 struct AnalysisOptions {
@@ -121,6 +150,7 @@ struct AnalysisRequest {
   SubjectInput subject;
   std::optional<KinematicsInput> kinematics;
   std::array<std::optional<GrfInput>, 2> grf;  // [right, left]
+  std::optional<PlateGrfInput> grf_plates;     // instead of grf: a force-plate file
   AnalysisOptions options;
 };
 
@@ -153,6 +183,7 @@ struct AnalysisResult {
   std::array<std::vector<double>, kJointCount> moments_nm;
   std::array<std::vector<bool>, 2> bottom_up;  // per foot: sample solved from measured GRF
   ForceSeries grf_right, grf_left, grf_total;
+  std::vector<PlateAssignment> plates;  // with a force-plate file
   std::optional<ReferenceOut> reference;
   // How far the moments can be trusted (moment_uncertainty.hpp): per sample and joint, and its
   // RMS over each leg's stance per joint kind (ankle, knee, hip).

@@ -44,11 +44,13 @@ KinematicSample GaitKinematics::at(double t) const {
     s.has_hip = true;
     for (int side = 0; side < 2; ++side) {
       if (side == 1 && hip_.size() == 2) {  // the right hip stands for both
+        s.hip_pos_m[1] = s.hip_pos_m[0];
         s.hip_vel_m_s[1] = s.hip_vel_m_s[0];
         s.hip_acc_m_s2[1] = s.hip_acc_m_s2[0];
         break;
       }
       const auto x = hip_[2 * side].at(t), y = hip_[2 * side + 1].at(t);
+      s.hip_pos_m[side] = Vec2(x.value, y.value);
       s.hip_vel_m_s[side] = Vec2(x.rate, y.rate);
       s.hip_acc_m_s2[side] = Vec2(x.accel, y.accel);
     }

@@ -29,6 +29,7 @@ struct SegmentAngles {
 struct KinematicSample {
   std::array<double, kSegmentCount> q, qd, qdd;  // rad, rad/s, rad/s^2
   bool has_hip = false;
+  std::array<Vec2, 2> hip_pos_m{Vec2(0, 0), Vec2(0, 0)};    // [right, left], when has_hip
   std::array<Vec2, 2> hip_vel_m_s{Vec2(0, 0), Vec2(0, 0)};  // [right, left], when has_hip
   std::array<Vec2, 2> hip_acc_m_s2{Vec2(0, 0), Vec2(0, 0)};
   Vec2 hat_acc_m_s2{0, 0};  // the point the HAT rides on (HatPath), when has_hip

@@ -8,8 +8,12 @@ Standard library only, so that anyone can regenerate the files byte for byte.
 Both files hold the default gait twice in a row (two strides, the second one exactly the default
 gait's samples), as a recording would:
   winter_gait.csv  joint angles in degrees (docs/model.md §1 signs) and the hip path;
-  winter_gait.mot  the same as an OpenSim inverse-kinematics file (gait2392 coordinate names).
+  winter_gait.mot  the same as an OpenSim inverse-kinematics file (gait2392 coordinate names);
+  winter_gait_grf.mot  Winter's force plate under the right foot, as an OpenSim external-loads
+                   file in the same lab frame and clock: plate 1 carries the first stride's right
+                   stance, plate 2 the second's (his one plate, stepped on once per stride).
 """
+import math
 import csv
 import os
 import sys
@@ -134,12 +138,62 @@ def write_mot(path, meta, rows, period):
         f.write("\n".join(lines) + "\n")
 
 
+def ankle_marker(row):
+    """Winter's ankle marker in the lab: the hip marker, then down the thigh's and shank's marker
+    lines (the segment angles are those lines', the marker lengths their lengths)."""
+    x, y = float(row["hip_x_m"]), float(row["hip_y_m"])
+    for seg in ("thigh_r", "shank_r"):
+        theta = math.radians(float(row[f"{seg}_deg"]))
+        length = float(row[f"{seg}_marker_length_m"])
+        x, y = x + length * math.sin(theta), y - length * math.cos(theta)
+    return x, y
+
+
+GRF_PLATES = ["1_ground_force", "2_ground_force"]
+
+
+def write_grf_mot(path, rows, period):
+    """Each stride's right stance on its own plate: force on the foot (N) and its point of
+    application, the CoP (m, Winter's, relative to his ankle marker, moved into the lab frame)."""
+    n = len(rows) - 1
+    step_x = float(rows[n]["hip_x_m"]) - float(rows[0]["hip_x_m"])
+    cols = ["time"]
+    for p in GRF_PLATES:
+        cols += [f"{p}_{c}" for c in ("vx", "vy", "vz", "px", "py", "pz")]
+    cols += [f"{p.replace('force', 'torque')}_{a}" for p in GRF_PLATES for a in "xyz"]
+    body = []
+    for c in range(STRIDES):
+        for i in range(n + 1 if c == STRIDES - 1 else n):
+            r = rows[i]
+            v = dict.fromkeys(cols[1:], 0.0)
+            # The last sample is the third stride's heel strike, on no plate of this file.
+            if r["ref_grf_r_fy_n"] and not (c == STRIDES - 1 and i == n):
+                ax, ay = ankle_marker(r)
+                p = GRF_PLATES[c]
+                v[f"{p}_vx"], v[f"{p}_vy"] = float(r["ref_grf_r_fx_n"]), float(r["ref_grf_r_fy_n"])
+                v[f"{p}_px"] = ax + c * step_x + float(r["ref_cop_r_rel_ankle_x_m"])
+                v[f"{p}_py"] = ay + float(r["ref_cop_r_rel_ankle_y_m"])
+            t = float(r["time_s"]) + c * period
+            body.append("\t".join([fmt(t, 8)] + [fmt(v[k], 6) for k in cols[1:]]))
+    head = [
+        "winter_gait_grf.mot", "version=1", f"nRows={len(body)}", f"nColumns={len(cols)}",
+        "inDegrees=yes", "",
+        "OrthoGait sample: Winter (2009) Appendix A force plate under the right foot, two strides,",
+        "the same clock and lab frame as winter_gait.mot; made by tools/make_samples.py from",
+        "data/winter_default_gait.csv; do not edit. Plate 1: the first stride's right stance,",
+        "plate 2: the second's. Forces on the foot (N), points of application (m), x forward, y up.",
+        "", "endheader"]
+    with open(path, "w", newline="\n") as f:
+        f.write("\n".join(head + ["\t".join(cols)] + body) + "\n")
+
+
 def main():
     meta, rows = read_default_gait(SRC)
     data, period = repeated(rows)
     os.makedirs(OUT, exist_ok=True)
     write_csv(os.path.join(OUT, "winter_gait.csv"), meta, data, period)
     write_mot(os.path.join(OUT, "winter_gait.mot"), meta, data, period)
+    write_grf_mot(os.path.join(OUT, "winter_gait_grf.mot"), rows, period)
     print(f"wrote {len(data)} samples ({STRIDES} strides) to {OUT}")
 
 

@@ -1,0 +1,33 @@
+#pragma once
+// Force plates in the lab frame turned into the per-foot ground reactions the analysis takes
+// (GrfInput: force and CoP relative to that foot's ankle, over the analysed stride). Each loaded
+// interval of a plate (a contact) goes to a foot: the one grf.plate_to_foot names, or the foot
+// whose centre (midway between heel and toe, from the model's forward kinematics of the motion)
+// lies nearest the CoP over the contact. The forces are low-pass filtered as the kinematics are
+// (the same periodic filter and cutoff over the stride), so that measured forces and modelled
+// accelerations keep the same frequency content; the CoP is filtered through its first moment
+// (fy times the CoP), which stays defined where the foot is unloaded.
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "core/anthropometry.hpp"
+#include "core/gait_kinematics.hpp"
+#include "types.hpp"
+
+namespace og::api {
+
+struct FeetFromPlates {
+  std::array<std::optional<GrfInput>, 2> grf;  // [right, left]; absent: no contact of that foot
+  std::vector<PlateAssignment> contacts;
+  std::vector<Warning> warnings;
+};
+
+// kin: the analysed stride's kinematics (time 0 = its right heel strike, which is stride_start_s
+// in the file's time base); it must carry the hip path, the lab position the legs hang from.
+// RequestError (422 on grf.text) when the file does not overlap the stride or no hip path is
+// known; (400 on grf.plate_to_foot) when the mapping and the file's plates differ.
+FeetFromPlates grf_from_plates(const PlateGrfInput& plates, const GaitKinematics& kin,
+                               const Body& body, double stride_start_s, double cutoff_hz);
+
+}  // namespace og::api

@@ -1,0 +1,144 @@
+#include "text_table.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+
+namespace og::api::text {
+
+std::vector<Line> lines_of(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::vector<Line> out;
+  std::size_t pos = 0;
+  for (int n = 1; pos <= text.size(); ++n) {
+    auto end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view l = text.substr(pos, end - pos);
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    out.push_back({n, std::string(l)});
+    pos = end + 1;
+  }
+  return out;
+}
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+std::vector<std::string> split_blanks(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t pos = 0;
+  while (true) {
+    const auto b = line.find_first_not_of(" \t", pos);
+    if (b == std::string::npos) return out;
+    const auto e = line.find_first_of(" \t", b);
+    out.push_back(line.substr(b, e == std::string::npos ? std::string::npos : e - b));
+    if (e == std::string::npos) return out;
+    pos = e;
+  }
+}
+
+std::string num(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string at_line(int line) { return "line " + std::to_string(line); }
+
+std::string at_cell(int line, std::size_t column, const std::string& name) {
+  return at_line(line) + ", column " + std::to_string(column + 1) + " (" + name + ")";
+}
+
+void fail(const std::string& field, const std::string& where, const std::string& message,
+          const std::string& code) {
+  throw RequestError(code, field, where + ": " + message);
+}
+
+double cell_number(const std::string& field, const std::string& cell, const std::string& where) {
+  if (cell.empty()) fail(field, where, "the cell is empty");
+  const char* first = cell.data() + (cell[0] == '+' ? 1 : 0);
+  const char* last = cell.data() + cell.size();
+  double v = 0;
+  const auto [end, ec] = std::from_chars(first, last, v);
+  if (ec != std::errc() || end != last || !std::isfinite(v))
+    fail(field, where, "'" + cell + "' is not a number");
+  return v;
+}
+
+void add_row(const std::string& field, Table& t, const std::vector<std::string>& cells, int line,
+             std::size_t time_column) {
+  if (cells.size() != t.names.size())
+    fail(field, at_line(line),
+         std::to_string(cells.size()) + " cells, but the header has " +
+             std::to_string(t.names.size()) + " columns");
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    t.columns[c].push_back(cell_number(field, cells[c], at_cell(line, c, t.names[c])));
+  const auto& time = t.columns[time_column];
+  if (time.size() > 1 && !(time.back() > time[time.size() - 2]))
+    fail(field, at_cell(line, time_column, t.names[time_column]),
+         "time must be strictly increasing: " + num(time.back()) + " follows " +
+             num(time.end()[-2]) + " (line " + std::to_string(t.row_lines.back()) + ")");
+  t.row_lines.push_back(line);
+}
+
+void check_rows(const std::string& field, const Table& t, std::size_t min_rows) {
+  if (t.row_lines.size() < min_rows)
+    throw RequestError("too_few_samples", field,
+                       "the file: " + std::to_string(t.row_lines.size()) + " data rows; at least " +
+                           std::to_string(min_rows) + " are needed",
+                       ErrorKind::kUnprocessable);
+}
+
+OpenSimHeader read_opensim_header(const std::string& field, const std::vector<Line>& lines) {
+  OpenSimHeader h;
+  std::size_t i = 0;
+  for (; i < lines.size() && trim(lines[i].text) != "endheader"; ++i) {
+    const std::string l = trim(lines[i].text);
+    h.lines.push_back(l);
+    const auto eq = l.find('=');
+    if (eq == std::string::npos) continue;  // free text, e.g. "Units are S.I. units ..."
+    const std::string key = trim(std::string_view(l).substr(0, eq));
+    std::string value = trim(std::string_view(l).substr(eq + 1));
+    for (char& ch : value) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (key == "inDegrees") {
+      if (value != "yes" && value != "no")
+        fail(field, at_line(lines[i].number), "inDegrees must be yes or no, not '" + value + "'");
+      h.in_degrees = value == "yes";
+    } else if (key == "nRows") {
+      h.n_rows =
+          static_cast<long>(cell_number(field, value, at_line(lines[i].number) + " (nRows)"));
+    }
+  }
+  if (i == lines.size())
+    fail(field, "the file",
+         "no 'endheader' line: an OpenSim .mot/.sto file starts with a header that ends with "
+         "'endheader'",
+         "missing_column");
+  h.endheader_line = lines[i].number;
+  for (++i; i < lines.size() && trim(lines[i].text).empty(); ++i) {
+  }
+  if (i == lines.size())
+    fail(field, "the file", "no row of labels after 'endheader'", "missing_column");
+  h.label_index = i;
+  return h;
+}
+
+void read_opensim_rows(const std::string& field, const std::vector<Line>& lines,
+                       const OpenSimHeader& h, Table& t, std::size_t time_column,
+                       std::size_t min_rows) {
+  t.columns.resize(t.names.size());
+  for (std::size_t i = h.label_index + 1; i < lines.size(); ++i)
+    if (!trim(lines[i].text).empty())
+      add_row(field, t, split_blanks(lines[i].text), lines[i].number, time_column);
+  check_rows(field, t, min_rows);
+  if (h.n_rows && *h.n_rows != static_cast<long>(t.row_lines.size()))
+    fail(field, "the file",
+         "the header says nRows=" + std::to_string(*h.n_rows) + " but there are " +
+             std::to_string(t.row_lines.size()) + " data rows (truncated?)");
+}
+
+}  // namespace og::api::text

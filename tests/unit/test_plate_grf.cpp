@@ -1,0 +1,261 @@
+// Force-plate files (OpenSim external loads in the lab frame) against the per-foot array form:
+// the shipped sample pair (kinematics .mot + GRF .mot) gives the analysis that Winter's force
+// plate gives as arrays relative to his ankle marker, within what filtering and the model's own
+// ankle (rigid segments) change; plates go to the right foot; bad pairs are refused by field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "api/default_gait.hpp"
+#include "api/grf_text.hpp"
+#include "api/json_mapping.hpp"
+#include "api/pipeline.hpp"
+#include "request_helpers.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using og::api::RequestError;
+
+std::string sample(const char* name) {
+  std::ifstream f(fs::path(ORTHOGAIT_SOURCE_DIR) / "data" / "samples" / name);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+const og::api::DefaultGait& winter() { return og::api::default_gait(); }
+
+// The sample's second stride is the default gait's own samples: its events in the files' clock.
+json second_stride_events() {
+  const auto& e = winter().events;
+  const double T = e.stride_time_s;
+  return {{"heel_strike_r_s", T},
+          {"toe_off_l_s", T + e.toe_off_l_s},
+          {"heel_strike_l_s", T + e.heel_strike_l_s},
+          {"toe_off_r_s", T + e.toe_off_r_s},
+          {"stride_time_s", T}};
+}
+
+json request(const json& grf, bool events = true) {
+  json kin = {{"format", "mot"}, {"text", sample("winter_gait.mot")}};
+  if (events) kin["events"] = second_stride_events();
+  json r = {{"subject", {{"height_m", winter().height_m}, {"mass_kg", winter().mass_kg}}},
+            {"kinematics", kin},
+            {"options", {{"fit", {{"method", "none"}}}}}};
+  if (!grf.is_null()) r["grf"] = grf;
+  return r;
+}
+
+json plate_file(const json& extra = json::object()) {
+  json g = {{"format", "mot"}, {"text", sample("winter_gait_grf.mot")}};
+  g.update(extra);
+  return g;
+}
+
+// Winter's force plate as the array form: relative to his ankle marker, NaN (null) off the floor.
+json winter_arrays() {
+  const auto& g = winter();
+  json right;
+  const auto series = [](const std::vector<double>& v) {
+    json a = json::array();
+    for (double x : v) a.push_back(std::isfinite(x) ? json(x) : json(nullptr));
+    return a;
+  };
+  json pct = json::array();
+  for (double t : g.angles.time_s) pct.push_back(100 * t / g.events.stride_time_s);
+  return {{"right",
+           {{"percent_gait_cycle", pct},
+            {"fx_n", series(g.ref_fx_n)},
+            {"fy_n", series(g.ref_fy_n)},
+            {"cop_rel_ankle_x_m", series(g.ref_cop_x_m)},
+            {"cop_rel_ankle_y_m", series(g.ref_cop_y_m)}}}};
+}
+
+using og::test::analysed;
+using og::test::error_of;
+
+double rms(const std::vector<double>& a, const std::vector<double>& b, double scale,
+           const std::vector<bool>& where) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (where[i] && std::isfinite(a[i]) && std::isfinite(b[i]))
+      sum += std::pow((a[i] - b[i]) / scale, 2), ++n;
+  return n ? std::sqrt(sum / n) : 0.0;
+}
+
+TEST(PlateGrf, SampleFilesGiveTheAnalysisOfTheArrays) {
+  const auto arrays = analysed(request(winter_arrays()));
+  const auto file = analysed(request(plate_file()));
+  const auto none = analysed(request(nullptr));
+  ASSERT_EQ(file.plates.size(), 1u);  // plate 1's contact is in the first stride
+  EXPECT_EQ(file.plates[0].plate, "2_ground_force");
+  EXPECT_EQ(file.plates[0].foot, og::Side::kRight);
+  EXPECT_EQ(file.plates[0].decided_by, "nearest_foot");
+  std::vector<bool> stance;
+  for (double t : file.time_s) stance.push_back(t <= file.events.toe_off_r_s);
+  const double kg = winter().mass_kg, bw = kg * og::kGravity;
+  std::printf("right stance, RMS N m/kg (GRF: BW): file vs arrays | kinematics only vs arrays\n");
+  const char* names[] = {"ankle_r", "knee_r", "hip_r"};
+  for (int j = 0; j < 3; ++j) {
+    const double d = rms(file.moments_nm[j], arrays.moments_nm[j], kg, stance);
+    const double d0 = rms(none.moments_nm[j], arrays.moments_nm[j], kg, stance);
+    std::printf("  %-8s %.3f | %.3f\n", names[j], d, d0);
+    EXPECT_LT(d, 0.1) << names[j];
+    EXPECT_LT(d, 0.5 * d0) << names[j] << ": the plate must do what the arrays do";
+  }
+  const double fy = rms(file.grf_right.fy_n, arrays.grf_right.fy_n, bw, stance);
+  const double fx = rms(file.grf_right.fx_n, arrays.grf_right.fx_n, bw, stance);
+  std::printf("  grf_r_fx %.3f\n  grf_r_fy %.3f\n", fx, fy);
+  EXPECT_LT(fy, 0.05);
+  EXPECT_LT(fx, 0.03);
+  EXPECT_TRUE(std::find(file.bottom_up[0].begin(), file.bottom_up[0].end(), true) !=
+              file.bottom_up[0].end());
+  // The response says where each contact went.
+  const json r = og::api::to_json(file);
+  EXPECT_EQ(r["grf"]["plates"][0]["foot"], "right");
+}
+
+// The default gait itself as arrays in the files' clock (its second stride): both hip paths and
+// the marker lengths, so that the model's ankle is Winter's ankle marker, from which the file's
+// CoP was placed. What then remains between the file and the arrays is the filter.
+json winter_kinematics_at_second_stride() {
+  const auto& g = winter();
+  const double T = g.events.stride_time_s;
+  json k = {{"format", "segment_angles"}, {"events", second_stride_events()}};
+  for (double t : g.angles.time_s) k["time_s"].push_back(t + T);
+  k["hip_position_m"] = {{"x", g.angles.hip_x_m}, {"y", g.angles.hip_y_m}};
+  k["left_hip_position_m"] = {{"x", g.angles.hip_l_x_m}, {"y", g.angles.hip_l_y_m}};
+  // The file's second stride is one step further on.
+  const double step = g.angles.hip_x_m.back() - g.angles.hip_x_m.front();
+  for (auto* path : {&k["hip_position_m"]["x"], &k["left_hip_position_m"]["x"]})
+    for (auto& x : *path) x = x.get<double>() + step;
+  for (int s = 0; s < og::kSegmentCount; ++s) {
+    for (double a : g.angles.angle_rad[s])
+      k["angles_deg"][og::kSegmentNames[s]].push_back(og::deg(a));
+    if (!g.angles.marker_length_m[s].empty())
+      k["marker_lengths_m"][og::kSegmentNames[s]] = g.angles.marker_length_m[s];
+  }
+  return k;
+}
+
+// README's table: the file against the arrays, for three kinematics of the same stride.
+TEST(PlateGrf, WhatSeparatesTheFileFromTheArrays) {
+  const double kg = winter().mass_kg;
+  json measured_lengths = request(nullptr);
+  measured_lengths["subject"]["segment_lengths_m"] = {{"shank", *winter().lengths.shank_m},
+                                                      {"thigh", *winter().lengths.thigh_m}};
+  json markers = measured_lengths;
+  markers["kinematics"] = winter_kinematics_at_second_stride();
+  const std::pair<const char*, json> cases[] = {
+      {".mot, lengths from height", request(nullptr)},
+      {".mot, Winter's segment lengths", measured_lengths},
+      {"arrays with marker lengths", markers}};
+  std::printf("| kinematics | ankle_r | knee_r | hip_r | fx_r | fy_r |\n");
+  std::vector<double> worst;
+  for (const auto& [name, base] : cases) {
+    json with_arrays = base, with_file = base;
+    with_arrays["grf"] = winter_arrays();
+    with_file["grf"] = plate_file();
+    const auto a = analysed(with_arrays), f = analysed(with_file);
+    std::vector<bool> stance;
+    for (double t : f.time_s) stance.push_back(t <= f.events.toe_off_r_s);
+    std::printf("| %s |", name);
+    double w = 0;
+    for (int j = 0; j < 3; ++j) {
+      const double d = rms(f.moments_nm[j], a.moments_nm[j], kg, stance);
+      std::printf(" %.3f |", d);
+      w = std::max(w, d);
+    }
+    const double bw = kg * og::kGravity;
+    std::printf(" %.3f | %.3f |\n", rms(f.grf_right.fx_n, a.grf_right.fx_n, bw, stance),
+                rms(f.grf_right.fy_n, a.grf_right.fy_n, bw, stance));
+    worst.push_back(w);
+  }
+  // The model's own ankle on Winter's marker leaves the filter alone: the smallest difference.
+  EXPECT_LT(worst[2], worst[0]);
+  EXPECT_LT(worst[2], 0.1);
+}
+
+TEST(PlateGrf, ADetectedStrideCutsThePlatesByTime) {
+  const auto file = analysed(request(plate_file(), false));
+  ASSERT_EQ(file.plates.size(), 1u);
+  EXPECT_EQ(file.plates[0].plate, "2_ground_force");
+  // The detected heel strike comes before the plate's first load: the contact starts after 0.
+  EXPECT_GT(file.plates[0].start_s, 0.0);
+  EXPECT_LT(file.plates[0].start_s, 0.1);
+}
+
+TEST(PlateGrf, AWrongMappingOrAMissingLabFrameIsRefused) {
+  // The right foot's plate given to the left foot: its CoP lies far off the left foot.
+  const auto wrong = error_of(request(
+      plate_file({{"plate_to_foot", {{"1_ground_force", "none"}, {"2_ground_force", "left"}}}})));
+  EXPECT_EQ(wrong.field, "grf.left.cop_rel_ankle_x_m");
+  EXPECT_EQ(wrong.kind, og::api::ErrorKind::kUnprocessable);
+  const auto unmapped =
+      error_of(request(plate_file({{"plate_to_foot", {{"2_ground_force", "right"}}}})));
+  EXPECT_EQ(unmapped.field, "grf.plate_to_foot");
+  EXPECT_NE(std::string(unmapped.what()).find("1_ground_force"), std::string::npos);
+  const auto unknown = error_of(request(plate_file(
+      {{"plate_to_foot",
+        {{"1_ground_force", "right"}, {"2_ground_force", "right"}, {"3_ground_force", "left"}}}})));
+  EXPECT_EQ(unknown.field, "grf.plate_to_foot.3_ground_force");
+  // Without kinematics, or without a hip path, the lab frame is unknown.
+  json alone = request(plate_file());
+  alone.erase("kinematics");
+  EXPECT_EQ(error_of(alone).field, "grf.format");
+  json arrays = request(plate_file());
+  arrays["kinematics"] = {{"format", "csv"}, {"text", sample("winter_gait.csv")}};
+  EXPECT_EQ(error_of(arrays).code, "accepted");  // the CSV carries hip_x_m, hip_y_m
+  std::string no_hip = sample("winter_gait.mot");
+  for (const char* label : {"\tpelvis_tx", "\tpelvis_ty"})
+    no_hip.replace(no_hip.find(label), std::string(label).size(), "\tpelvis_xx");
+  json without = request(plate_file());
+  without["kinematics"]["text"] = no_hip;
+  EXPECT_EQ(error_of(without).code, "grf_needs_hip_path");
+}
+
+TEST(PlateGrf, FileErrorsNameTheLineAndColumn) {
+  const std::string head = "grf\nendheader\n";
+  const auto error = [](const std::string& text) {
+    try {
+      og::api::parse_grf_mot(text);
+    } catch (const RequestError& e) {
+      EXPECT_EQ(e.field, "grf.text");
+      return std::string(e.what());
+    }
+    return std::string("<accepted>");
+  };
+  std::string rows;
+  for (int i = 0; i < 25; ++i) rows += std::to_string(0.01 * i) + "\t1\t2\t3\t4\n";
+  EXPECT_NE(error(head + "time\tground_force_vx\tground_force_vy\tground_force_px\n" + rows)
+                .find("line 3"),
+            std::string::npos);
+  EXPECT_NE(error(head + "time\tforce\n" + rows).find("no force plate"), std::string::npos);
+  EXPECT_NE(
+      error(head + "time\tground_force_vx\tground_force_vy\tground_force_px\tground_force_py\n" +
+            rows + "0.3\t1\tx\t3\t4\n")
+          .find("line 29, column 3 (ground_force_vy)"),
+      std::string::npos);
+  EXPECT_NE(error("time\tground_force_vx\n").find("endheader"), std::string::npos);
+  const auto ok = og::api::parse_grf_mot(
+      head +
+      "time\tl_ground_force_vx\tl_ground_force_vy\tl_ground_force_px\tl_ground_force_py"
+      "\tl_ground_torque_z\n" +
+      [&] {
+        std::string r;
+        for (int i = 0; i < 25; ++i) r += std::to_string(0.01 * i) + "\t1\t2\t3\t4\t5\n";
+        return r;
+      }());
+  ASSERT_EQ(ok.plates.size(), 1u);
+  EXPECT_EQ(ok.plates[0].name, "l_ground_force");
+  EXPECT_EQ(ok.ignored_columns, std::vector<std::string>{"l_ground_torque_z"});
+}
+
+}  // namespace
