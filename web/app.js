@@ -47,6 +47,8 @@ async function buildRequest() {
     const ext = file.name.split(".").pop().toLowerCase();
     request.kinematics = { format: ext === "csv" ? "csv" : "mot", text: await file.text() };
   }
+  const grfFile = $("grf-file").files[0];
+  if (grfFile) request.grf = { format: "mot", text: await grfFile.text() };
   return request;
 }
 

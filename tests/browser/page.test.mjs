@@ -112,6 +112,7 @@ async function reset(page) {
   await page.fill("#k-min", "");
   await page.fill("#k-max", "");
   await page.setInputFiles("#kinematics-file", []);
+  await page.setInputFiles("#grf-file", []);
 }
 
 async function shot(page, name, fullPage = true) {
@@ -256,6 +257,27 @@ for (const [width, options] of WIDTHS) {
     assert.equal(await page.isVisible("#gait-source.notice"), false);
     assert.equal(await page.textContent('[data-field="kinematics"]'), "");
     await page.setInputFiles("#kinematics-file", []);
+  });
+
+  test(`${width}: a force-plate file goes with the kinematics file, and its error sits by its input`, async () => {
+    await reset(page);
+    await page.selectOption("#fit-method", "none");
+    await page.setInputFiles("#kinematics-file", path.join(web, "samples/winter_gait.mot"));
+    await page.setInputFiles("#grf-file", path.join(web, "samples/winter_gait_grf.mot"));
+    const api = await submitAndAskApi(page);
+    assert.equal(api.status, 200);
+    assert.equal(api.body.grf.plates[0].foot, "right");
+    await page.waitForFunction(() => document.querySelector("#gait-source").textContent.startsWith("The gait is the uploaded"));
+    assert.equal(await page.textContent('[data-field="grf"]'), "");
+    // Without the kinematics the plates have no lab frame: the server says so, by the GRF input.
+    await page.setInputFiles("#kinematics-file", []);
+    const bad = await submitAndAskApi(page);
+    assert.equal(bad.status, 400);
+    assert.equal(bad.body.error.field, "grf.format");
+    const error = '[data-field="grf"]';
+    await page.waitForFunction((s) => document.querySelector(s).textContent.length > 0, error);
+    assert.equal(await page.textContent(error), bad.body.error.message);
+    await page.setInputFiles("#grf-file", []);
   });
 
   test(`${width}: a fit that did not converge says so plainly`, async () => {
