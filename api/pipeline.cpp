@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/foot_positions.hpp"
 #include "core/gait_events.hpp"
 #include "core/gait_kinematics.hpp"
 #include "core/model.hpp"
@@ -320,6 +321,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   r.model = req.options.model;
   r.double_support = req.options.double_support;
   r.body_mass_kg = req.subject.mass_kg;
+  r.filter_cutoff_hz = req.options.filter_cutoff_hz;
   r.height_m = req.subject.height_m;
 
   const Body table_body =
@@ -354,6 +356,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     r.hat_com = calibrate_hat_com(table_body, req.options.model, kin, r.time_s);
   const Body body = with_hat_com_offset(table_body, r.hat_com ? r.hat_com->offset_x_m : 0.0);
   const Model model = make_model(body, req.options.model);
+  r.ankle_height_m = -body.foot.heel_m.y();
   for (const auto& p : phases(r.events))
     r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
 
@@ -376,9 +379,14 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   for (double t : r.time_s) {
     const KinematicSample ks = kin.at(t);
     for (int s = 0; s < kSegmentCount; ++s) r.reference_angle_rad[s].push_back(ks.q[s]);
+    if (ks.has_hip)  // where the exports place each foot's CoP in the lab
+      for (Side side : {Side::kRight, Side::kLeft})
+        r.ankle_position_m[static_cast<int>(side)].push_back(
+            foot_positions(table_body, ks, side).ankle_m);
   }
   const GaitAtSamples gait{r.events, r.time_s, r.reference_angle_rad};
-  r.warnings = check_measured_grf(measured_req, gait, body, opt.measured);
+  r.warnings = req.grf_plates ? check_plate_grf(measured_req, gait, body, opt.measured, r.plates)
+                              : check_measured_grf(req, gait, body, opt.measured);
   r.warnings.insert(r.warnings.begin(), plate_warnings.begin(), plate_warnings.end());
   if (req.kinematics)
     r.warnings.insert(r.warnings.begin(), req.kinematics->warnings.begin(),

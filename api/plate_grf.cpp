@@ -213,4 +213,40 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
   return out;
 }
 
+std::vector<Warning> check_plate_grf(const AnalysisRequest& with_series, const GaitAtSamples& gait,
+                                     const Body& body,
+                                     const std::function<MeasuredGrf(double)>& measured,
+                                     const std::vector<PlateAssignment>& contacts) {
+  // Which plates a foot's series came from, and whether the mapping put them there.
+  const auto origin = [&](const std::string& field) {
+    const Side side = field.starts_with("grf.left") ? Side::kLeft : Side::kRight;
+    std::string plates;
+    bool given = false;
+    for (const auto& c : contacts)
+      if (c.foot == side) {
+        plates += (plates.empty() ? "plate '" : ", '") + c.plate + "'";
+        given = given || c.decided_by == "given";
+      }
+    return std::pair<std::string, std::string>{
+        plates + " (" + side_name(side) + " foot, " + (given ? "given" : "nearest foot") + ")",
+        given ? "grf.plate_to_foot" : kField};
+  };
+  try {
+    auto warnings = check_measured_grf(with_series, gait, body, measured);
+    for (auto& w : warnings) {
+      const auto [what, field] = origin(w.field);
+      w.message = what + ": " + w.message;
+      w.field = field;
+    }
+    return warnings;
+  } catch (const RequestError& e) {
+    const auto [what, field] = origin(e.field);
+    throw RequestError(e.code, field,
+                       what + ": " + e.what() +
+                           ". For a force-plate file: are px and py in metres, in the kinematics' "
+                           "lab frame, and is the plate under this foot?",
+                       e.kind);
+  }
+}
+
 }  // namespace og::api

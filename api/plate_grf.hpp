@@ -13,6 +13,7 @@
 
 #include "core/anthropometry.hpp"
 #include "core/gait_kinematics.hpp"
+#include "grf_plausibility.hpp"
 #include "types.hpp"
 
 namespace og::api {
@@ -29,5 +30,13 @@ struct FeetFromPlates {
 // known; (400 on grf.plate_to_foot) when the mapping and the file's plates differ.
 FeetFromPlates grf_from_plates(const PlateGrfInput& plates, const GaitKinematics& kin,
                                const Body& body, double stride_start_s, double cutoff_hz);
+
+// check_measured_grf (grf_plausibility.hpp) on the series a force-plate file became, its errors
+// and warnings named for the file (grf.text, or grf.plate_to_foot where the mapping placed the
+// plate): the request has no grf.right or grf.left for them to name.
+std::vector<Warning> check_plate_grf(const AnalysisRequest& with_series, const GaitAtSamples& gait,
+                                     const Body& body,
+                                     const std::function<MeasuredGrf(double)>& measured,
+                                     const std::vector<PlateAssignment>& contacts);
 
 }  // namespace og::api

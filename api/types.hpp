@@ -171,6 +171,7 @@ struct ReferenceOut {  // Winter's measured values on the response's axis (defau
 
 struct AnalysisResult {
   double body_mass_kg = 0, height_m = 0;
+  double filter_cutoff_hz = 0;
   Preset model;
   DoubleSupportSplit double_support;
   bool default_gait = false;
@@ -190,6 +191,9 @@ struct AnalysisResult {
   std::vector<std::array<double, kJointCount>> moment_uncertainty_nm_per_kg;
   std::array<double, 3> stance_uncertainty_nm_per_kg{};
   std::array<std::vector<double>, kSegmentCount> reference_angle_rad;  // filtered, at time_s
+  // Each ankle in the lab frame at time_s (model forward kinematics), when a hip path is known.
+  std::array<std::vector<Vec2>, 2> ankle_position_m;
+  double ankle_height_m = 0;  // the ankle above the heel's floor contact, foot flat
   FitOptions fit_options;
   std::optional<FitResult> fit;  // absent with fit method "none"
   StiffnessOptions stiffness_options;

@@ -21,6 +21,80 @@ def with_path(path, value, base=None):
     return json.dumps(body)
 
 
+SAMPLES = os.path.join(os.path.dirname(OUT), "..", "..", "data", "samples")
+
+
+def sample(name):
+    with open(os.path.join(SAMPLES, name), encoding="utf-8") as f:
+        return f.read()
+
+
+def small_mot(labels, row, rows=25, header="Coordinates\ninDegrees=yes\n"):
+    return header + "endheader\n" + "\t".join(labels) + "\n" + "".join(
+        "%.3f\t%s\n" % (0.01 * i, row) for i in range(rows))
+
+
+def file_cases():
+    """Hostile files: OpenSim kinematics conventions and force-plate (external loads) files."""
+    kin_mot = {"format": "mot", "text": sample("winter_gait.mot")}
+    plates = sample("winter_gait_grf.mot")
+    labels = ["time", "pelvis_tilt", "hip_flexion_r", "knee_angle_r", "ankle_angle_r",
+              "hip_flexion_l", "knee_angle_l", "ankle_angle_l"]
+    grf_labels = ["time", "ground_force_vx", "ground_force_vy", "ground_force_px", "ground_force_py"]
+    out = []
+
+    def req(kinematics=None, grf=None):
+        body = dict(BASE)
+        if kinematics is not None:
+            body["kinematics"] = kinematics
+        if grf is not None:
+            body["grf"] = grf
+        body["options"] = {"fit": {"method": "none"}}
+        return json.dumps(body)
+
+    # Kinematics conventions.
+    out.append(req(dict(kin_mot, convention="opensim")))
+    out.append(req(dict(kin_mot, convention=2392)))
+    out.append(req({"format": "csv", "text": sample("winter_gait.csv"), "convention": "gait2392"}))
+    rajagopal_knees = small_mot(labels + ["knee_angle_r_beta"], "0\t10\t60\t0\t10\t60\t0\t60")
+    out.append(req({"format": "mot", "text": rajagopal_knees, "convention": "gait2392"}))
+    out.append(req({"format": "mot", "text": small_mot(labels, "0\t10\t60\t0\t10\t60\t0",
+                                                       header="model=gait2392.osim\ninDegrees=yes\n")}))
+    # Force-plate files.
+    out.append(req(None, {"format": "mot", "text": plates}))
+    out.append(req(kin_mot, {"format": "c3d", "text": plates}))
+    out.append(req(kin_mot, {"format": "mot"}))
+    out.append(req(kin_mot, {"format": "mot", "text": 42}))
+    out.append(req(kin_mot, {"format": "mot", "text": plates, "right": {}}))
+    out.append(req(kin_mot, {"format": "mot", "text": "time\tground_force_vx\n0\t1\n"}))
+    out.append(req(kin_mot, {"format": "mot", "text": small_mot(["time", "force"], "1")}))
+    out.append(req(kin_mot, {"format": "mot", "text": small_mot(grf_labels[:-1], "1\t2\t3")}))
+    out.append(req(kin_mot, {"format": "mot", "text": small_mot(grf_labels, "1\tx\t3\t4")}))
+    out.append(req(kin_mot, {"format": "mot", "text": small_mot(grf_labels, "1\t2\t3\t4", rows=5)}))
+    out.append(req(kin_mot, {"format": "mot", "text": small_mot(grf_labels, "1\t1e9\t3\t4")}))
+    out.append(req(kin_mot, {"format": "mot", "text": small_mot(grf_labels, "1\tnan\t3\t4")}))
+    out.append(req(kin_mot, {"format": "mot", "text": small_mot(grf_labels + ["ground_force_vx"], "1\t2\t3\t4\t5")}))
+    out.append(req(kin_mot, {"format": "mot", "text": small_mot(grf_labels, "1\t2\t3\t4",
+                                                                header="nRows=99\n")}))
+    out.append(req(kin_mot, {"format": "mot", "text": plates.replace("0.01429500\t", "0.00000000\t", 1)}))
+    out.append(req(kin_mot, {"format": "mot", "text": plates, "plate_to_foot": {"1_ground_force": "middle"}}))
+    out.append(req(kin_mot, {"format": "mot", "text": plates, "plate_to_foot": ["right"]}))
+    out.append(req(kin_mot, {"format": "mot", "text": plates, "plate_to_foot": {"2_ground_force": "right"}}))
+    out.append(req(kin_mot, {"format": "mot", "text": plates,
+                             "plate_to_foot": {"1_ground_force": "right", "2_ground_force": "left"}}))
+    # On another clock (times shifted by 100 s), and the plates in millimetres.
+    shifted = "\n".join(
+        ("%.8f" % (float(l.split("\t")[0]) + 100) + l[l.index("\t"):]) if l[:1].isdigit() else l
+        for l in plates.split("\n"))
+    out.append(req(kin_mot, {"format": "mot", "text": shifted}))
+    millimetres = "\n".join(
+        "\t".join(c if i % 6 not in (4, 5) or i > 12 else "%.3f" % (float(c) * 1000)
+                   for i, c in enumerate(l.split("\t"))) if l[:1].isdigit() else l
+        for l in plates.split("\n"))
+    out.append(req(kin_mot, {"format": "mot", "text": millimetres}))
+    return out
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     cases = []
@@ -80,10 +154,11 @@ def main():
     cases.append(json.dumps({"subject": "x" * 100000}))
     while len(cases) < 100:
         cases.append(with_path(["subject", "height_m"], "%d" % len(cases)))
-    for i, c in enumerate(cases[:100]):
+    cases = cases[:100] + file_cases()
+    for i, c in enumerate(cases):
         with open(os.path.join(OUT, "%03d.json" % i), "w", encoding="utf-8", newline="") as f:
             f.write(c)
-    print("wrote %d requests to %s" % (min(len(cases), 100), OUT))
+    print("wrote %d requests to %s" % (len(cases), OUT))
 
 
 if __name__ == "__main__":

@@ -178,6 +178,7 @@ post /api/v1/analyses "$work/joints.json"
 check "joint_angles arrays" [ "$status" = 200 ]
 for sample in "$root"/data/samples/*.csv "$root"/data/samples/*.mot; do
   [ -f "$sample" ] || continue
+  case "$sample" in *_grf.mot) continue ;; esac  # force plates, below
   fmt="${sample##*.}"
   jq -n --rawfile text "$sample" --arg fmt "$fmt" \
     '{subject: {height_m: 1.65, mass_kg: 65}, kinematics: {format: $fmt, text: $text}, options: {fit: {method: "none"}}}' \
@@ -186,6 +187,14 @@ for sample in "$root"/data/samples/*.csv "$root"/data/samples/*.mot; do
   check "$fmt file ($(basename "$sample")): $(head -c 200 "$work/body")" [ "$status" = 200 ]
   check "$fmt file: events detected" body_has '.events.source == "detected"'
 done
+
+jq -n --rawfile kin "$root/data/samples/winter_gait.mot" --rawfile grf "$root/data/samples/winter_gait_grf.mot" \
+  '{subject: {height_m: 1.62, mass_kg: 56.7}, kinematics: {format: "mot", text: $kin},
+    grf: {format: "mot", text: $grf}, options: {fit: {method: "none"}}}' > "$work/plates.json"
+post /api/v1/analyses "$work/plates.json"
+check "force-plate .mot with kinematics .mot: $(head -c 200 "$work/body")" [ "$status" = 200 ]
+check "force-plate contact given to the right foot" body_has '.grf.plates[0].foot == "right" and .grf.plates[0].decided_by == "nearest_foot"'
+check "kinematics convention reported" body_has '.kinematics.convention_used == "gait2392" and .kinematics.convention_decided_by == "knee_sign"'
 
 # --- jobs ----------------------------------------------------------------------------------
 echo '{"subject": {"height_m": 1.65, "mass_kg": 65}, "options": {"fit": {"method": "ga", "max_evaluations": 400000}}}' > "$work/ga.json"
@@ -267,7 +276,8 @@ for f in "$here"/hostile/*.json; do
     bad "hostile $(basename "$f"): status $status $(head -c 120 "$work/body")"
   fi
 done
-check "hostile corpus: $corpus_ok of 100 answered 4xx + JSON error" [ "$corpus_ok" = 100 ]
+corpus_size=$(ls "$here"/hostile/*.json | wc -l)
+check "hostile corpus: $corpus_ok of $corpus_size answered 4xx + JSON error" [ "$corpus_ok" = "$corpus_size" ]
 rss_after=$(rss)
 check "memory bounded after the corpus (${rss_before} -> ${rss_after} kB)" [ "$rss_after" -lt $((rss_before + 51200)) ]
 get "$BASE/metrics"

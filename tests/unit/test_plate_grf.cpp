@@ -196,7 +196,10 @@ TEST(PlateGrf, AWrongMappingOrAMissingLabFrameIsRefused) {
   // The right foot's plate given to the left foot: its CoP lies far off the left foot.
   const auto wrong = error_of(request(
       plate_file({{"plate_to_foot", {{"1_ground_force", "none"}, {"2_ground_force", "left"}}}})));
-  EXPECT_EQ(wrong.field, "grf.left.cop_rel_ankle_x_m");
+  EXPECT_EQ(wrong.field, "grf.plate_to_foot");
+  EXPECT_NE(std::string(wrong.what()).find("plate '2_ground_force' (left foot, given)"),
+            std::string::npos)
+      << wrong.what();
   EXPECT_EQ(wrong.kind, og::api::ErrorKind::kUnprocessable);
   const auto unmapped =
       error_of(request(plate_file({{"plate_to_foot", {{"2_ground_force", "right"}}}})));
