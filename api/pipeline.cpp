@@ -356,7 +356,6 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     r.hat_com = calibrate_hat_com(table_body, req.options.model, kin, r.time_s);
   const Body body = with_hat_com_offset(table_body, r.hat_com ? r.hat_com->offset_x_m : 0.0);
   const Model model = make_model(body, req.options.model);
-  r.ankle_height_m = -body.foot.heel_m.y();
   for (const auto& p : phases(r.events))
     r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
 
@@ -380,9 +379,11 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     const KinematicSample ks = kin.at(t);
     for (int s = 0; s < kSegmentCount; ++s) r.reference_angle_rad[s].push_back(ks.q[s]);
     if (ks.has_hip)  // where the exports place each foot's CoP in the lab
-      for (Side side : {Side::kRight, Side::kLeft})
-        r.ankle_position_m[static_cast<int>(side)].push_back(
-            foot_positions(table_body, ks, side).ankle_m);
+      for (Side side : {Side::kRight, Side::kLeft}) {
+        const FootPositions f = foot_positions(table_body, ks, side);
+        r.ankle_position_m[static_cast<int>(side)].push_back(f.ankle_m);
+        r.sole_y_m[static_cast<int>(side)].push_back(std::min(f.heel_m.y(), f.toe_m.y()));
+      }
   }
   const GaitAtSamples gait{r.events, r.time_s, r.reference_angle_rad};
   r.warnings = req.grf_plates ? check_plate_grf(measured_req, gait, body, opt.measured, r.plates)

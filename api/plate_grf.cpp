@@ -223,7 +223,7 @@ std::vector<Warning> check_plate_grf(const AnalysisRequest& with_series, const G
     std::string plates;
     bool given = false;
     for (const auto& c : contacts)
-      if (c.foot == side) {
+      if (c.foot == side && plates.find("'" + c.plate + "'") == std::string::npos) {
         plates += (plates.empty() ? "plate '" : ", '") + c.plate + "'";
         given = given || c.decided_by == "given";
       }

@@ -70,7 +70,7 @@ std::string external_loads_sto(const AnalysisResult& r) {
       "OrthoGait ground reactions", r.time_s.size(), labels,
       {"Ground on each foot, x forward, y up; zero where the foot carries nothing.",
        lab ? "Points of application in the lab frame of the request's hip path (model ankle + CoP "
-             "offset, height from the model's ankle)."
+             "offset, at the height of the foot's lower contact point)."
            : "No hip path was given: px is relative to each ankle and py is the ankle's height "
              "(0)."});
   const std::array<const ForceSeries*, 2> feet = {&r.grf_right, &r.grf_left};
@@ -81,8 +81,8 @@ std::string external_loads_sto(const AnalysisResult& r) {
       const bool loaded = std::isfinite(f.cop_rel_ankle_x_m[i]) && f.fy_n[i] > 0;
       const Vec2 ankle = lab ? r.ankle_position_m[side][i] : Vec2(0, 0);
       const double px = loaded ? ankle.x() + f.cop_rel_ankle_x_m[i] : 0.0;
-      // The model keeps no floor height: the CoP lies below the ankle by the foot's sole.
-      const double py = loaded && lab ? ankle.y() - r.ankle_height_m : 0.0;
+      // On the floor: under a loaded foot its heel or toe, whichever is lower.
+      const double py = loaded && lab ? r.sole_y_m[side][i] : 0.0;
       for (double v : {loaded ? f.fx_n[i] : 0.0, loaded ? f.fy_n[i] : 0.0, 0.0, px, py, 0.0})
         out.append("\t").append(cell(v));
     }

@@ -18,7 +18,8 @@ std::string inverse_dynamics_sto(const AnalysisResult& r);
 
 // time, then r_ground_force_vx/vy/vz/px/py/pz, l_ground_force_..., r_ground_torque_x/y/z and
 // l_ground_torque_...: the ground's force on each foot (N) and its point of application in the lab
-// frame (m, the model's ankle plus the CoP's offset; on the floor below the ankle), zero where the
+// frame (m, the model's ankle plus the CoP's offset, at the height of the foot's heel or toe,
+// whichever is lower: the floor under a stance foot), zero where the
 // foot is off the ground. Without a hip path the lab frame is unknown: px is then relative to the
 // ankle, as the header says. The free moment is not modelled (torques 0).
 std::string external_loads_sto(const AnalysisResult& r);

@@ -193,7 +193,8 @@ struct AnalysisResult {
   std::array<std::vector<double>, kSegmentCount> reference_angle_rad;  // filtered, at time_s
   // Each ankle in the lab frame at time_s (model forward kinematics), when a hip path is known.
   std::array<std::vector<Vec2>, 2> ankle_position_m;
-  double ankle_height_m = 0;  // the ankle above the heel's floor contact, foot flat
+  // Each foot's lowest contact point (heel or toe) at time_s, the floor under a stance foot.
+  std::array<std::vector<double>, 2> sole_y_m;
   FitOptions fit_options;
   std::optional<FitResult> fit;  // absent with fit method "none"
   StiffnessOptions stiffness_options;

@@ -6,8 +6,10 @@
 #include <optional>
 #include <sstream>
 
+#include "api/csv_export.hpp"
 #include "api/json_mapping.hpp"
 #include "api/pipeline.hpp"
+#include "api/sto_export.hpp"
 #include "api/summary.hpp"
 #include "api/validation.hpp"
 #include "server/service.hpp"
@@ -53,6 +55,89 @@ int analyze(const std::string& path) {
   if (body.is_discarded()) return fail({"malformed_json", "", "the request is not valid JSON"});
   try {
     std::cout << api::to_json(api::analyze(api::parse_request(body))).dump() << "\n";
+  } catch (const api::RequestError& e) {
+    return fail(e);
+  }
+  return 0;
+}
+
+namespace {
+
+std::optional<std::string> read_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return std::nullopt;
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+// The flags of `analyze --mot FILE ...` as the request a client would send: the same parser then
+// checks them, with the same errors naming the same fields.
+struct FileFlags {
+  nlohmann::json request = {{"subject", nlohmann::json::object()}};
+  std::string format = "json";
+};
+
+std::optional<api::RequestError> read_file_flags(const std::vector<std::string>& args,
+                                                 FileFlags& out) {
+  nlohmann::json& req = out.request;
+  for (std::size_t i = 0; i < args.size(); i += 2) {
+    const std::string& flag = args[i];
+    if (i + 1 >= args.size()) return api::RequestError("invalid_flag", "", flag + " needs a value");
+    const std::string& value = args[i + 1];
+    const auto file = [&](const char* field) -> std::optional<api::RequestError> {
+      const auto text = read_file(value);
+      if (!text) return api::RequestError("unreadable_file", field, "cannot read '" + value + "'");
+      const std::string ext = value.substr(value.find_last_of('.') + 1);
+      if (std::string(field) == "kinematics.text")
+        req["kinematics"]["format"] = ext == "csv" ? "csv" : ext == "sto" ? "sto" : "mot";
+      else
+        req["grf"]["format"] = ext == "sto" ? "sto" : "mot";
+      req[std::string(field).substr(0, std::string(field).find('.'))]["text"] = *text;
+      return std::nullopt;
+    };
+    if (flag == "--mot" || flag == "--kinematics") {
+      if (auto e = file("kinematics.text")) return e;
+    } else if (flag == "--grf") {
+      if (auto e = file("grf.text")) return e;
+    } else if (flag == "--height-m") {
+      req["subject"]["height_m"] = flag_value(value, "subject.height_m", 0.5, 2.5);
+    } else if (flag == "--mass-kg") {
+      req["subject"]["mass_kg"] = flag_value(value, "subject.mass_kg", 10, 300);
+    } else if (flag == "--convention") {
+      req["kinematics"]["convention"] = value;
+    } else if (flag == "--fit") {
+      req["options"]["fit"]["method"] = value;
+    } else if (flag == "--format") {
+      if (value != "json" && value != "sto" && value != "external_loads_sto" && value != "csv")
+        return api::RequestError("invalid_flag", "",
+                                 "--format must be json, sto, external_loads_sto or csv");
+      out.format = value;
+    } else {
+      return api::RequestError("invalid_flag", "", "unknown flag " + flag);
+    }
+  }
+  for (const char* key : {"height_m", "mass_kg"})
+    if (!req["subject"].contains(key))
+      return api::RequestError(
+          "missing_field", std::string("subject.") + key,
+          std::string("--") + (key[0] == 'h' ? "height-m" : "mass-kg") + " is required");
+  return std::nullopt;
+}
+
+}  // namespace
+
+int analyze_files(const std::vector<std::string>& args) {
+  FileFlags flags;
+  try {
+    if (const auto e = read_file_flags(args, flags)) return fail(*e);
+    const api::AnalysisResult r = api::analyze(api::parse_request(flags.request));
+    if (flags.format == "sto")
+      std::cout << api::inverse_dynamics_sto(r);
+    else if (flags.format == "external_loads_sto")
+      std::cout << api::external_loads_sto(r);
+    else if (flags.format == "csv")
+      std::cout << api::result_csv(r);
+    else
+      std::cout << api::to_json(r).dump() << "\n";
   } catch (const api::RequestError& e) {
     return fail(e);
   }

@@ -11,6 +11,10 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: orthogait analyze REQUEST.json|-   analysis as JSON on stdout\n"
+    "       orthogait analyze --mot FILE [--grf FILE] --height-m H --mass-kg M\n"
+    "                 [--convention gait2392|rajagopal] [--fit none|local|hybrid|ga]\n"
+    "                 [--format json|sto|external_loads_sto|csv]   gait-lab files in, one out\n"
+    "                 (--kinematics FILE takes a .csv too)\n"
     "       orthogait validate [--cutoff-hz F]  validation figures as JSON\n"
     "       orthogait summary [--height-m H] [--mass-kg M]   default analysis, in words\n"
     "       orthogait serve [flags]            the web service (orthogait serve --help)\n"
@@ -31,6 +35,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (cmd == "analyze" && rest.size() == 1) return og::cli::analyze(rest[0]);
+  if (cmd == "analyze" && !rest.empty() && rest[0].rfind("--", 0) == 0)
+    return og::cli::analyze_files(rest);
   if (cmd == "validate") return og::cli::validate(rest);
   if (cmd == "summary") return og::cli::summary(rest);
   if (cmd == "serve") return og::cli::serve(rest);

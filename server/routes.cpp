@@ -7,9 +7,11 @@
 #include <optional>
 #include <variant>
 
+#include "api/csv_export.hpp"
 #include "api/json_mapping.hpp"
 #include "api/names.hpp"
 #include "api/pipeline.hpp"
+#include "api/sto_export.hpp"
 #include "error_response.hpp"
 #include "server/embedded_openapi.hpp"
 
@@ -48,16 +50,32 @@ std::chrono::steady_clock::time_point deadline_after(double seconds) {
              std::chrono::duration<double>(seconds));
 }
 
+// How a finished analysis is sent: the response JSON, or a file a lab compares (api/*_export).
+using Render = HttpResponse (*)(const api::AnalysisResult&);
+
+HttpResponse as_json(const api::AnalysisResult& r) {
+  return json_response(200, api::to_json(r).dump());
+}
+
+template <std::string (*Export)(const api::AnalysisResult&)>
+HttpResponse as_text(const api::AnalysisResult& r) {
+  HttpResponse res = json_response(200, Export(r));
+  res.content_type =
+      Export == &api::result_csv ? "text/csv; charset=utf-8" : "text/plain; charset=utf-8";
+  return res;
+}
+
 // The analysis on a compute thread; this HTTP thread waits for it.
-HttpResponse analyze_on_pool(ServiceState& s, api::AnalysisRequest request) {
+HttpResponse analyze_on_pool(ServiceState& s, api::AnalysisRequest request,
+                             Render render = as_json) {
   api::AnalysisControl control;
   control.deadline = deadline_after(s.options.deadline_s);
   control.max_evaluations_cap = s.options.max_evaluations;
   auto promise = std::make_shared<std::promise<HttpResponse>>();
   auto result = promise->get_future();
-  const bool queued = s.pool.submit([promise, control, r = std::move(request)] {
+  const bool queued = s.pool.submit([promise, control, render, r = std::move(request)] {
     try {
-      promise->set_value(json_response(200, api::to_json(api::analyze(r, control)).dump()));
+      promise->set_value(render(api::analyze(r, control)));
     } catch (const api::RequestError& e) {
       promise->set_value(error_response(e));
     } catch (const std::exception&) {
@@ -72,14 +90,31 @@ HttpResponse analyze_on_pool(ServiceState& s, api::AnalysisRequest request) {
   return result.get();
 }
 
-HttpResponse post_analysis(ServiceState& s, const HttpRequest& req) {
+// POST /api/v1/analyses answers JSON, or the CSV export for "Accept: text/csv"; the .sto and
+// .csv siblings answer their file whatever the Accept header says.
+HttpResponse post_analysis_rendered(ServiceState& s, const HttpRequest& req, Render render) {
   auto parsed = read_analysis_request(req);
   if (auto* error = std::get_if<HttpResponse>(&parsed)) return std::move(*error);
   auto& request = std::get<api::AnalysisRequest>(parsed);
   const std::string method = api::fit_method_name(request.options.fit.method);
-  HttpResponse res = analyze_on_pool(s, std::move(request));
+  if (render == as_json && req.header("Accept").rfind("text/csv", 0) == 0)
+    render = as_text<api::result_csv>;
+  HttpResponse res = analyze_on_pool(s, std::move(request), render);
   if (res.status == 200) s.metrics.count_analysis(method);
   return res;
+}
+
+HttpResponse post_analysis(ServiceState& s, const HttpRequest& req) {
+  return post_analysis_rendered(s, req, as_json);
+}
+HttpResponse post_analysis_csv(ServiceState& s, const HttpRequest& req) {
+  return post_analysis_rendered(s, req, as_text<api::result_csv>);
+}
+HttpResponse post_inverse_dynamics_sto(ServiceState& s, const HttpRequest& req) {
+  return post_analysis_rendered(s, req, as_text<api::inverse_dynamics_sto>);
+}
+HttpResponse post_external_loads_sto(ServiceState& s, const HttpRequest& req) {
+  return post_analysis_rendered(s, req, as_text<api::external_loads_sto>);
 }
 
 HttpResponse post_job(ServiceState& s, const HttpRequest& req) {
@@ -139,6 +174,12 @@ Router make_routes(ServiceState& s) {
     return [&s, f](const HttpRequest& req) { return f(s, req); };
   };
   r.add("POST", "/api/v1/analyses", "/api/v1/analyses", with_state(post_analysis));
+  r.add("POST", "/api/v1/analyses/result.csv", "/api/v1/analyses/result\\.csv",
+        with_state(post_analysis_csv));
+  r.add("POST", "/api/v1/analyses/inverse_dynamics.sto", "/api/v1/analyses/inverse_dynamics\\.sto",
+        with_state(post_inverse_dynamics_sto));
+  r.add("POST", "/api/v1/analyses/external_loads.sto", "/api/v1/analyses/external_loads\\.sto",
+        with_state(post_external_loads_sto));
   r.add("POST", "/api/v1/jobs", "/api/v1/jobs", with_state(post_job));
   r.add("GET", "/api/v1/jobs/{id}", "/api/v1/jobs/([^/]+)", with_state(get_job));
   r.add("DELETE", "/api/v1/jobs/{id}", "/api/v1/jobs/([^/]+)", with_state(delete_job));

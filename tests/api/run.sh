@@ -196,6 +196,31 @@ check "force-plate .mot with kinematics .mot: $(head -c 200 "$work/body")" [ "$s
 check "force-plate contact given to the right foot" body_has '.grf.plates[0].foot == "right" and .grf.plates[0].decided_by == "nearest_foot"'
 check "kinematics convention reported" body_has '.kinematics.convention_used == "gait2392" and .kinematics.convention_decided_by == "knee_sign"'
 
+# --- files labs compare: OpenSim .sto and the CSV, from the same request ----------------------
+post /api/v1/analyses/inverse_dynamics.sto "$work/plates.json" -D "$work/headers"
+check "inverse_dynamics.sto 200" [ "$status" = 200 ]
+check "inverse_dynamics.sto header and OpenSim column names" \
+  bash -c "head -1 '$work/body' | grep -q '^Inverse Dynamics Generalized Forces' && grep -q 'hip_flexion_r_moment.knee_angle_r_moment.ankle_angle_r_moment' '$work/body'"
+check "inverse_dynamics.sto is text" grep -qi '^Content-Type: text/plain' "$work/headers"
+post /api/v1/analyses/external_loads.sto "$work/plates.json"
+check "external_loads.sto in the external-loads layout" grep -q 'r_ground_force_vx.r_ground_force_vy' "$work/body"
+post /api/v1/analyses "$work/plates.json" -H 'Accept: text/csv' -D "$work/headers"
+check "Accept: text/csv gives the CSV" grep -qi '^Content-Type: text/csv' "$work/headers"
+check "CSV carries subject, options and K" \
+  bash -c "grep -q '^# subject: height_m 1.62' '$work/body' && grep -q '^# options: model foot7' '$work/body' && grep -q '^# k_nm_per_rad' '$work/body'"
+"$bin" analyze --mot "$root/data/samples/winter_gait.mot" --grf "$root/data/samples/winter_gait_grf.mot" \
+  --height-m 1.62 --mass-kg 56.7 --fit none --format sto > "$work/cli.sto"
+post /api/v1/analyses/inverse_dynamics.sto "$work/plates.json"
+check "orthogait analyze --mot --grf --format sto = the service's inverse_dynamics.sto" cmp -s "$work/cli.sto" "$work/body"
+"$bin" analyze --mot "$root/data/samples/winter_gait.mot" --height-m 9 --mass-kg 56.7 > /dev/null 2> "$work/cli.err"; rc=$?
+check "CLI flags refused like the request's fields (exit 2, subject.height_m; rc $rc)" \
+  bash -c "[ $rc = 2 ] && jq -e '.error.field == \"subject.height_m\"' '$work/cli.err' > /dev/null"
+post /api/v1/analyses/result.csv "$work/plates.json"
+check "result.csv: 101 rows after its header" [ "$(grep -cv '^#' "$work/body")" = 102 ]
+echo '{"subject": {"height_m": 9}}' > "$work/bad_export.json"
+post /api/v1/analyses/inverse_dynamics.sto "$work/bad_export.json"
+check "a bad request to an export is a JSON 400" bash -c "[ $status = 400 ] && jq -e .error.field '$work/body' > /dev/null"
+
 # --- jobs ----------------------------------------------------------------------------------
 echo '{"subject": {"height_m": 1.65, "mass_kg": 65}, "options": {"fit": {"method": "ga", "max_evaluations": 400000}}}' > "$work/ga.json"
 post /api/v1/jobs "$work/ga.json" -D "$work/headers"

@@ -1,5 +1,9 @@
 #pragma once
-// A request as JSON through parsing and the analysis, and the error it gets (tests only).
+// A request as JSON through parsing and the analysis, the error it gets, and the shipped sample
+// files (tests only).
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "api/json_mapping.hpp"
@@ -19,6 +23,14 @@ inline og::api::RequestError error_of(const nlohmann::json& req) {
     return e;
   }
   return og::api::RequestError("accepted", "<accepted>", "");
+}
+
+// A shipped sample file (data/samples/) as text.
+inline std::string sample(const char* name) {
+  std::ifstream f(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "samples" / name);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
 }
 
 }  // namespace og::test

@@ -14,16 +14,10 @@
 
 namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 using og::api::RequestError;
 
-std::string shipped_mot() {
-  std::ifstream f(fs::path(ORTHOGAIT_SOURCE_DIR) / "data" / "samples" / "winter_gait.mot");
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+std::string shipped_mot() { return og::test::sample("winter_gait.mot"); }
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;

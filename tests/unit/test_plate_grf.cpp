@@ -18,16 +18,10 @@
 
 namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 using og::api::RequestError;
 
-std::string sample(const char* name) {
-  std::ifstream f(fs::path(ORTHOGAIT_SOURCE_DIR) / "data" / "samples" / name);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using og::test::sample;
 
 const og::api::DefaultGait& winter() { return og::api::default_gait(); }
 
