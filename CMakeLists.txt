@@ -57,7 +57,7 @@ target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads
 
 add_library(og_api STATIC
   api/default_gait.cpp api/json_mapping.cpp api/kinematics_text.cpp api/names.cpp
-  api/opensim_convention.cpp api/text_table.cpp api/grf_text.cpp api/plate_grf.cpp api/sto_export.cpp api/csv_export.cpp api/pipeline.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp)
+  api/opensim_convention.cpp api/text_table.cpp api/grf_text.cpp api/plate_grf.cpp api/sto_export.cpp api/csv_export.cpp api/marker_set.cpp api/trc_text.cpp api/marker_kinematics.cpp api/pipeline.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp)
 target_link_libraries(og_api PUBLIC og_core nlohmann_json::nlohmann_json)
 
 set(OPENAPI_OUT ${CMAKE_BINARY_DIR}/generated/embedded_openapi.cpp)

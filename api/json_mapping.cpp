@@ -10,6 +10,7 @@
 #include "core/vec2.hpp"
 #include "grf_text.hpp"
 #include "kinematics_text.hpp"
+#include "marker_kinematics.hpp"
 #include "moment_uncertainty.hpp"
 #include "names.hpp"
 
@@ -301,7 +302,9 @@ KinematicsInput parse_kinematics_file(const json& j, const std::string& format) 
   }
   if (j.contains("stride_time_s"))
     fail("kinematics.stride_time_s",
-         "'kinematics.stride_time_s' goes with a percent_gait_cycle column, not a .mot file");
+         "'kinematics.stride_time_s' goes with a percent_gait_cycle column, not a ." + format +
+             " file");
+  if (format == "trc") return kinematics_from_markers(parse_trc(content)).kinematics;
   std::optional<OpenSimConvention> convention;
   if (j.contains("convention")) {
     convention = parse_convention(text(j["convention"], "kinematics.convention"));
@@ -326,11 +329,11 @@ KinematicsInput parse_kinematics(const json& j) {
          "'kinematics.convention' (an OpenSim model family) goes with format mot or sto");
   if (format == "segment_angles" || format == "joint_angles") {
     k = parse_kinematics_arrays(j, format);
-  } else if (format == "csv" || format == "mot" || format == "sto") {
+  } else if (format == "csv" || format == "mot" || format == "sto" || format == "trc") {
     k = parse_kinematics_file(j, format);
   } else {
     fail("kinematics.format",
-         "'kinematics.format' must be segment_angles, joint_angles, csv or mot (or sto)");
+         "'kinematics.format' must be segment_angles, joint_angles, trc, csv or mot (or sto)");
   }
   if (j.contains("stride_index")) {
     if (!k.recording)

@@ -1,0 +1,127 @@
+#include "marker_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "marker_set.hpp"
+
+namespace og::api {
+namespace {
+
+constexpr const char* kField = "kinematics.text";
+constexpr double kFlatWithinM = 0.015;
+
+// The path of the first of the landmark's names the file has; nullptr when none.
+const std::vector<Vec2>* find(const MarkerTrajectories& m, Landmark l, Side side) {
+  for (const auto& name : marker_names(l, side))
+    if (const auto it = m.xy_m.find(name); it != m.xy_m.end()) return &it->second;
+  return nullptr;
+}
+
+std::string accepted(Landmark l, Side side) {
+  std::string out;
+  for (const auto& n : marker_names(l, side)) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// A segment line's angle from the vertical, CCW +: positive when its upper (proximal) end lies
+// behind its lower one.
+double line_angle_deg(const Vec2& distal, const Vec2& proximal) {
+  const Vec2 v = proximal - distal;
+  return deg(std::atan2(-v.x(), v.y()));
+}
+
+// The foot line's angle from the horizontal (toes up +) and its flat-sole zero.
+std::vector<double> foot_line_deg(const std::vector<Vec2>& heel, const std::vector<Vec2>& fore) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < heel.size(); ++i) {
+    const Vec2 v = fore[i] - heel[i];
+    out.push_back(deg(std::atan2(v.y(), v.x())));
+  }
+  return out;
+}
+
+double flat_angle_deg(const std::vector<Vec2>& heel, const std::vector<Vec2>& fore,
+                      const std::vector<double>& line_deg) {
+  double heel_low = 1e9, fore_low = 1e9;
+  for (std::size_t i = 0; i < heel.size(); ++i)
+    heel_low = std::min(heel_low, heel[i].y()), fore_low = std::min(fore_low, fore[i].y());
+  std::vector<double> flat;
+  for (std::size_t i = 0; i < heel.size(); ++i)
+    if (heel[i].y() < heel_low + kFlatWithinM && fore[i].y() < fore_low + kFlatWithinM)
+      flat.push_back(line_deg[i]);
+  if (flat.empty()) return 0;
+  std::nth_element(flat.begin(), flat.begin() + static_cast<long>(flat.size() / 2), flat.end());
+  return flat[flat.size() / 2];
+}
+
+double distance(const Vec2& a, const Vec2& b) { return (a - b).norm(); }
+
+}  // namespace
+
+MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides) {
+  MarkerKinematics out;
+  KinematicsInput& k = out.kinematics;
+  k.format = AngleFormat::kSegmentAngles;
+  k.recording = true;
+  k.time_s = m.time_s;
+  const std::size_t n = m.time_s.size();
+  for (Side side : {Side::kRight, Side::kLeft}) {
+    std::array<const std::vector<Vec2>*, kLandmarkCount> p{};
+    std::string missing;
+    for (int l = 0; l < kLandmarkCount; ++l) {
+      const auto landmark = static_cast<Landmark>(l);
+      p[l] = find(m, landmark, side);
+      if (!p[l] && !landmark_optional(landmark))
+        missing += std::string(missing.empty() ? "" : "; ") + landmark_name(landmark) + " (" +
+                   accepted(landmark, side) + ")";
+    }
+    const bool right = side == Side::kRight;
+    if (!missing.empty()) {
+      if (!both_sides && !right) continue;
+      throw RequestError("missing_column", kField,
+                         std::string("the file: no ") + (right ? "right" : "left") +
+                             "-side marker for " + missing +
+                             "; the planar model needs both legs (README: the marker set)",
+                         ErrorKind::kBadRequest);
+    }
+    const auto& hip = *p[static_cast<int>(Landmark::kHip)];
+    const auto& knee = *p[static_cast<int>(Landmark::kKnee)];
+    const auto& ankle = *p[static_cast<int>(Landmark::kAnkle)];
+    const auto& shank_top =
+        p[static_cast<int>(Landmark::kShankTop)] ? *p[static_cast<int>(Landmark::kShankTop)] : knee;
+    const auto& heel = *p[static_cast<int>(Landmark::kHeel)];
+    const auto& fore = *p[static_cast<int>(Landmark::kForefoot)];
+    const std::string s = right ? "_r" : "_l";
+    auto& thigh = k.angles_deg["thigh" + s];
+    auto& shank = k.angles_deg["shank" + s];
+    auto& foot = k.angles_deg["foot" + s];
+    const auto line = foot_line_deg(heel, fore);
+    const double zero = flat_angle_deg(heel, fore, line);
+    out.foot_zero_deg[right ? 0 : 1] = zero;
+    for (std::size_t i = 0; i < n; ++i) {
+      thigh.push_back(line_angle_deg(knee[i], hip[i]));
+      shank.push_back(line_angle_deg(ankle[i], shank_top[i]));
+      foot.push_back(line[i] - zero);
+      k.marker_lengths_m["thigh" + s].push_back(distance(hip[i], knee[i]));
+      k.marker_lengths_m["shank" + s].push_back(distance(knee[i], ankle[i]));
+    }
+    auto& hip_x = right ? k.hip_x_m : k.hip_l_x_m;
+    auto& hip_y = right ? k.hip_y_m : k.hip_l_y_m;
+    for (const Vec2& h : hip) hip_x.push_back(h.x()), hip_y.push_back(h.y());
+    if (right) {  // the trunk line runs from the right hip, as Winter's
+      const auto& top = *p[static_cast<int>(Landmark::kTrunkTop)];
+      for (std::size_t i = 0; i < n; ++i)
+        k.angles_deg["trunk"].push_back(line_angle_deg(hip[i], top[i]));
+    }
+    out.sides.push_back(right ? "right" : "left");
+  }
+  if (k.hip_x_m.size() > 1 && k.hip_x_m.back() < k.hip_x_m.front())
+    throw RequestError("invalid_value", kField,
+                       "the file: the right hip moves towards -X; the model needs walking along "
+                       "+X of the file's frame",
+                       ErrorKind::kUnprocessable);
+  return out;
+}
+
+}  // namespace og::api

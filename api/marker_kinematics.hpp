@@ -1,0 +1,22 @@
+#pragma once
+// Marker paths (trc_text.hpp) named by the marker set (marker_set.hpp) turned into the request's
+// kinematics: planar segment angles in degrees (docs/model.md §1), the hip paths and each thigh's
+// and shank's marker length. The foot's angle is its heel -> forefoot line's, zeroed where the
+// sole is flattest (the median over the frames with heel and forefoot both within 1.5 cm of their
+// lowest): the model's foot geometry is that of a flat sole at zero.
+#include "trc_text.hpp"
+#include "types.hpp"
+
+namespace og::api {
+
+struct MarkerKinematics {
+  KinematicsInput kinematics;
+  std::array<double, 2> foot_zero_deg{};  // [right, left]: the heel -> forefoot line's flat angle
+  std::vector<std::string> sides;         // the sides whose markers were found
+};
+
+// both_sides: a request needs both legs (a RequestError naming the missing markers otherwise);
+// false reads what one side gives (e.g. Winter's right-side film).
+MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides = true);
+
+}  // namespace og::api

@@ -1,0 +1,55 @@
+#include "marker_set.hpp"
+
+#include <array>
+
+namespace og::api {
+namespace {
+
+// landmark, right-side names, left-side names: Winter | gait2392 | Plug-in Gait (and common
+// additions to it: RGT/LGT trochanters, RFIB/LFIB fibula heads, RSHO/LSHO shoulders for the trunk).
+struct Row {
+  Landmark landmark;
+  std::vector<std::string> right, left;
+};
+
+const std::array<Row, kLandmarkCount>& table() {
+  static const std::array<Row, kLandmarkCount> rows = {{
+      {Landmark::kTrunkTop,
+       {"rib", "r_rib", "R.Shoulder", "R.Acromium", "RSHO"},
+       {"l_rib", "L.Shoulder", "L.Acromium", "LSHO"}},
+      {Landmark::kHip,
+       {"hip", "r_hip", "R.Trochanter", "R.GreaterTrochanter", "RGT"},
+       {"l_hip", "L.Trochanter", "L.GreaterTrochanter", "LGT"}},
+      {Landmark::kKnee,
+       {"knee", "r_knee", "R.Knee.Lat", "R.Knee", "RKNE"},
+       {"l_knee", "L.Knee.Lat", "L.Knee", "LKNE"}},
+      {Landmark::kShankTop,
+       {"fibula", "r_fibula", "R.Fibula", "RFIB"},
+       {"l_fibula", "L.Fibula", "LFIB"}},
+      {Landmark::kAnkle,
+       {"ankle", "r_ankle", "R.Ankle.Lat", "R.Ankle", "RANK"},
+       {"l_ankle", "L.Ankle.Lat", "L.Ankle", "LANK"}},
+      {Landmark::kHeel, {"heel", "r_heel", "R.Heel", "RHEE"}, {"l_heel", "L.Heel", "LHEE"}},
+      {Landmark::kForefoot,
+       {"mt5", "r_mt5", "toe", "r_toe", "R.Midfoot.Lat", "R.Toe.Tip", "R.Toe", "RMT5", "RTOE"},
+       {"l_mt5", "l_toe", "L.Midfoot.Lat", "L.Toe.Tip", "L.Toe", "LMT5", "LTOE"}},
+  }};
+  return rows;
+}
+
+}  // namespace
+
+const char* landmark_name(Landmark l) {
+  static const char* names[kLandmarkCount] = {"trunk_top", "hip",  "knee",    "shank_top",
+                                              "ankle",     "heel", "forefoot"};
+  return names[static_cast<int>(l)];
+}
+
+const std::vector<std::string>& marker_names(Landmark l, Side side) {
+  const Row& row = table()[static_cast<int>(l)];
+  return side == Side::kRight ? row.right : row.left;
+}
+
+bool landmark_optional(Landmark l) { return l == Landmark::kShankTop; }
+
+}  // namespace og::api

@@ -1,0 +1,29 @@
+#pragma once
+// The sagittal marker set a .trc file is read with: which marker names stand for each landmark
+// the planar model needs, in Winter's (Appendix A), OpenSim gait2392's and Vicon Plug-in Gait's
+// naming, in one table (marker_set.cpp). The landmarks and the segment lines they give:
+//   trunk_top (rib cage / shoulder) and hip (greater trochanter): the trunk, hip -> trunk_top;
+//   hip and knee (lateral epicondyle): the thigh, knee -> hip;
+//   shank_top (head of fibula; absent: the knee) and ankle (lateral malleolus): the shank;
+//   heel and forefoot (5th metatarsal or toe): the foot, heel -> forefoot.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/gait_cycle.hpp"
+
+namespace og::api {
+
+enum class Landmark { kTrunkTop, kHip, kKnee, kShankTop, kAnkle, kHeel, kForefoot };
+inline constexpr int kLandmarkCount = 7;
+
+const char* landmark_name(Landmark l);
+
+// The names that stand for a landmark on one side, in the table's order of preference (Winter's
+// unsided names count as the right side: his subject was filmed from the right).
+const std::vector<std::string>& marker_names(Landmark l, Side side);
+
+// Whether the landmark may be missing (shank_top: the knee stands in).
+bool landmark_optional(Landmark l);
+
+}  // namespace og::api

@@ -1,0 +1,103 @@
+#include "trc_text.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "text_table.hpp"
+
+namespace og::api {
+namespace {
+
+constexpr const char* kField = "kinematics.text";
+constexpr std::size_t kMinRows = 20;
+
+[[noreturn]] void fail(const std::string& where, const std::string& message,
+                       const std::string& code = "invalid_value") {
+  text::fail(kField, where, message, code);
+}
+
+// Tab-separated cells, empty ones kept (a .trc writes a marker's name over three columns).
+std::vector<std::string> split_tabs(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, '\t');) out.push_back(text::trim(cell));
+  return out;
+}
+
+double unit_to_m(const std::string& units, int line) {
+  if (units == "mm") return 1e-3;
+  if (units == "cm") return 1e-2;
+  if (units == "m") return 1.0;
+  fail(text::at_line(line), "Units must be mm, cm or m, not '" + units + "'");
+}
+
+// The Units value from the header's name row (line 2) and value row (line 3).
+double read_units(const std::vector<text::Line>& lines) {
+  const auto names = split_tabs(lines[1].text), values = split_tabs(lines[2].text);
+  for (std::size_t c = 0; c < names.size(); ++c)
+    if (names[c] == "Units") {
+      if (c >= values.size()) fail(text::at_line(lines[2].number), "no value under 'Units'");
+      return unit_to_m(values[c], lines[2].number);
+    }
+  fail(text::at_line(lines[1].number), "no 'Units' in the header (mm, cm or m)", "missing_column");
+}
+
+}  // namespace
+
+MarkerTrajectories parse_trc(std::string_view content) {
+  const auto lines = text::lines_of(content);
+  if (lines.size() < 6 || text::trim(lines[0].text).rfind("PathFileType", 0) != 0)
+    fail("line 1", "a .trc file starts with 'PathFileType', then its header and marker names",
+         "missing_column");
+  const double scale = read_units(lines);
+  const auto names = split_tabs(lines[3].text);
+  if (names.size() < 3 || names[0] != "Frame#" || names[1] != "Time")
+    fail(text::at_line(lines[3].number), "the marker row starts with 'Frame#' and 'Time'",
+         "missing_column");
+  // A marker's name heads the first of its three columns.
+  std::vector<std::pair<std::string, std::size_t>> markers;  // name, first column
+  for (std::size_t c = 2; c < names.size(); ++c) {
+    if (names[c].empty()) continue;
+    if ((c - 2) % 3 != 0)
+      fail(text::at_cell(lines[3].number, c, names[c]),
+           "a marker's name must head its X column (every third column from column 3)");
+    for (const auto& [n, _] : markers)
+      if (n == names[c]) fail(text::at_cell(lines[3].number, c, names[c]), "marker appears twice");
+    markers.emplace_back(names[c], c);
+  }
+  if (markers.empty()) fail(text::at_line(lines[3].number), "no markers", "missing_column");
+  const std::size_t width = markers.back().second + 3;
+
+  MarkerTrajectories m;
+  for (std::size_t i = 5; i < lines.size(); ++i) {
+    if (text::trim(lines[i].text).empty()) continue;
+    const auto cells = split_tabs(lines[i].text);
+    const int line = lines[i].number;
+    if (cells.size() < 2) fail(text::at_line(line), "a row needs Frame#, Time and the markers");
+    const double t = text::cell_number(kField, cells[1], text::at_cell(line, 1, "Time"));
+    if (!m.time_s.empty() && !(t > m.time_s.back()))
+      fail(text::at_cell(line, 1, "Time"), "time must be strictly increasing");
+    m.time_s.push_back(t);
+    for (const auto& [name, c] : markers) {
+      if (c + 1 >= cells.size() || cells[c].empty() || cells[c + 1].empty())
+        fail(text::at_cell(line, c, name),
+             "marker '" + name + "' has no position (a gap): fill gaps first");
+      const double x = text::cell_number(kField, cells[c], text::at_cell(line, c, name));
+      const double y = text::cell_number(kField, cells[c + 1], text::at_cell(line, c + 1, name));
+      if (std::abs(x * scale) > 1e4 || std::abs(y * scale) > 1e4)
+        fail(text::at_cell(line, c, name), "a position beyond 10 km: check Units");
+      m.xy_m[name].emplace_back(x * scale, y * scale);
+    }
+    if (cells.size() > width && !cells[width].empty())
+      fail(text::at_line(line), std::to_string(cells.size()) + " cells, more than the " +
+                                    std::to_string(width) + " the markers take");
+  }
+  if (m.time_s.size() < kMinRows)
+    throw RequestError("too_few_samples", kField,
+                       "the file: " + std::to_string(m.time_s.size()) + " frames; at least " +
+                           std::to_string(kMinRows) + " are needed",
+                       ErrorKind::kUnprocessable);
+  return m;
+}
+
+}  // namespace og::api

@@ -1,0 +1,26 @@
+#pragma once
+// Marker files (.trc, OpenSim's and most labs' text format) sent as "kinematics.text" with format
+// trc: the markers' sagittal paths. Every error is a RequestError on "kinematics.text" naming the
+// line and, for a cell, the column and marker.
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/vec2.hpp"
+
+namespace og::api {
+
+struct MarkerTrajectories {
+  std::vector<double> time_s;
+  std::map<std::string, std::vector<Vec2>> xy_m;  // per marker: (X forward, Y up) in m
+};
+
+// Line 1 "PathFileType ...", line 2 the names and line 3 the values of DataRate, ..., Units
+// (mm, cm or m), ...; line 4 "Frame#", "Time" and the marker names (each over its X, Y, Z
+// columns), line 5 the X1 Y1 Z1 ... labels; then one row per frame (tab separated). X is taken
+// as the walking direction and Y as up (OpenSim's ground frame); Z, across the plane, is unused.
+// A marker with an empty cell (a gap) is an error naming it: fill gaps before sending.
+MarkerTrajectories parse_trc(std::string_view text);
+
+}  // namespace og::api

@@ -1,0 +1,124 @@
+// Marker files (.trc): Winter's Appendix A raw marker coordinates (A.1) give his published joint
+// angles (A.4), and bad files are refused naming the line, the column and the marker.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "api/marker_kinematics.hpp"
+#include "core/periodic_lowpass.hpp"
+#include "request_helpers.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using og::api::RequestError;
+
+const fs::path kWinter = fs::path(ORTHOGAIT_SOURCE_DIR) / ".." / "shared" / "data" / "winter";
+
+std::vector<std::vector<std::string>> csv_rows(const fs::path& p) {
+  std::ifstream f(p);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(f, line);) {
+    std::vector<std::string> cells;
+    std::stringstream in(line);
+    for (std::string c; std::getline(in, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// Winter's A.1 (cm, x forward, y up) as a .trc in mm with his marker names.
+std::string winter_trc() {
+  const auto rows = csv_rows(kWinter / "winter_A1_raw_coordinates.csv");
+  const char* markers[] = {"rib", "hip", "knee", "fibula", "ankle", "heel", "mt5", "toe"};
+  std::string out =
+      "PathFileType\t4\t(X/Y/"
+      "Z)\twinter_a1.trc\nDataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
+      "69.9\t69.9\t";
+  out.append(std::to_string(rows.size() - 1)).append("\t8\tmm\nFrame#\tTime");
+  for (const char* m : markers) out.append("\t").append(m).append("\t\t");
+  out += "\n\t";
+  for (int i = 1; i <= 8; ++i)
+    for (const char* axis : {"\tX", "\tY", "\tZ"}) out.append(axis).append(std::to_string(i));
+  out += "\n\n";
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    out.append(rows[r][0]).append("\t").append(rows[r][1]);
+    for (int m = 0; m < 8; ++m)
+      out.append("\t")
+          .append(std::to_string(10 * std::stod(rows[r][2 + 2 * m])))
+          .append("\t")
+          .append(std::to_string(10 * std::stod(rows[r][3 + 2 * m])))
+          .append("\t0");
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(MarkerKinematics, WinterA1MarkersGiveHisA4JointAngles) {
+  if (!fs::exists(kWinter / "winter_A1_raw_coordinates.csv"))
+    GTEST_SKIP() << "no ../shared/data/winter beside the project";
+  const auto markers = og::api::parse_trc(winter_trc());
+  const auto mk = og::api::kinematics_from_markers(markers, false);
+  ASSERT_EQ(mk.sides, std::vector<std::string>{"right"});
+  const auto& a = mk.kinematics.angles_deg;
+  // One stride, right heel contact (frame 28) to the next (97), filtered as the analysis filters
+  // (periodic, 6 Hz), against A.4 on the same frames.
+  const std::size_t first = 27, last = 96;
+  const double period = markers.time_s[last] - markers.time_s[first];
+  const auto filtered = [&](const std::string& name, std::size_t i) {
+    const std::vector<double> cycle(a.at(name).begin() + first, a.at(name).begin() + last + 1);
+    return og::PeriodicSignal(cycle, period, 6.0)
+        .at(markers.time_s[i] - markers.time_s[first])
+        .value;
+  };
+  const auto a4 = csv_rows(kWinter / "winter_A4_joint_angles.csv");
+  double sum[3] = {0, 0, 0};
+  for (std::size_t i = first; i <= last; ++i) {
+    const double thigh = filtered("thigh_r", i), shank = filtered("shank_r", i);
+    const double ours[3] = {filtered("foot_r", i) + mk.foot_zero_deg[0] - shank, thigh - shank,
+                            thigh - filtered("trunk", i)};
+    for (int j = 0; j < 3; ++j)  // A.4 columns: ankle 3, knee 6, hip 9
+      sum[j] += std::pow(ours[j] - std::stod(a4[i + 1][3 + 3 * j]), 2);
+  }
+  const char* names[] = {"ankle", "knee", "hip"};
+  for (int j = 0; j < 3; ++j) {
+    const double rms = std::sqrt(sum[j] / static_cast<double>(last - first + 1));
+    std::printf("A.1 markers -> A.4 %s: RMS %.2f deg\n", names[j], rms);
+    EXPECT_LE(rms, 1.0) << names[j];
+  }
+}
+
+TEST(MarkerKinematics, BadFilesNameTheLineColumnAndMarker) {
+  const std::string head =
+      "PathFileType\t4\t(X/Y/Z)\tx.trc\nDataRate\tUnits\n100\tmm\nFrame#\tTime\tRHEE\t\t\n"
+      "\t\tX1\tY1\tZ1\n\n";
+  std::string rows;
+  for (int i = 0; i < 25; ++i)
+    rows += std::to_string(i + 1) + "\t" + std::to_string(0.01 * i) + "\t1\t2\t3\n";
+  const auto error = [](const std::string& text) {
+    try {
+      og::api::kinematics_from_markers(og::api::parse_trc(text));
+    } catch (const RequestError& e) {
+      EXPECT_EQ(e.field, "kinematics.text");
+      return std::string(e.what());
+    }
+    return std::string("<accepted>");
+  };
+  EXPECT_NE(error(head + rows).find("no right-side marker for trunk_top"), std::string::npos);
+  EXPECT_NE(error(head + rows + "26\t0.3\t\t2\t3\n").find("line 32, column 3 (RHEE)"),
+            std::string::npos);
+  EXPECT_NE(error("Frame#\tTime\n").find("PathFileType"), std::string::npos);
+  std::string metres = head;
+  metres.replace(metres.find("\tmm"), 3, "\tft");
+  EXPECT_NE(error(metres + rows).find("Units must be mm, cm or m"), std::string::npos);
+  // Through a request: the format is trc.
+  const nlohmann::json req = {{"subject", {{"height_m", 1.6}, {"mass_kg", 60}}},
+                              {"kinematics", {{"format", "trc"}, {"text", head + rows}}}};
+  EXPECT_EQ(og::test::error_of(req).code, "missing_column");
+}
+
+}  // namespace
