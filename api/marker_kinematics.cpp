@@ -72,7 +72,7 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
     for (int l = 0; l < kLandmarkCount; ++l) {
       const auto landmark = static_cast<Landmark>(l);
       p[l] = find(m, landmark, side);
-      if (!p[l] && !landmark_optional(landmark))
+      if (!p[l] && !landmark_optional(landmark, side))
         missing += std::string(missing.empty() ? "" : "; ") + landmark_name(landmark) + " (" +
                    accepted(landmark, side) + ")";
     }

@@ -50,6 +50,8 @@ const std::vector<std::string>& marker_names(Landmark l, Side side) {
   return side == Side::kRight ? row.right : row.left;
 }
 
-bool landmark_optional(Landmark l) { return l == Landmark::kShankTop; }
+bool landmark_optional(Landmark l, Side side) {
+  return l == Landmark::kShankTop || (l == Landmark::kTrunkTop && side == Side::kLeft);
+}
 
 }  // namespace og::api

@@ -23,7 +23,8 @@ const char* landmark_name(Landmark l);
 // unsided names count as the right side: his subject was filmed from the right).
 const std::vector<std::string>& marker_names(Landmark l, Side side);
 
-// Whether the landmark may be missing (shank_top: the knee stands in).
-bool landmark_optional(Landmark l);
+// Whether the landmark may be missing: shank_top (the knee stands in), and the left trunk_top
+// (the trunk line runs from the right hip, as Winter's).
+bool landmark_optional(Landmark l, Side side);
 
 }  // namespace og::api

@@ -92,6 +92,24 @@ def file_cases():
                    for i, c in enumerate(l.split("\t"))) if l[:1].isdigit() else l
         for l in plates.split("\n"))
     out.append(req(kin_mot, {"format": "mot", "text": millimetres}))
+    # Marker files.
+    trc = sample("winter_gait.trc")
+    trc_lines = trc.split("\n")
+    out.append(req({"format": "trc", "text": "Frame#\tTime\n"}))
+    out.append(req({"format": "trc", "text": trc.replace("\tmm\t", "\tinch\t", 1)}))
+    out.append(req({"format": "trc", "text": trc.replace("RSHO", "XSHO", 1)}))
+    out.append(req({"format": "trc", "text": "\n".join(trc_lines[:16])}))
+    gap = list(trc_lines)
+    gap[20] = "\t".join(c if i != 5 else "" for i, c in enumerate(gap[20].split("\t")))
+    out.append(req({"format": "trc", "text": "\n".join(gap)}))
+    bad = list(trc_lines)
+    bad[30] = "\t".join(c if i != 8 else "1e99" for i, c in enumerate(bad[30].split("\t")))
+    out.append(req({"format": "trc", "text": "\n".join(bad)}))
+    back = list(trc_lines)
+    back[10], back[11] = back[11], back[10]
+    out.append(req({"format": "trc", "text": "\n".join(back)}))
+    out.append(req({"format": "trc", "text": trc, "stride_time_s": 1.0}))
+    out.append(req({"format": "trc", "text": trc.replace("\tRGT\t", "\t\tRGT", 1)}))
     return out
 
 

@@ -11,7 +11,9 @@ gait's samples), as a recording would:
   winter_gait.mot  the same as an OpenSim inverse-kinematics file (gait2392 coordinate names);
   winter_gait_grf.mot  Winter's force plate under the right foot, as an OpenSim external-loads
                    file in the same lab frame and clock: plate 1 carries the first stride's right
-                   stance, plate 2 the second's (his one plate, stepped on once per stride).
+                   stance, plate 2 the second's (his one plate, stepped on once per stride);
+  winter_gait.trc  the same gait as markers (Plug-in Gait names, mm): trochanters, knees, ankles,
+                   heels and toes down each leg's marker lines, and a shoulder on the trunk line.
 """
 import math
 import csv
@@ -187,6 +189,57 @@ def write_grf_mot(path, rows, period):
         f.write("\n".join(head + ["\t".join(cols)] + body) + "\n")
 
 
+TRC_MARKERS = ["RSHO", "RGT", "RKNE", "RANK", "RHEE", "RTOE", "LGT", "LKNE", "LANK", "LHEE", "LTOE"]
+
+
+def leg_markers(r, side, hip_x, hip_y, meta):
+    """A leg's markers from its hip marker down its marker lines (the segment angles are those
+    lines', the marker lengths their lengths), and the foot's heel and toe contact points."""
+    x, y = hip_x, hip_y
+    out = []
+    for seg in ("thigh", "shank"):
+        theta = math.radians(float(r[f"{seg}_{side}_deg"]))
+        length = float(r[f"{seg}_{side}_marker_length_m"])
+        x, y = x + length * math.sin(theta), y - length * math.cos(theta)
+        out.append((x, y))
+    foot = math.radians(float(r[f"foot_{side}_deg"]))
+    for point in ("heel", "toe"):
+        px, py = float(meta[f"foot_{point}_x_m"]), float(meta[f"foot_{point}_y_m"])
+        out.append((x + px * math.cos(foot) - py * math.sin(foot),
+                    y + px * math.sin(foot) + py * math.cos(foot)))
+    return out
+
+
+def write_trc(path, meta, rows, period):
+    """The default gait as Plug-in Gait-named markers (mm), two strides: the right shoulder on the
+    trunk line 0.5 m above the right trochanter, knee, ankle, and the foot's heel and toe contact
+    points (so the heel -> toe line is level when the sole is flat)."""
+    n = len(rows) - 1
+    step_x = float(rows[n]["hip_x_m"]) - float(rows[0]["hip_x_m"])
+    body = []
+    for c in range(STRIDES):
+        for i in range(n + 1 if c == STRIDES - 1 else n):
+            r = rows[i]
+            hx, hy = float(r["hip_x_m"]) + c * step_x, float(r["hip_y_m"])
+            lx, ly = float(r["hip_l_x_m"]) + c * step_x, float(r["hip_l_y_m"])
+            trunk = math.radians(float(r["trunk_deg"]))
+            points = [(hx - 0.5 * math.sin(trunk), hy + 0.5 * math.cos(trunk)), (hx, hy)]
+            points += leg_markers(r, "r", hx, hy, meta) + [(lx, ly)] + leg_markers(r, "l", lx, ly, meta)
+            t = float(r["time_s"]) + c * period
+            cells = [str(len(body) + 1), fmt(t, 6)]
+            for px, py in points:
+                cells += [fmt(1000 * px, 3), fmt(1000 * py, 3), "0.000"]
+            body.append("\t".join(cells))
+    rate = fmt((len(body) - 1) / (STRIDES * period), 4)
+    head = ["PathFileType\t4\t(X/Y/Z)\twinter_gait.trc",
+            "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames",
+            f"{rate}\t{rate}\t{len(body)}\t{len(TRC_MARKERS)}\tmm\t{rate}\t1\t{len(body)}",
+            "Frame#\tTime\t" + "\t".join(m + "\t\t" for m in TRC_MARKERS),
+            "\t\t" + "\t".join(f"X{k}\tY{k}\tZ{k}" for k in range(1, len(TRC_MARKERS) + 1)), ""]
+    with open(path, "w", newline="\n") as f:
+        f.write("\n".join(head + body) + "\n")
+
+
 def main():
     meta, rows = read_default_gait(SRC)
     data, period = repeated(rows)
@@ -194,6 +247,7 @@ def main():
     write_csv(os.path.join(OUT, "winter_gait.csv"), meta, data, period)
     write_mot(os.path.join(OUT, "winter_gait.mot"), meta, data, period)
     write_grf_mot(os.path.join(OUT, "winter_gait_grf.mot"), rows, period)
+    write_trc(os.path.join(OUT, "winter_gait.trc"), meta, rows, period)
     print(f"wrote {len(data)} samples ({STRIDES} strides) to {OUT}")
 
 

@@ -176,7 +176,7 @@ jq '.kinematics |= (.format = "joint_angles" | .angles_deg = (.angles_deg as $a 
   "$work/segments.json" > "$work/joints.json"
 post /api/v1/analyses "$work/joints.json"
 check "joint_angles arrays" [ "$status" = 200 ]
-for sample in "$root"/data/samples/*.csv "$root"/data/samples/*.mot; do
+for sample in "$root"/data/samples/*.csv "$root"/data/samples/*.mot "$root"/data/samples/*.trc; do
   [ -f "$sample" ] || continue
   case "$sample" in *_grf.mot) continue ;; esac  # force plates, below
   fmt="${sample##*.}"

@@ -471,7 +471,7 @@ TEST(KinematicsText, SamplesAreWhatTheScriptMakes) {
                           (root / "data" / "winter_default_gait.csv").string() + "' '" +
                           out.string() + "' > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  for (const char* name : {"winter_gait.csv", "winter_gait.mot", "winter_gait_grf.mot"})
+  for (const char* name : {"winter_gait.csv", "winter_gait.mot", "winter_gait_grf.mot", "winter_gait.trc"})
     EXPECT_EQ(slurp(out / name), slurp(root / "data" / "samples" / name))
         << name << " differs from what tools/make_samples.py makes";
   fs::remove_all(out);

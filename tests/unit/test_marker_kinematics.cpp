@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "api/default_gait.hpp"
 #include "api/marker_kinematics.hpp"
 #include "core/periodic_lowpass.hpp"
 #include "request_helpers.hpp"
@@ -90,6 +91,40 @@ TEST(MarkerKinematics, WinterA1MarkersGiveHisA4JointAngles) {
     std::printf("A.1 markers -> A.4 %s: RMS %.2f deg\n", names[j], rms);
     EXPECT_LE(rms, 1.0) << names[j];
   }
+}
+
+// The shipped .trc (the default gait's markers, two strides) analysed with its second stride's
+// events is the default analysis: the markers carry its angles, both hip paths and the lengths.
+TEST(MarkerKinematics, TheSampleTrcGivesTheDefaultAnalysis) {
+  const auto& e = og::api::default_gait().events;
+  const double T = e.stride_time_s;
+  const nlohmann::json subject = {{"height_m", og::api::default_gait().height_m},
+                                  {"mass_kg", og::api::default_gait().mass_kg}};
+  const nlohmann::json options = {{"fit", {{"method", "none"}}}};
+  const nlohmann::json trc = {{"subject", subject},
+                              {"options", options},
+                              {"kinematics",
+                               {{"format", "trc"},
+                                {"text", og::test::sample("winter_gait.trc")},
+                                {"events",
+                                 {{"heel_strike_r_s", T},
+                                  {"toe_off_l_s", T + e.toe_off_l_s},
+                                  {"heel_strike_l_s", T + e.heel_strike_l_s},
+                                  {"toe_off_r_s", T + e.toe_off_r_s},
+                                  {"stride_time_s", T}}}}}};
+  const auto from_markers = og::test::analysed(trc);
+  const auto reference = og::test::analysed({{"subject", subject}, {"options", options}});
+  EXPECT_TRUE(from_markers.segments_follow_markers);
+  double sum = 0;
+  int n = 0;
+  for (int j = 0; j < og::kJointCount; ++j)
+    for (std::size_t i = 0; i < reference.time_s.size(); ++i, ++n)
+      sum += std::pow((from_markers.moments_nm[j][i] - reference.moments_nm[j][i]) /
+                          og::api::default_gait().mass_kg,
+                      2);
+  const double rms = std::sqrt(sum / n);
+  std::printf("winter_gait.trc vs the default analysis: moments RMS %.4f N m/kg\n", rms);
+  EXPECT_LT(rms, 0.02);
 }
 
 TEST(MarkerKinematics, BadFilesNameTheLineColumnAndMarker) {
