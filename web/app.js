@@ -45,7 +45,7 @@ async function buildRequest() {
   const file = $("kinematics-file").files[0];
   if (file) {
     const ext = file.name.split(".").pop().toLowerCase();
-    request.kinematics = { format: ext === "csv" ? "csv" : "mot", text: await file.text() };
+    request.kinematics = { format: ext === "csv" || ext === "trc" ? ext : "mot", text: await file.text() };
   }
   const grfFile = $("grf-file").files[0];
   if (grfFile) request.grf = { format: "mot", text: await grfFile.text() };
