@@ -369,6 +369,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     with_plates.grf = std::move(feet.grf);
     r.plates = std::move(feet.contacts);
     plate_warnings = std::move(feet.warnings);
+    if (const auto w = pelvis_origin_warning(*req.kinematics)) plate_warnings.push_back(*w);
   }
   const AnalysisRequest& measured_req = req.grf_plates ? with_plates : req;
 

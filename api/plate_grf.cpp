@@ -213,6 +213,17 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
   return out;
 }
 
+std::optional<Warning> pelvis_origin_warning(const KinematicsInput& kinematics) {
+  if (kinematics.convention_used.empty() || kinematics.hip_x_m.empty()) return std::nullopt;
+  return Warning{"hip_from_pelvis_origin",
+                 "the force plates' centres of pressure were placed relative to ankles hung from "
+                 "the .mot's pelvis_tx/pelvis_ty, taken as the hip joint centre; in OpenSim's "
+                 "models the hip centre lies about 7 cm behind and below the pelvis origin, which "
+                 "shifts the CoP relative to the ankle by as much unless the file's pelvis path is "
+                 "the hip's (a CSV with hip_x_m, hip_y_m avoids it)",
+                 "grf.text"};
+}
+
 std::vector<Warning> check_plate_grf(const AnalysisRequest& with_series, const GaitAtSamples& gait,
                                      const Body& body,
                                      const std::function<MeasuredGrf(double)>& measured,

@@ -31,6 +31,11 @@ struct FeetFromPlates {
 FeetFromPlates grf_from_plates(const PlateGrfInput& plates, const GaitKinematics& kin,
                                const Body& body, double stride_start_s, double cutoff_hz);
 
+// A .mot's pelvis_tx/ty stands in for the hip joint centre, which OpenSim's models place some
+// 7 cm behind and below the pelvis origin: the CoP relative to the ankle then carries that offset.
+// The warning for a force-plate file with such kinematics; nullopt for others.
+std::optional<Warning> pelvis_origin_warning(const KinematicsInput& kinematics);
+
 // check_measured_grf (grf_plausibility.hpp) on the series a force-plate file became, its errors
 // and warnings named for the file (grf.text, or grf.plate_to_foot where the mapping placed the
 // plate): the request has no grf.right or grf.left for them to name.

@@ -111,6 +111,10 @@ TEST(PlateGrf, SampleFilesGiveTheAnalysisOfTheArrays) {
   EXPECT_LT(fx, 0.03);
   EXPECT_TRUE(std::find(file.bottom_up[0].begin(), file.bottom_up[0].end(), true) !=
               file.bottom_up[0].end());
+  // The .mot's pelvis path stood in for the hip centre: said, since labs' files differ there.
+  EXPECT_TRUE(
+      std::any_of(file.warnings.begin(), file.warnings.end(),
+                  [](const og::api::Warning& w) { return w.code == "hip_from_pelvis_origin"; }));
   // The response says where each contact went.
   const json r = og::api::to_json(file);
   EXPECT_EQ(r["grf"]["plates"][0]["foot"], "right");
