@@ -66,11 +66,13 @@ void check_mapping(const PlateGrfInput& in) {
                          "'grf.plate_to_foot' does not map the file's plate '" + p.name +
                              "': map every plate to right, left or none");
   }
-  for (const auto& [name, foot] : in.plate_to_foot)
+  for (const auto& mapped : in.plate_to_foot) {
+    const std::string& name = mapped.first;
     if (std::none_of(in.plates.begin(), in.plates.end(),
                      [&](const PlateSeries& p) { return p.name == name; }))
       throw RequestError("invalid_value", "grf.plate_to_foot." + name,
                          "the file has no plate '" + name + "' (its plates: " + names + ")");
+  }
 }
 
 // Who gets one contact, and why.
