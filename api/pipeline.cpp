@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/foot_positions.hpp"
 #include "core/gait_events.hpp"
 #include "core/gait_kinematics.hpp"
 #include "core/model.hpp"
 #include "default_gait.hpp"
 #include "grf_plausibility.hpp"
 #include "moment_uncertainty.hpp"
+#include "plate_grf.hpp"
 
 namespace og::api {
 namespace {
@@ -91,6 +93,9 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
   ChosenStride c;
   c.origin.events = k.events ? EventsSource::kGiven : EventsSource::kDetected;
   c.origin.ignored_columns = k.ignored_columns;
+  c.origin.convention_used = k.convention_used;
+  c.origin.convention_decided_by = k.convention_decided_by;
+  c.origin.convention_evidence = k.convention_evidence;
   if (!k.recording) {  // one stride by definition: it starts and ends at right heel strikes
     const double t0 = k.time_s.front();
     c.k = k;
@@ -317,6 +322,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   r.model = req.options.model;
   r.double_support = req.options.double_support;
   r.body_mass_kg = req.subject.mass_kg;
+  r.filter_cutoff_hz = req.options.filter_cutoff_hz;
   r.height_m = req.subject.height_m;
 
   const Body table_body =
@@ -352,7 +358,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   const Body body = with_hat_com_offset(table_body, r.hat_com ? r.hat_com->offset_x_m : 0.0);
   const Model model = make_model(body, req.options.model);
   // Force plates measure what the prior would guess: with any, the kinematics stay as measured.
-  const bool any_grf = req.grf[0] || req.grf[1];
+  const bool any_grf = req.grf[0] || req.grf[1] || req.grf_plates;
   if (req.options.cop_prior && !any_grf)
     r.hat_correction = estimate_hat_correction(model, measured_kin, r.time_s);
   const GaitKinematics kin =
@@ -362,15 +368,40 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   for (const auto& p : phases(r.events))
     r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
 
+  // A force-plate file becomes the per-foot series the array form gives.
+  AnalysisRequest with_plates;
+  std::vector<Warning> plate_warnings;
+  if (req.grf_plates) {
+    FeetFromPlates feet = grf_from_plates(*req.grf_plates, kin, table_body, r.stride.start_s,
+                                          req.options.filter_cutoff_hz);
+    with_plates = req;
+    with_plates.grf = std::move(feet.grf);
+    r.plates = std::move(feet.contacts);
+    plate_warnings = std::move(feet.warnings);
+    if (const auto w = pelvis_origin_warning(*req.kinematics)) plate_warnings.push_back(*w);
+  }
+  const AnalysisRequest& measured_req = req.grf_plates ? with_plates : req;
+
   InverseDynamicsOptions opt;
   opt.split = req.options.double_support;
-  opt.measured = measured_grf(req, stride);
+  opt.measured = measured_grf(measured_req, stride);
   for (double t : r.time_s) {
     const KinematicSample ks = kin.at(t);
     for (int s = 0; s < kSegmentCount; ++s) r.reference_angle_rad[s].push_back(ks.q[s]);
+    if (ks.has_hip)  // where the exports place each foot's CoP in the lab
+      for (Side side : {Side::kRight, Side::kLeft}) {
+        const FootPositions f = foot_positions(table_body, ks, side);
+        r.ankle_position_m[static_cast<int>(side)].push_back(f.ankle_m);
+        r.sole_y_m[static_cast<int>(side)].push_back(std::min(f.heel_m.y(), f.toe_m.y()));
+      }
   }
   const GaitAtSamples gait{r.events, r.time_s, r.reference_angle_rad};
-  r.warnings = check_measured_grf(req, gait, body, opt.measured);
+  r.warnings = req.grf_plates ? check_plate_grf(measured_req, gait, body, opt.measured, r.plates)
+                              : check_measured_grf(req, gait, body, opt.measured);
+  r.warnings.insert(r.warnings.begin(), plate_warnings.begin(), plate_warnings.end());
+  if (req.kinematics)
+    r.warnings.insert(r.warnings.begin(), req.kinematics->warnings.begin(),
+                      req.kinematics->warnings.end());
   const auto id = inverse_dynamics(model, kin, r.time_s, opt);
   for (auto& w : check_predicted_cop(gait, body, id)) r.warnings.push_back(std::move(w));
   for (const auto& s : id) {
