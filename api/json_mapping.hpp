@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "default_gait.hpp"
-#include "types.hpp"
 #include "support_validation.hpp"
+#include "types.hpp"
 #include "validation.hpp"
 
 namespace og::api {

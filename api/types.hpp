@@ -11,8 +11,8 @@
 
 #include "core/anthropometry.hpp"
 #include "core/chain.hpp"
-#include "core/gait_cycle.hpp"
 #include "core/cop_prior.hpp"
+#include "core/gait_cycle.hpp"
 #include "core/hat_com_calibration.hpp"
 #include "core/inverse_dynamics.hpp"
 #include "core/moment_fit.hpp"
@@ -128,7 +128,7 @@ struct AnalysisOptions {
   Preset model = Preset::kFoot7;
   double filter_cutoff_hz = 6.0;
   DoubleSupportSplit double_support = DoubleSupportSplit::kFootContact;
-  bool calibrate_hat_com = true;      // core/hat_com_calibration: the CoP kept on the stance foot
+  bool calibrate_hat_com = true;  // core/hat_com_calibration: the CoP kept on the stance foot
   bool cop_prior = true;  // core/cop_prior: the HAT's acceleration reconciled with the foot's CoP
   bool follow_marker_lengths = true;  // thighs and shanks stretch as their markers, when known
   int samples = 101;
@@ -177,9 +177,9 @@ struct AnalysisResult {
   Preset model;
   DoubleSupportSplit double_support;
   bool default_gait = false;
-  std::optional<HatComCalibration> hat_com;  // when calibrated
+  std::optional<HatComCalibration> hat_com;     // when calibrated
   std::optional<HatCorrection> hat_correction;  // when the CoP prior was applied
-  bool segments_follow_markers = false;      // the stretch of SegmentAngles::marker_length_m
+  bool segments_follow_markers = false;         // the stretch of SegmentAngles::marker_length_m
   GaitEvents events;
   StrideOrigin stride;
   std::vector<PhaseOut> phases;

@@ -80,6 +80,11 @@ before(async () => {
   const short = readFileSync(root + "data/samples/winter_gait.csv", "utf8").split("\n").slice(0, 20).join("\n");
   await call("POST", "/api/v1/analyses", "/api/v1/analyses", { subject, kinematics: { format: "csv", text: short } });
   await call("PUT", "/api/v1/analyses", "/api/v1/analyses", {});
+  for (const p of ["/api/v1/analyses/inverse_dynamics.sto", "/api/v1/analyses/external_loads.sto",
+                   "/api/v1/analyses/result.csv"]) {
+    await call("POST", p, p, { subject, options: { fit: { method: "none" } } });
+    await call("POST", p, p, { subject: { height_m: 1.65, mass_kg: -3 } });
+  }
   // Jobs: a quick one to the end, a long one cancelled.
   const quick = await call("POST", "/api/v1/jobs", "/api/v1/jobs", { subject, options: { fit: { method: "hybrid" } } });
   for (let i = 0; i < 400; i++) {
