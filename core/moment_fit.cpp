@@ -145,15 +145,7 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
   iv.P.resize(n, n);
   for (int col = 0; col < n; ++col) iv.P.col(col) = moments_from_generalised(centre.s.B.col(col));
   for (const auto& L : chain.links) iv.actuated.push_back(L.joint != JointKind::kGround);
-  iv.Pi = MatN::Identity(n, n);
-  if (constrained) {
-    Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxLinks, 2> G(n, 2);
-    for (int k = 0; k < 2; ++k) G.col(k) = moments_from_generalised(centre.s.J.row(k).transpose());
-    VecN w(n);
-    for (int j = 0; j < n; ++j) w[j] = iv.actuated[j] ? 1.0 : 0.0;
-    const Eigen::Matrix2d A = G.transpose() * w.asDiagonal() * G;
-    iv.Pi -= G * A.ldlt().solve(G.transpose() * w.asDiagonal());
-  }
+  iv.Pi = constrained ? least_effort_projection(centre) : MatN::Identity(n, n);
   iv.split = VecN::Zero(n);
   iv.split_rate = VecN::Zero(n);
   if (constrained && support) {

@@ -91,6 +91,13 @@ Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q, bool keep_fee
   return f.y() < 0 ? Vec2(0, 0) : e.total;
 }
 
+MatN least_effort_projection(const ChainEvaluation& e) {
+  const int n = e.chain->size();
+  const EffortLine l = effort_line(e, VecN::Zero(n));
+  const Eigen::Matrix2d A = l.G.transpose() * l.w.asDiagonal() * l.G;
+  return MatN::Identity(n, n) - l.G * A.ldlt().solve(l.G.transpose() * l.w.asDiagonal());
+}
+
 Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,
                             const KinematicSample& ks) {
   const EffortLine l = effort_line(e, Q);

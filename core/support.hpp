@@ -56,6 +56,11 @@ SupportChoice choose_support(const Model& model, const KinematicSample& ks, cons
 Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q, bool keep_feet_on_floor = false,
                           bool* unloaded = nullptr);
 
+// The loop's least-effort projection: M -> the torques that move the chain as M does with the
+// least effort, Pi M = M - G (G^T W G)^-1 G^T W M (the weights of min_effort_end_force), where G's
+// columns are the moments of a unit end force. The moment fit searches within its range.
+MatN least_effort_projection(const ChainEvaluation& e);
+
 // The foot-contact split (DoubleSupportSplit::kFootContact) for an evaluated chain rooted at the
 // leading foot, whose sample `ks` gives the foot's angle. Constraints that the kinematics cannot
 // meet together are dropped in order: the centre of pressure first, then friction.
