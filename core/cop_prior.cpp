@@ -15,6 +15,7 @@ double kinematic_cop_rel_ankle_m(const Model& model, const KinematicSample& ks, 
   evaluate_chain(model, ks, root, e);
   const VecN M = moments_from_generalised(e.s.B * e.qdd - e.s.c);
   const Vec2 F = e.total;
+  if (!(F.y() > 0.05 * model.body.mass_kg * kGravity)) return std::nan("");  // (almost) unloaded
   if (model.preset == Preset::kFoot7) return -e.s.joint_pos[1].x() + M[0] / F.y();
   const double th = ks.q[foot_of(root)];
   const Foot& foot = model.body.foot;
@@ -82,10 +83,12 @@ HatCorrection estimate_hat_correction(const Model& model, const GaitKinematics& 
     // Beyond three standard deviations the kinematics lack more than marker noise (no hip path,
     // say): the correction stops there and the CoP check reports what is left.
     const double limit = 3 * options.hat_acc_sd_m_s2;
-    const double a = std::clamp(k * wc * (prior - cop0) / (k * k * wc + wa), -limit, limit);
+    const double raw = k * wc * (prior - cop0) / (k * k * wc + wa);
+    // No CoP where the kinematics leave the stance foot (almost) unloaded: nothing to correct.
+    const double a = std::isfinite(raw) ? std::clamp(raw, -limit, limit) : 0.0;
     c.time_s.push_back(t);
     c.ax_m_s2.push_back(a);
-    shift2 += (k * a) * (k * a);
+    if (a != 0) shift2 += (k * a) * (k * a);
     acc2 += a * a;
   }
   if (!c.time_s.empty()) {
