@@ -13,6 +13,11 @@ for _ in $(seq 100); do grep -q listening "$work/out" && break; sleep 0.05; done
 url=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/$|\1|p' "$work/out")
 [ -n "$url" ] || { echo "FAIL: the server did not start"; exit 1; }
 echo '{"subject": {"height_m": 1.65, "mass_kg": 65}}' > "$work/default.json"
+# One analysis's time on this build (a sanitizer build is several times slower): the stop may take
+# as long as draining what is in flight on two threads, three times over (the machine may be busy
+# with other tests), and never less than 10 s.
+one=$(curl -s -o /dev/null -w '%{time_total}' -X POST -H 'Content-Type: application/json' \
+  --data-binary @"$work/default.json" "$url/api/v1/analyses")
 
 # client N: requests until one is refused at connect (curl exit 7), one line per request:
 # "curl-exit http-code analysed(0/1)".
@@ -54,7 +59,8 @@ cut=$(awk '$1 != 0 && $1 != 7' "$work/all" | wc -l)
 refused=$(awk '$1 == 7' "$work/all" | wc -l)
 echo "requests answered $answered (200 with an analysis: $ok200), cut off $cut, refused after the stop $refused; exit $rc after $took s"
 check "exit status 0 after SIGTERM under load" [ "$rc" = 0 ]
-check "stopped within 10 s ($took s)" awk "BEGIN { exit !($took < 10) }"
+limit=$(awk "BEGIN { l = 3 * $inflight * $one / 2; printf \"%.1f\", (l > 10 ? l : 10) }")
+check "stopped within $limit s ($took s; one analysis $one s)" awk "BEGIN { exit !($took < $limit) }"
 check "every accepted request answered 200 with the analysis ($ok200 of $answered)" [ "$ok200" = "$answered" ]
 check "no request cut off ($cut)" [ "$cut" = 0 ]
 check "the $inflight requests queued or running at the stop were all answered ($answered)" [ "$answered" -ge "$inflight" ]
