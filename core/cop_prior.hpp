@@ -30,8 +30,7 @@ struct HatCorrection {
   double cop_shift_rms_m = 0;  // how far it moved the single-support CoP
 };
 
-// times_s: the analysis's samples over one stride. skip(t) true: a sample not to use (e.g. where
-// a force plate measures the stance foot).
+// times_s: the analysis's samples over one stride; only its single-support samples are used.
 HatCorrection estimate_hat_correction(const Model& model, const GaitKinematics& kin,
                                       const std::vector<double>& times_s,
                                       const CopPriorOptions& options = {});

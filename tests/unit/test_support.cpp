@@ -35,7 +35,7 @@ struct SplitOutcome {
   Vec2 root_force_n;
 };
 
-SplitOutcome outcome(const Model& model, const ChainEvaluation& e, const Vec2& f) {
+SplitOutcome outcome(const ChainEvaluation& e, const Vec2& f) {
   const int n = e.chain->size();
   VecN Q = e.s.B * e.qdd - e.s.c;
   for (int p = 0; p < n; ++p) Q[p] -= perp(e.s.W[p]).dot(f);  // the toe is the end point
@@ -43,7 +43,6 @@ SplitOutcome outcome(const Model& model, const ChainEvaluation& e, const Vec2& f
   SplitOutcome o{0, 0, e.total - f};
   for (int j = 0; j < n; ++j)
     if (e.chain->links[j].joint != JointKind::kGround) o.effort_n2m2 += M[j] * M[j];
-  (void)model;
   o.cop_root_rel_ankle_m = -e.s.joint_pos[1].x() + M[0] / o.root_force_n.y();
   return o;
 }
@@ -66,7 +65,7 @@ TEST(FootContactSplit, IsTheLeastEffortForceTheFeetCanTransmit) {
     const auto [lo, hi] = contact_interval_rel_ankle_m(model.body.foot, ks.q[foot_of(phase.root)]);
     const Vec2 F = e.total;
     const auto feasible = [&](const Vec2& f, double slack) {
-      const SplitOutcome o = outcome(model, e, f);
+      const SplitOutcome o = outcome(e, f);
       return f.y() >= -slack && f.y() <= F.y() + slack && std::abs(f.x()) <= 0.8 * f.y() + slack &&
              std::abs(F.x() - f.x()) <= 0.8 * (F.y() - f.y()) + slack &&
              o.cop_root_rel_ankle_m >= lo - 1e-3 && o.cop_root_rel_ankle_m <= hi + 1e-3;
@@ -76,13 +75,13 @@ TEST(FootContactSplit, IsTheLeastEffortForceTheFeetCanTransmit) {
     for (int i = 0; i <= kGrid; ++i)
       for (int j = 0; j <= kGrid; ++j) {
         const Vec2 f(F.x() + (2.0 * i / kGrid - 1) * 0.8 * F.y(), F.y() * j / kGrid);
-        if (feasible(f, 0)) best = std::min(best, outcome(model, e, f).effort_n2m2);
+        if (feasible(f, 0)) best = std::min(best, outcome(e, f).effort_n2m2);
       }
     if (!std::isfinite(best)) continue;  // constraints dropped: no grid point to compare with
     ++checked;
     EXPECT_TRUE(feasible(chosen, 1e-6 * F.y())) << pct;
-    EXPECT_LE(outcome(model, e, chosen).effort_n2m2, best * (1 + 1e-9)) << pct;
-    EXPECT_GE(outcome(model, e, chosen).effort_n2m2, 0.98 * best) << pct;  // the grid's resolution
+    EXPECT_LE(outcome(e, chosen).effort_n2m2, best * (1 + 1e-9)) << pct;
+    EXPECT_GE(outcome(e, chosen).effort_n2m2, 0.98 * best) << pct;  // the grid's resolution
   }
   EXPECT_GE(checked, 3);
 }
