@@ -47,6 +47,7 @@ ForcePlateSet winter_appendix_a() {
   s.fx_n[0] = g.ref_fx_n;
   s.fy_n[0] = g.ref_fy_n;
   s.cop_rel_ankle_x_m[0] = g.ref_cop_x_m;
+  s.cop_rel_ankle_y_m[0] = g.ref_cop_y_m;
   s.moment_nm[0] = g.ref_moment_nm;
   return s;
 }
@@ -95,15 +96,19 @@ ForcePlateSet td_child() {
     s.fx_n[i] = t.numbers("grf_" + sx + "_fx_n");
     s.fy_n[i] = t.numbers("grf_" + sx + "_fy_n");
     const auto cop = t.numbers("grf_" + sx + "_cop_x_m");
-    const auto& hip_x = side == Side::kRight ? s.angles.hip_x_m : s.angles.hip_l_x_m;
     const bool r = side == Side::kRight;
+    const auto& hip_x = r ? s.angles.hip_x_m : s.angles.hip_l_x_m;
+    const auto& hip_y = r ? s.angles.hip_y_m : s.angles.hip_l_y_m;
     const auto& thigh = s.angles.angle_rad[r ? kThighR : kThighL];
     const auto& shank = s.angles.angle_rad[r ? kShankR : kShankL];
     for (std::size_t k = 0; k < cop.size(); ++k) {
       const double ankle_x = hip_x[k] + s.body.thigh.length_m * std::sin(thigh[k]) +
                              s.body.shank.length_m * std::sin(shank[k]);
+      const double ankle_y = hip_y[k] - s.body.thigh.length_m * std::cos(thigh[k]) -
+                             s.body.shank.length_m * std::cos(shank[k]);
       const bool loaded = std::isfinite(cop[k]) && s.fy_n[i][k] > 0;
       s.cop_rel_ankle_x_m[i].push_back(loaded ? cop[k] - ankle_x : std::nan(""));
+      s.cop_rel_ankle_y_m[i].push_back(loaded ? -ankle_y : std::nan(""));  // plate at y = 0
     }
     int j = 0;
     for (const char* joint : {"ankle_", "knee_", "hip_"})

@@ -19,7 +19,7 @@ struct ForcePlateSet {
   // At angles.time_s, per foot [right, left]: the measured force (N) and centre of pressure
   // relative to that ankle (m), and the lab's joint moments [ankle, knee, hip] (N m, plantarflexor
   // and extensor +). Empty where the set has none; NaN where the foot is off its plate.
-  std::array<std::vector<double>, 2> fx_n, fy_n, cop_rel_ankle_x_m;
+  std::array<std::vector<double>, 2> fx_n, fy_n, cop_rel_ankle_x_m, cop_rel_ankle_y_m;
   std::array<std::array<std::vector<double>, 3>, 2> moment_nm;
 };
 

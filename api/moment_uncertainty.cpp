@@ -1,7 +1,11 @@
 #include "moment_uncertainty.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
+#include "support_validation.hpp"
+#include "types.hpp"
 #include "validation.hpp"
 
 namespace og::api {
@@ -9,14 +13,55 @@ namespace {
 
 constexpr int kLegJoints = 3;  // ankle, knee, hip of one leg
 
-// Winter's residual patterns for one preset, per source: the bottom-up one off the plate (swing)
-// is the kinematics-only one, since no force is measured there.
+// Per-phase RMS of residual series ([joint][sample], NaN-free where counted) of one leg.
+using PhaseRms = std::array<std::array<double, kLegJoints>, 3>;  // [phase][joint]
+PhaseRms phase_rms(const std::array<std::vector<double>, kLegJoints>& residual,
+                   const std::vector<double>& time_s, const GaitEvents& events, Side side) {
+  PhaseRms out{};
+  for (int phase = 0; phase < 3; ++phase)
+    for (int j = 0; j < kLegJoints; ++j) {
+      double sum = 0;
+      int count = 0;
+      for (std::size_t i = 0; i < time_s.size(); ++i)
+        if (static_cast<int>(leg_phase(events, side, time_s[i])) == phase &&
+            std::isfinite(residual[j][i])) {
+          sum += residual[j][i] * residual[j][i];
+          ++count;
+        }
+      out[phase][j] = count ? std::sqrt(sum / count) : 0.0;
+    }
+  return out;
+}
+
+// Winter's residual patterns for one preset, per source (the bottom-up one off the plate, in
+// swing, is the kinematics-only one: no force is measured there), each with its own per-phase RMS;
+// and the table: per source, phase and joint, the largest per-leg RMS on any recording with the
+// lab's moments (api/support_validation), the swing's bottom-up figure being the kinematics-only.
 struct ResidualPatterns {
   std::vector<double> time_s;
   GaitEvents events;
   std::array<std::array<std::vector<double>, kLegJoints>, 2> residual;  // [source][joint]
+  std::array<PhaseRms, 2> own_rms{};                                    // [source]
   UncertaintyTable table{};
 };
+
+UncertaintyTable worst_leg_table(Preset preset) {
+  UncertaintyTable table{};
+  const int ko = static_cast<int>(MomentSource::kKinematicsOnly);
+  const int bu = static_cast<int>(MomentSource::kBottomUp);
+  const AnalysisOptions defaults;
+  const SupportPolicy kinematics_only{defaults.double_support, defaults.cop_prior, false};
+  const SupportPolicy bottom_up{defaults.double_support, false, true};
+  for (const auto& [source, policy] : {std::pair{ko, kinematics_only}, std::pair{bu, bottom_up}})
+    for (const LegResiduals& leg : leg_residuals(preset, policy)) {
+      const PhaseRms r = phase_rms(leg.residual_nm_per_kg, leg.time_s, leg.events, leg.side);
+      for (int phase = 0; phase < 3; ++phase)
+        for (int j = 0; j < kLegJoints; ++j)
+          table[source][phase][j] = std::max(table[source][phase][j], r[phase][j]);
+    }
+  table[bu][static_cast<int>(LegPhase::kSwing)] = table[ko][static_cast<int>(LegPhase::kSwing)];
+  return table;
+}
 
 ResidualPatterns derive(Preset preset) {
   const MomentResiduals r = moment_residuals(preset);
@@ -29,19 +74,9 @@ ResidualPatterns derive(Preset preset) {
     for (std::size_t i = 0; i < r.time_s.size(); ++i)
       if (!std::isfinite(p.residual[1][j][i])) p.residual[1][j][i] = r.kinematics_only[j][i];
   }
-  // Over every frame, as the validation counts them (the last, the next heel strike, in swing).
   for (int source = 0; source < 2; ++source)
-    for (int phase = 0; phase < 3; ++phase)
-      for (int j = 0; j < kLegJoints; ++j) {
-        double sum = 0;
-        int count = 0;
-        for (std::size_t i = 0; i < p.time_s.size(); ++i)
-          if (static_cast<int>(leg_phase(p.events, Side::kRight, p.time_s[i])) == phase) {
-            sum += p.residual[source][j][i] * p.residual[source][j][i];
-            ++count;
-          }
-        p.table[source][phase][j] = count ? std::sqrt(sum / count) : 0.0;
-      }
+    p.own_rms[source] = phase_rms(p.residual[source], p.time_s, p.events, Side::kRight);
+  p.table = worst_leg_table(preset);
   return p;
 }
 
@@ -63,7 +98,7 @@ double unit_pattern(const ResidualPatterns& p, int source, int joint, double fra
   const double u = (t - p.time_s[i]) / (p.time_s[i + 1] - p.time_s[i]);
   const double r = (1 - u) * p.residual[source][joint][i] + u * p.residual[source][joint][i + 1];
   const double sigma =
-      p.table[source][static_cast<int>(leg_phase(p.events, Side::kRight, t))][joint];
+      p.own_rms[source][static_cast<int>(leg_phase(p.events, Side::kRight, t))][joint];
   return sigma > 0 ? r / sigma : 0.0;
 }
 

@@ -1,21 +1,29 @@
 #pragma once
 // The support policy against force plates (`orthogait validate`, "support"): every
-// double-support criterion on every recording with force plates, per foot, both models.
+// double-support criterion on every recording with force plates, per foot, both models, and the
+// legs solved bottom-up from the recordings' own plates.
+#include <array>
 #include <string>
 #include <vector>
+
+#include "core/chain.hpp"
+#include "core/gait_cycle.hpp"
+#include "core/support.hpp"
 
 namespace og::api {
 
 struct SupportFigure {
   std::string data_set;            // winter_a, winter1991, td_child
   std::string model;               // paper6, foot7
-  std::string split;               // min_effort, smooth_transition, foot_contact
+  std::string split;               // min_effort, smooth_transition, foot_contact, measured_grf
   std::string residual_reduction;  // none, cop_prior (core/cop_prior.hpp)
-  std::string interval;  // double_support, single_support (each foot's own), stance, cycle
+  // double_support, single_support and swing (each leg's own), stance, cycle
+  std::string interval;
   // grf_r_fx ... grf_l_fy (BW RMS), ankle_r ... hip_l (N m/kg RMS), ankle_r_peak_ratio (model peak
   // plantarflexor moment over the measured one), max_rate_ankle/knee/hip (largest moment change
   // between neighbouring samples, N m/kg/s, model; measured_max_rate_* the lab's),
-  // cop_off_foot_max (m beyond heel or toe where a foot carries more than 5 % BW).
+  // cop_off_foot_max (m beyond heel or toe where a foot carries more than 5 % BW). measured_grf
+  // rows have moments only.
   std::string quantity;
   double value = 0;
   std::string unit;
@@ -23,5 +31,28 @@ struct SupportFigure {
 };
 
 std::vector<SupportFigure> support_validation(double cutoff_hz = 6.0);
+
+// How a recording is analysed: kinematics only under a split, with or without the CoP prior, or
+// with its own force plates (every leg on a plate solved bottom-up).
+struct SupportPolicy {
+  DoubleSupportSplit split = DoubleSupportSplit::kFootContact;
+  bool cop_prior = true;
+  bool measured_grf = false;
+};
+std::string policy_name(const SupportPolicy& p);
+
+// One leg's moment residuals on one recording (model - lab, N m/kg; ankle, knee, hip) at the
+// recording's samples over its stride.
+struct LegResiduals {
+  std::string data_set;
+  Side side;
+  std::vector<double> time_s;
+  GaitEvents events;
+  std::array<std::vector<double>, 3> residual_nm_per_kg;
+};
+
+// Every leg with the lab's moments, on every recording (with plates' CoP where measured_grf).
+std::vector<LegResiduals> leg_residuals(Preset preset, const SupportPolicy& policy,
+                                        double cutoff_hz = 6.0);
 
 }  // namespace og::api

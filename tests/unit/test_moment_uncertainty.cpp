@@ -2,6 +2,7 @@
 // error patterns that reproduce Winter's measured residuals where the request is his gait.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "api/default_gait.hpp"
@@ -34,20 +35,35 @@ TEST(MomentUncertainty, EachLegGetsTheFigureOfItsSourceAndPhase) {
         for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(u[i][3 * s + j], table[source][phase][j]);
       }
   }
-  // Bottom-up stance moments are an order of magnitude surer than kinematics-only ones.
+  // Bottom-up single-support moments are several times surer than kinematics-only ones (on the
+  // child, the worst leg: 0.09 / 0.03 / 0.15 against 0.32 / 0.42 / 0.56 N m/kg).
   const int ss = static_cast<int>(LegPhase::kSingleSupport);
-  for (int j = 0; j < 3; ++j) EXPECT_LT(10 * table[1][ss][j], table[0][ss][j]);
+  for (int j = 0; j < 3; ++j) EXPECT_LT(3 * table[1][ss][j], table[0][ss][j]);
 }
 
-TEST(MomentUncertainty, TheUnshiftedPatternIsWintersResidual) {
+// Winter's residual, phase by phase scaled from its own RMS to the table's (the worst leg's).
+TEST(MomentUncertainty, TheUnshiftedPatternIsWintersResidualAtTheTablesSize) {
   const DefaultGait& g = default_gait();
   const MomentProvenance p = winter_provenance(false);
   const auto patterns = moment_error_patterns_nm(p, g.mass_kg);
   ASSERT_EQ(patterns.size(), 40u);
   const MomentResiduals r = moment_residuals(Preset::kFoot7);
+  const auto& table = validated_uncertainty(Preset::kFoot7);
+  std::array<std::array<double, 3>, 3> sum{}, count{};
+  for (std::size_t i = 0; i < p.time_s.size(); ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int phase = static_cast<int>(leg_phase(p.events, Side::kRight, p.time_s[i]));
+      sum[phase][j] += r.kinematics_only[j][i] * r.kinematics_only[j][i];
+      count[phase][j] += 1;
+    }
   for (std::size_t i = 0; i + 1 < p.time_s.size(); ++i)
-    for (int j = 0; j < 3; ++j)
-      EXPECT_NEAR(patterns[0][i][j], r.kinematics_only[j][i] * g.mass_kg, 1e-6) << i << " " << j;
+    for (int j = 0; j < 3; ++j) {
+      const int phase = static_cast<int>(leg_phase(p.events, Side::kRight, p.time_s[i]));
+      const double own = std::sqrt(sum[phase][j] / count[phase][j]);
+      EXPECT_NEAR(patterns[0][i][j], r.kinematics_only[j][i] * table[0][phase][j] / own * g.mass_kg,
+                  1e-6)
+          << i << " " << j;
+    }
   for (std::size_t i = 0; i < p.time_s.size(); ++i)  // the second series: the opposite sign
     EXPECT_DOUBLE_EQ(patterns[1][i][0], -patterns[0][i][0]);
 }

@@ -4,10 +4,12 @@
 // yet, so that a regression shows.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "api/moment_uncertainty.hpp"
+#include "api/support_validation.hpp"
 #include "api/validation.hpp"
 
 namespace {
@@ -106,36 +108,58 @@ TEST(DoubleSupport, SmoothTransitionMatchesWinterBetterThanMinEffort) {
 
 }  // namespace
 
-// The per-phase uncertainty table the analysis reports is the validation's own figures (it is
-// derived from the residuals by another path: the phases from leg_phase, not validate's
-// intervals).
+// The per-phase uncertainty table the analysis reports is the validation's own figures: per cell
+// the worst leg of any recording with the lab's moments (`orthogait validate`, "support"; derived
+// there by another path: the phases from the policy's phases, not leg_phase). Winter's figures in
+// it are the ones his own validation gives.
 TEST_P(BothPresets, UncertaintyTableMatchesTheValidation) {
   const auto m = GetParam();
   const auto preset = m == "paper6" ? og::Preset::kPaper6 : og::Preset::kFoot7;
   const auto& table = og::api::validated_uncertainty(preset);
+  static const auto support = og::api::support_validation();
+  const auto worst = [&](const std::string& split, const std::string& reduction,
+                         const std::string& interval, const std::string& joint) {
+    double w = 0;
+    int legs = 0;
+    for (const auto& f : support)
+      if (f.model == m && f.split == split && f.residual_reduction == reduction &&
+          f.interval == interval && (f.quantity == joint + "_r" || f.quantity == joint + "_l")) {
+        w = std::max(w, f.value);
+        ++legs;
+      }
+    EXPECT_EQ(legs, 3) << split << " " << interval << " "
+                       << joint;  // Winter's right, the child's two
+    return w;
+  };
   const auto kin = static_cast<int>(og::api::MomentSource::kKinematicsOnly);
   const auto bu = static_cast<int>(og::api::MomentSource::kBottomUp);
   const auto ss = static_cast<int>(og::api::LegPhase::kSingleSupport);
   const auto ds = static_cast<int>(og::api::LegPhase::kDoubleSupport);
   const auto sw = static_cast<int>(og::api::LegPhase::kSwing);
-  const char* joints[3] = {"ankle_r", "knee_r", "hip_r"};
-  const auto residuals = og::api::moment_residuals(preset);
-  int n_ss = 0, n_ds = 0;
-  for (std::size_t i = 0; i < residuals.time_s.size(); ++i) {
-    const auto phase = og::api::leg_phase(residuals.events, og::Side::kRight, residuals.time_s[i]);
-    n_ss += phase == og::api::LegPhase::kSingleSupport;
-    n_ds += phase == og::api::LegPhase::kDoubleSupport;
-  }
+  const char* joints[3] = {"ankle", "knee", "hip"};
   for (int j = 0; j < 3; ++j) {
-    const double method_ss = rms(m, "kinematics_only_default", "right_single_support", joints[j]);
-    EXPECT_NEAR(table[kin][ss][j], method_ss, 1e-9) << joints[j];
-    EXPECT_NEAR(table[kin][ds][j], rms(m, "kinematics_only_default", "double_support", joints[j]),
+    EXPECT_NEAR(table[kin][ss][j], worst("foot_contact", "cop_prior", "single_support", joints[j]),
                 1e-9);
-    EXPECT_NEAR(table[kin][sw][j], rms(m, "kinematics_only_default", "right_swing", joints[j]),
+    EXPECT_NEAR(table[kin][ds][j], worst("foot_contact", "cop_prior", "double_support", joints[j]),
                 1e-9);
-    const double stance = std::sqrt(
-        (n_ss * table[bu][ss][j] * table[bu][ss][j] + n_ds * table[bu][ds][j] * table[bu][ds][j]) /
-        (n_ss + n_ds));
-    EXPECT_NEAR(stance, rms(m, "bottom_up_measured_grf", "right_stance", joints[j]), 1e-9);
+    EXPECT_NEAR(table[kin][sw][j], worst("foot_contact", "cop_prior", "swing", joints[j]), 1e-9);
+    EXPECT_NEAR(table[bu][ss][j], worst("measured_grf", "none", "single_support", joints[j]), 1e-9);
+    EXPECT_NEAR(table[bu][ds][j], worst("measured_grf", "none", "double_support", joints[j]), 1e-9);
+    EXPECT_DOUBLE_EQ(table[bu][sw][j], table[kin][sw][j]);  // off the plate: kinematics only
   }
+  // Winter's rows are his validation's figures (the HAT calibrated over his samples without the
+  // one closing the cycle there: a few 1e-6 N m/kg apart).
+  for (const char* interval : {"single_support", "double_support"})
+    for (const char* joint : {"ankle_r", "knee_r", "hip_r"})
+      for (const auto& f : support) {
+        if (f.data_set != "winter_a" || f.model != m || f.split != "foot_contact" ||
+            f.residual_reduction != "cop_prior" || f.interval != interval || f.quantity != joint)
+          continue;
+        const bool single = std::string(interval) == "single_support";
+        EXPECT_NEAR(f.value,
+                    rms(m, "kinematics_only_default",
+                        single ? "right_single_support" : "double_support", joint),
+                    1e-4)
+            << interval << " " << joint;
+      }
 }
