@@ -479,3 +479,32 @@ TEST(KinematicsText, SamplesAreWhatTheScriptMakes) {
 }
 
 }  // namespace
+
+// Detected events move the stride's phases by a few samples (heel strikes 0.04 s early on
+// Winter's gait). The recommendation may move with them, but not outside what the moments'
+// uncertainty allows: each answer lies within the other's interval.
+TEST(KinematicsText, DetectedEventsGiveTheGivenEventsAnswerWithinItsUncertainty) {
+  const auto& g = winter();
+  json kin = {{"format", "segment_angles"}, {"time_s", g.angles.time_s}};
+  for (int s = 0; s < og::kSegmentCount; ++s) {
+    std::vector<double> v;
+    for (double x : g.angles.angle_rad[s]) v.push_back(og::deg(x));
+    kin["angles_deg"][og::kSegmentNames[s]] = v;
+  }
+  const json detected = analyze(kin)["stiffness"];
+  kin["events"] = {{"heel_strike_r_s", g.events.heel_strike_r_s},
+                   {"toe_off_l_s", g.events.toe_off_l_s},
+                   {"heel_strike_l_s", g.events.heel_strike_l_s},
+                   {"toe_off_r_s", g.events.toe_off_r_s},
+                   {"stride_time_s", g.events.stride_time_s}};
+  const json given = analyze(kin)["stiffness"];
+  const auto within = [](const json& k, const json& of) {
+    const double x = k["recommended_k_nm_per_rad"].get<double>();
+    return x >= of["interval_nm_per_rad"][0].get<double>() &&
+           x <= of["interval_nm_per_rad"][1].get<double>();
+  };
+  EXPECT_TRUE(within(detected, given)) << detected["recommended_k_nm_per_rad"] << " "
+                                       << given["interval_nm_per_rad"];
+  EXPECT_TRUE(within(given, detected)) << given["recommended_k_nm_per_rad"] << " "
+                                       << detected["interval_nm_per_rad"];
+}
