@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/chain_evaluation.hpp"
+#include "force_plate_sets.hpp"
 #include "moment_uncertainty.hpp"
 
 namespace og::api {
@@ -128,6 +129,61 @@ std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& 
                fmt(kCopOffFootWarnM) + " m at " + std::to_string(off) + " of " +
                std::to_string(loaded) + " loaded foot-samples (at most " + fmt(worst) + " m, at " +
                fmt(worst_pct, "%.0f") + " % of the cycle): the moments there are uncertain",
+           "moments"}};
+}
+
+const std::array<double, 3>& lab_moment_rate_limit_nm_per_kg_s() {
+  static const std::array<double, 3> limit = [] {
+    std::array<double, 3> r{};
+    for (const auto& set : force_plate_sets())
+      for (int f = 0; f < 2; ++f)
+        for (int j = 0; j < 3; ++j) {
+          const auto& m = set.moment_nm[f][j];
+          const auto& t = set.angles.time_s;
+          for (std::size_t i = 1; i < m.size(); ++i)
+            if (std::isfinite(m[i]) && std::isfinite(m[i - 1]))
+              r[j] =
+                  std::max(r[j], std::abs(m[i] - m[i - 1]) / (t[i] - t[i - 1]) / set.body.mass_kg);
+        }
+    return r;
+  }();
+  return limit;
+}
+
+std::vector<Warning> check_moment_rates(const std::vector<InverseDynamicsSample>& id,
+                                        double mass_kg, double stride_time_s) {
+  const auto& limit = lab_moment_rate_limit_nm_per_kg_s();
+  static constexpr const char* kNames[3] = {"ankle", "knee", "hip"};
+  std::string joints;
+  double worst_ratio = 0, worst_rate = 0, worst_pct = 0;
+  const char* worst_joint = "";
+  for (std::size_t i = 1; i < id.size(); ++i)
+    for (int side = 0; side < 2; ++side) {
+      if (id[i].bottom_up[side] || id[i - 1].bottom_up[side]) continue;
+      const double dt = id[i].time_s - id[i - 1].time_s;
+      for (int j = 0; j < 3; ++j) {
+        const int k = 3 * side + j;
+        const double rate = std::abs(id[i].moment_nm[k] - id[i - 1].moment_nm[k]) / dt / mass_kg;
+        if (!(rate > limit[j])) continue;
+        const std::string name = std::string(kNames[j]) + (side == 0 ? "_r" : "_l");
+        if (joints.find(name) == std::string::npos) joints += (joints.empty() ? "" : ", ") + name;
+        if (rate / limit[j] > worst_ratio) {
+          worst_ratio = rate / limit[j];
+          worst_rate = rate;
+          worst_pct = 100 * id[i].time_s / stride_time_s;
+          worst_joint = kNames[j];
+        }
+      }
+    }
+  if (joints.empty()) return {};
+  return {{"moment_rate_unphysiological",
+           "kinematics-only moments change faster between neighbouring samples than any lab's "
+           "measured moments do (" +
+               joints + "; at most " + fmt(worst_rate, "%.0f") + " N m/kg/s at the " + worst_joint +
+               ", " + fmt(worst_pct, "%.0f") + " % of the cycle, against the labs' " +
+               fmt(limit[0], "%.0f") + " / " + fmt(limit[1], "%.0f") + " / " +
+               fmt(limit[2], "%.0f") +
+               " for ankle / knee / hip): a support switch there makes the moments uncertain",
            "moments"}};
 }
 

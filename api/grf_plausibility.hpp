@@ -5,6 +5,7 @@
 // impossible and refused (RequestError, 422); a horizontal force whose braking-then-propulsion
 // pattern is reversed (a flipped sign), a vertical force somewhat off body weight, or a CoP a few
 // centimetres off the foot is suspicious and reported as a warning.
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -30,6 +31,16 @@ struct GaitAtSamples {
 std::vector<Warning> check_measured_grf(const AnalysisRequest& req, const GaitAtSamples& gait,
                                         const Body& body,
                                         const std::function<MeasuredGrf(double)>& measured);
+
+// The fastest the labs' own joint moments change between neighbouring samples (N m/kg/s; ankle,
+// knee, hip), over every recording with the lab's inverse dynamics (api/force_plate_sets): the
+// physiological rate a moment series should stay within.
+const std::array<double, 3>& lab_moment_rate_limit_nm_per_kg_s();
+
+// Where kinematics-only moments change faster than that between neighbouring samples (a jump at
+// a support switch), a warning naming the joints, the fastest rate and where.
+std::vector<Warning> check_moment_rates(const std::vector<InverseDynamicsSample>& id,
+                                        double mass_kg, double stride_time_s);
 
 // The kinematics-only prediction's own plausibility: a predicted CoP off the foot (id at the
 // same samples).

@@ -404,6 +404,8 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
                       req.kinematics->warnings.end());
   const auto id = inverse_dynamics(model, kin, r.time_s, opt);
   for (auto& w : check_predicted_cop(gait, body, id)) r.warnings.push_back(std::move(w));
+  for (auto& w : check_moment_rates(id, body.mass_kg, r.events.stride_time_s))
+    r.warnings.push_back(std::move(w));
   for (const auto& s : id) {
     for (int j = 0; j < kJointCount; ++j) r.moments_nm[j].push_back(s.moment_nm[j]);
     for (int side = 0; side < 2; ++side) r.bottom_up[side].push_back(s.bottom_up[side]);

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "api/default_gait.hpp"
+#include "api/grf_plausibility.hpp"
 #include "api/pipeline.hpp"
 
 namespace {
@@ -73,3 +75,54 @@ TEST(GrfPlausibility, AVerticalForceInBodyWeightsIsRefusedAndAHalfOneWarned) {
 }
 
 }  // namespace
+
+namespace {
+
+// A smooth moment series (one 1 N m/kg/s-scale sine per joint), the labs' limit far away.
+std::vector<InverseDynamicsSample> smooth_series(double mass_kg) {
+  std::vector<InverseDynamicsSample> id(101);
+  for (std::size_t i = 0; i < id.size(); ++i) {
+    id[i].time_s = 0.01 * i;
+    for (int j = 0; j < kJointCount; ++j) id[i].moment_nm[j] = mass_kg * std::sin(0.01 * i * 6);
+  }
+  return id;
+}
+
+bool has_code(const std::vector<Warning>& w, const std::string& code) {
+  return std::any_of(w.begin(), w.end(), [&](const Warning& x) { return x.code == code; });
+}
+
+}  // namespace
+
+// The physiological rate is the labs' own (their moments' fastest change on any recording); a
+// smooth series passes, a jump in a kinematics-only leg is named with where it happens.
+TEST(MomentRates, TheLimitIsTheFastestLabMomentAndAJumpIsWarnedAbout) {
+  const auto& limit = lab_moment_rate_limit_nm_per_kg_s();
+  for (double r : limit) {
+    EXPECT_GT(r, 5.0);
+    EXPECT_LT(r, 200.0);
+  }
+  const double mass = 70;
+  auto id = smooth_series(mass);  // 6 N m/kg/s at most
+  EXPECT_TRUE(check_moment_rates(id, mass, 1.0).empty());
+  // A jump of 1 N m/kg in one 0.01 s sample at the left knee: 100 N m/kg/s.
+  for (std::size_t i = 50; i < id.size(); ++i) id[i].moment_nm[4] += mass;
+  const auto w = check_moment_rates(id, mass, 1.0);
+  ASSERT_TRUE(has_code(w, "moment_rate_unphysiological"));
+  EXPECT_NE(w[0].message.find("knee_l"), std::string::npos) << w[0].message;
+  EXPECT_EQ(w[0].message.find("ankle_r"), std::string::npos) << w[0].message;
+  EXPECT_NE(w[0].message.find("50 % of the cycle"), std::string::npos) << w[0].message;
+  // The same jump in a leg solved from its force plate is the plate's, not the prediction's.
+  for (auto& s : id) s.bottom_up[1] = true;
+  EXPECT_TRUE(check_moment_rates(id, mass, 1.0).empty());
+}
+
+// The default analysis (kinematics only) still jumps at the support switches (README: the goal is
+// not reached), and says so.
+TEST(MomentRates, TheDefaultAnalysisSaysWhereItJumps) {
+  AnalysisRequest req;
+  req.subject.height_m = 1.78;
+  req.subject.mass_kg = 82;
+  req.options.fit.method = FitMethod::kNone;
+  EXPECT_TRUE(has_warning(analyze(req), "moment_rate_unphysiological", "moments"));
+}
