@@ -680,6 +680,63 @@ json rest_angle_map_json(const RestAngleMap& m, double slope) {
           {"dk_star_drest_nm_per_rad_per_deg", slope * kPi / 180}};
 }
 
+json ankle_quasi_stiffness_json(const AnalysisResult& r) {
+  json q = quasi_stiffness_json(r.quasi_stiffness[0], r.events.stride_time_s, r.body_mass_kg);
+  q["side"] = "right";
+  q["left"] = quasi_stiffness_json(r.quasi_stiffness[1], r.events.stride_time_s, r.body_mass_kg);
+  q["method"] =
+      "slope of the least-squares line of ankle moment against ankle angle (after Shamaei, "
+      "Sawicki and Dollar 2013): controlled plantarflexion from heel strike to the loading "
+      "response's largest plantarflexion, controlled dorsiflexion from there to the stance's "
+      "largest dorsiflexion, push-off from there until the moment falls below 10 % of its "
+      "peak";
+  q["regression_prediction"] = nullptr;
+  q["regression_note"] =
+      "Shamaei et al.'s regression on weight, height and speed is not computed: its "
+      "coefficients are not in the sources this service was built from";
+  return q;
+}
+
+// The fast path's J against a full refit of the moments at a few K.
+json refit_json(const std::vector<AnalysisResult::Refit>& refit) {
+  json rows = json::array();
+  double worst = 0;
+  for (const auto& x : refit) {
+    const double diff = 100 * (x.j_refit_nm_s - x.j_fast_nm_s) / x.j_fast_nm_s;
+    worst = std::max(worst, std::abs(diff));
+    json per_joint = json::object();
+    for (int j = 0; j < kJointCount; ++j) per_joint[kJointNames[j]] = x.j_refit_per_joint_nm_s[j];
+    rows.push_back({{"k_nm_per_rad", x.k_nm_per_rad},
+                    {"j_fast_nm_s", x.j_fast_nm_s},
+                    {"j_refit_nm_s", x.j_refit_nm_s},
+                    {"j_refit_per_joint_nm_s", per_joint},
+                    {"difference_pct", diff}});
+  }
+  return {{"points", rows}, {"max_abs_difference_pct", worst}};
+}
+
+json reference_ranges_json() {
+  return {{"commercial_afo",
+           {{"range", {0.58, 3.66}},
+            {"source",
+             "13 carbon-composite AFOs, sagittal plane (Shuman and Russell Esposito 2021, J "
+             "Biomech Eng 144:011004)"}}},
+          {"passive_ankle",
+           {{"range", {0.1, 0.3}},
+            {"source",
+             "passive ankle stiffness the source paper compares its K with (its reference: "
+             "Nomura et al., EMBC 2016)"}}}};
+}
+
+const char* angle_zero_note(const AnalysisResult& r, bool ankle) {
+  if (!ankle) return "the request's (or the default gait's) clinical joint angle: flexion +";
+  if (r.default_gait)
+    return "Winter's published ankle angle (Appendix A.4, heel-MT5 against fibula-malleolus), "
+           "frame by frame; the model's foot - shank differs from it by "
+           "ankle_angle_offset_deg on average";
+  return "the request's ankle angle (foot - shank), dorsiflexion +";
+}
+
 json stiffness_json(const AnalysisResult& r) {
   const StiffnessStudy& st = r.stiffness;
   const StiffnessOptions& so = r.stiffness_options;
@@ -725,28 +782,12 @@ json stiffness_json(const AnalysisResult& r) {
       {"j_per_joint_without_orthosis_nm_s", per_joint0},
       {"rest_angle_deg", deg(st.rest_angle_rad)},
       {"rest_angle_optimized", so.optimise_rest_angle},
-      {"angle_zero",
-       !ankle ? "the request's (or the default gait's) clinical joint angle: flexion +"
-       : r.default_gait
-           ? "Winter's published ankle angle (Appendix A.4, heel-MT5 against fibula-malleolus), "
-             "frame by frame; the model's foot - shank differs from it by "
-             "ankle_angle_offset_deg on average"
-           : "the request's ankle angle (foot - shank), dorsiflexion +"},
+      {"angle_zero", angle_zero_note(r, ankle)},
       {"ankle_angle_offset_deg", deg(r.ankle_angle_offset_rad)},
       {"rest_angle_map", rest_angle_map_json(st.rest_map, st.dk_drest_nm_per_rad2)},
       {"engagement", engagement_name(so.element.engagement, joint)},
       {"side", spring_side_name(so.element.side)},
-      {"reference_ranges_nm_per_deg",
-       {{"commercial_afo",
-         {{"range", {0.58, 3.66}},
-          {"source",
-           "13 carbon-composite AFOs, sagittal plane (Shuman and Russell Esposito 2021, J Biomech "
-           "Eng 144:011004)"}}},
-        {"passive_ankle",
-         {{"range", {0.1, 0.3}},
-          {"source",
-           "passive ankle stiffness the source paper compares its K with (its reference: Nomura "
-           "et al., EMBC 2016)"}}}}},
+      {"reference_ranges_nm_per_deg", reference_ranges_json()},
       {"method",
        "exact minimiser: J(K) is convex piecewise linear in K for prescribed kinematics "
        "(weighted median), over K >= 0 unless the request bounds it; rest angle, when optimised: "
@@ -755,38 +796,8 @@ json stiffness_json(const AnalysisResult& r) {
   if (st.mechanical_stop)
     stiffness["stop"] = {{"angle_deg", deg(st.rest_angle_rad)},
                          {"max_deflection_deg", deg(st.max_deflection_rad)}};
-  if (ankle) {
-    json q = quasi_stiffness_json(r.quasi_stiffness[0], r.events.stride_time_s, r.body_mass_kg);
-    q["side"] = "right";
-    q["left"] = quasi_stiffness_json(r.quasi_stiffness[1], r.events.stride_time_s, r.body_mass_kg);
-    q["method"] =
-        "slope of the least-squares line of ankle moment against ankle angle (after Shamaei, "
-        "Sawicki and Dollar 2013): controlled plantarflexion from heel strike to the loading "
-        "response's largest plantarflexion, controlled dorsiflexion from there to the stance's "
-        "largest dorsiflexion, push-off from there until the moment falls below 10 % of its "
-        "peak";
-    q["regression_prediction"] = nullptr;
-    q["regression_note"] =
-        "Shamaei et al.'s regression on weight, height and speed is not computed: its "
-        "coefficients are not in the sources this service was built from";
-    stiffness["quasi_stiffness"] = q;
-  }
-  if (!r.refit.empty()) {
-    json rows = json::array();
-    double worst = 0;
-    for (const auto& x : r.refit) {
-      const double diff = 100 * (x.j_refit_nm_s - x.j_fast_nm_s) / x.j_fast_nm_s;
-      worst = std::max(worst, std::abs(diff));
-      json per_joint = json::object();
-      for (int j = 0; j < kJointCount; ++j) per_joint[kJointNames[j]] = x.j_refit_per_joint_nm_s[j];
-      rows.push_back({{"k_nm_per_rad", x.k_nm_per_rad},
-                      {"j_fast_nm_s", x.j_fast_nm_s},
-                      {"j_refit_nm_s", x.j_refit_nm_s},
-                      {"j_refit_per_joint_nm_s", per_joint},
-                      {"difference_pct", diff}});
-    }
-    stiffness["refit"] = {{"points", rows}, {"max_abs_difference_pct", worst}};
-  }
+  if (ankle) stiffness["quasi_stiffness"] = ankle_quasi_stiffness_json(r);
+  if (!r.refit.empty()) stiffness["refit"] = refit_json(r.refit);
   return stiffness;
 }
 
@@ -816,17 +827,12 @@ json warnings_json(const AnalysisResult& r) {
   return w;
 }
 
-json to_json(const AnalysisResult& r) {
-  const double bw = r.body_mass_kg * kGravity;
-  json out;
-  out["percent_gait_cycle"] = r.percent_gait_cycle;
-  out["time_s"] = r.time_s;
-  out["events"] = {{"heel_strike_r_s", r.events.heel_strike_r_s},
-                   {"toe_off_l_s", r.events.toe_off_l_s},
-                   {"heel_strike_l_s", r.events.heel_strike_l_s},
-                   {"toe_off_r_s", r.events.toe_off_r_s},
-                   {"stride_time_s", r.events.stride_time_s}};
-  json& events = out["events"];
+json events_json(const AnalysisResult& r) {
+  json events = {{"heel_strike_r_s", r.events.heel_strike_r_s},
+                 {"toe_off_l_s", r.events.toe_off_l_s},
+                 {"heel_strike_l_s", r.events.heel_strike_l_s},
+                 {"toe_off_r_s", r.events.toe_off_r_s},
+                 {"stride_time_s", r.events.stride_time_s}};
   const EventsSource events_source = r.stride.events;
   events["source"] = events_source == EventsSource::kGiven      ? "given"
                      : events_source == EventsSource::kDetected ? "detected"
@@ -841,6 +847,10 @@ json to_json(const AnalysisResult& r) {
         "detected from the kinematics (Zeni et al. 2008: heel strike at the heel's most forward "
         "position relative to the hip, toe-off at the toe's most backward); on Winter's gait the "
         "heel strikes come 0.04 s before his force plate's, the toe-offs within 0.01 s";
+  return events;
+}
+
+json phases_json(const AnalysisResult& r) {
   json phases = json::array();
   for (const auto& p : r.phases) {
     const bool ds = p.kind == PhaseKind::kDoubleSupport;
@@ -849,11 +859,31 @@ json to_json(const AnalysisResult& r) {
                       {"end_pct", p.end_pct},
                       {ds ? "leading" : "stance", p.leading == Side::kRight ? "right" : "left"}});
   }
-  out["phases"] = phases;
-  json id, id_kg, source, unc;
+  return phases;
+}
+
+// Per joint of each leg (ankle, knee, hip), the table's figure for each source and phase.
+json uncertainty_by_phase_json(Preset model) {
+  const UncertaintyTable& table = validated_uncertainty(model);
+  const char* joints[3] = {"ankle", "knee", "hip"};
+  const char* sources[2] = {"kinematics_only", "bottom_up"};
+  const char* phase_names[3] = {"single_support", "double_support", "swing"};
+  json by_phase;
+  for (int src = 0; src < 2; ++src)
+    for (int ph = 0; ph < 3; ++ph)
+      for (int j = 0; j < 3; ++j)
+        by_phase[sources[src]][phase_names[ph]][joints[j]] = table[src][ph][j];
+  return by_phase;
+}
+
+json moments_json(const AnalysisResult& r) {
+  json id, id_kg, source, stance, per_sample;
   for (int j = 0; j < kJointCount; ++j) {
     id[kJointNames[j]] = series_or_null(r.moments_nm[j]);
     id_kg[kJointNames[j]] = series_or_null(r.moments_nm[j], 1 / r.body_mass_kg);
+    json a = json::array();
+    for (const auto& u : r.moment_uncertainty_nm_per_kg) a.push_back(u[j]);
+    per_sample[kJointNames[j]] = a;
   }
   for (int side = 0; side < 2; ++side) {
     json s = json::array();
@@ -861,123 +891,120 @@ json to_json(const AnalysisResult& r) {
     source[side == 0 ? "right_leg" : "left_leg"] = s;
   }
   const char* stance_joints[3] = {"ankle", "knee", "hip"};
-  for (int j = 0; j < 3; ++j) unc[stance_joints[j]] = r.stance_uncertainty_nm_per_kg[j];
-  json per_sample, by_phase;
-  for (int j = 0; j < kJointCount; ++j) {
-    json a = json::array();
-    for (const auto& u : r.moment_uncertainty_nm_per_kg) a.push_back(u[j]);
-    per_sample[kJointNames[j]] = a;
-  }
-  const UncertaintyTable& table = validated_uncertainty(r.model);
-  const char* sources[2] = {"kinematics_only", "bottom_up"};
-  const char* phase_names[3] = {"single_support", "double_support", "swing"};
-  for (int src = 0; src < 2; ++src)
-    for (int ph = 0; ph < 3; ++ph)
-      for (int j = 0; j < 3; ++j)
-        by_phase[sources[src]][phase_names[ph]][stance_joints[j]] = table[src][ph][j];
-  out["moments"] = {
-      {"inverse_dynamics", id},
-      {"inverse_dynamics_nm_per_kg", id_kg},
-      {"source", source},
-      {"uncertainty_nm_per_kg", per_sample},
-      {"uncertainty_by_phase_nm_per_kg", by_phase},
-      {"kinematics_only_stance_rms_error_nm_per_kg", unc},
-      {"note",
-       "uncertainty_nm_per_kg: per sample, the RMS error of this kind of moment (kinematics only, "
-       "or bottom-up where that leg's force plate was given) in that leg's phase, measured "
-       "against Winter's force-plate moments (`orthogait validate`); "
-       "kinematics_only_stance_rms_error_nm_per_kg: its RMS over both legs' stance in this "
-       "request."}};
+  for (int j = 0; j < 3; ++j) stance[stance_joints[j]] = r.stance_uncertainty_nm_per_kg[j];
+  return {{"inverse_dynamics", id},
+          {"inverse_dynamics_nm_per_kg", id_kg},
+          {"source", source},
+          {"uncertainty_nm_per_kg", per_sample},
+          {"uncertainty_by_phase_nm_per_kg", uncertainty_by_phase_json(r.model)},
+          {"kinematics_only_stance_rms_error_nm_per_kg", stance},
+          {"note",
+           "uncertainty_nm_per_kg: per sample, the RMS error of this kind of moment (kinematics "
+           "only, or bottom-up where that leg's force plate was given) in that leg's phase, the "
+           "worst leg on the recordings with the lab's own inverse dynamics (Winter's subject, a "
+           "typically developing child: `orthogait validate`); "
+           "kinematics_only_stance_rms_error_nm_per_kg: its RMS over both legs' stance in this "
+           "request."}};
+}
+
+json kinematics_json(const AnalysisResult& r) {
   json reference_angles;
   for (int s = 0; s < kSegmentCount; ++s) {
     json a = json::array();
     for (double v : r.reference_angle_rad[s]) a.push_back(deg(v));
     reference_angles[kSegmentNames[s]] = a;
   }
-  out["kinematics"] = {{"reference", reference_angles}};
-  if (!r.stride.ignored_columns.empty())
-    out["kinematics"]["ignored_columns"] = r.stride.ignored_columns;
+  json k = {{"reference", reference_angles}};
+  if (!r.stride.ignored_columns.empty()) k["ignored_columns"] = r.stride.ignored_columns;
   if (!r.stride.convention_used.empty()) {
-    out["kinematics"]["convention_used"] = r.stride.convention_used;
-    out["kinematics"]["convention_decided_by"] = r.stride.convention_decided_by;
-    out["kinematics"]["convention_evidence"] = r.stride.convention_evidence;
+    k["convention_used"] = r.stride.convention_used;
+    k["convention_decided_by"] = r.stride.convention_decided_by;
+    k["convention_evidence"] = r.stride.convention_evidence;
   }
+  return k;
+}
+
+json fitted_moments_json(const FitResult& f, double mass_kg, bool per_kg) {
+  json m;
+  for (int j = 0; j < kJointCount; ++j) {
+    json a = json::array();
+    for (const auto& s : f.samples) a.push_back(per_kg ? s.moment_nm[j] / mass_kg : s.moment_nm[j]);
+    m[kJointNames[j]] = a;
+  }
+  return m;
+}
+
+json simulated_angles_json(const FitResult& f) {
+  json sim;
+  for (int s = 0; s < kSegmentCount; ++s) {
+    json a = json::array();
+    for (const auto& smp : f.samples)
+      a.push_back(std::isfinite(smp.q_sim[s]) ? json(deg(smp.q_sim[s])) : json(nullptr));
+    sim[kSegmentNames[s]] = a;
+  }
+  return sim;
+}
+
+json tracking_json(const FitResult& f) {
+  json per_segment;
+  for (int s = 0; s < kSegmentCount; ++s)
+    if (std::isfinite(f.rms_angle_deg_per_segment[s]))
+      per_segment[kSegmentNames[s]] = {{"rms_angle_deg", f.rms_angle_deg_per_segment[s]},
+                                       {"rms_velocity_deg_s", f.rms_velocity_deg_s_per_segment[s]}};
+  return {{"rms_angle_deg", f.rms_angle_deg},
+          {"rms_velocity_deg_s", f.rms_velocity_deg_s},
+          {"per_segment", per_segment},
+          {"max_constraint_drift_m", f.max_constraint_drift_m},
+          {"note", "forward simulation from each sample to the next with the fitted moments"}};
+}
+
+json fitted_grf_json(const FitResult& f, double bw) {
+  ForceSeries fr, fl, ft;
+  for (const auto& s : f.samples)
+    for (auto [series, v] :
+         {std::pair{&fr, s.grf_n[0]}, std::pair{&fl, s.grf_n[1]}, std::pair{&ft, s.total_grf_n}}) {
+      series->fx_n.push_back(v.x());
+      series->fy_n.push_back(v.y());
+    }
+  const auto forces = [bw](const ForceSeries& s) {
+    return json{{"fx_n", series_or_null(s.fx_n)},
+                {"fy_n", series_or_null(s.fy_n)},
+                {"fx_bw", series_or_null(s.fx_n, 1 / bw)},
+                {"fy_bw", series_or_null(s.fy_n, 1 / bw)}};
+  };
+  return {{"right", forces(fr)},
+          {"left", forces(fl)},
+          {"total", forces(ft)},
+          {"note",
+           "from the fitted forward simulation: the trailing foot's force is the Lagrange "
+           "multiplier of eq. 14"}};
+}
+
+json fit_json(const AnalysisResult& r) {
   json fit = {{"method", fit_method_name(r.fit_options.method)},
               {"deadline_hit", r.deadline_hit},
               {"evaluation_cap_hit", r.evaluation_cap_hit}};
-  if (r.fit) {
-    const FitResult& f = *r.fit;
-    json m, m_kg, sim, per_segment;
-    for (int j = 0; j < kJointCount; ++j) {
-      json a = json::array(), b = json::array();
-      for (const auto& s : f.samples)
-        a.push_back(s.moment_nm[j]), b.push_back(s.moment_nm[j] / r.body_mass_kg);
-      m[kJointNames[j]] = a;
-      m_kg[kJointNames[j]] = b;
-    }
-    out["moments"]["fitted"] = m;
-    out["moments"]["fitted_nm_per_kg"] = m_kg;
-    for (int s = 0; s < kSegmentCount; ++s) {
-      json a = json::array();
-      for (const auto& smp : f.samples)
-        a.push_back(std::isfinite(smp.q_sim[s]) ? json(deg(smp.q_sim[s])) : json(nullptr));
-      sim[kSegmentNames[s]] = a;
-      if (std::isfinite(f.rms_angle_deg_per_segment[s]))
-        per_segment[kSegmentNames[s]] = {
-            {"rms_angle_deg", f.rms_angle_deg_per_segment[s]},
-            {"rms_velocity_deg_s", f.rms_velocity_deg_s_per_segment[s]}};
-    }
-    out["kinematics"]["simulated"] = sim;
-    out["kinematics"]["tracking"] = {
-        {"rms_angle_deg", f.rms_angle_deg},
-        {"rms_velocity_deg_s", f.rms_velocity_deg_s},
-        {"per_segment", per_segment},
-        {"max_constraint_drift_m", f.max_constraint_drift_m},
-        {"note", "forward simulation from each sample to the next with the fitted moments"}};
-    ForceSeries fr, fl, ft;
-    for (const auto& s : f.samples) {
-      for (auto [series, v] : {std::pair{&fr, s.grf_n[0]}, std::pair{&fl, s.grf_n[1]},
-                               std::pair{&ft, s.total_grf_n}}) {
-        series->fx_n.push_back(v.x());
-        series->fy_n.push_back(v.y());
-      }
-    }
-    const auto forces = [bw](const ForceSeries& s) {
-      return json{{"fx_n", series_or_null(s.fx_n)},
-                  {"fy_n", series_or_null(s.fy_n)},
-                  {"fx_bw", series_or_null(s.fx_n, 1 / bw)},
-                  {"fy_bw", series_or_null(s.fy_n, 1 / bw)}};
-    };
-    out["grf_fitted"] = {{"right", forces(fr)},
-                         {"left", forces(fl)},
-                         {"total", forces(ft)},
-                         {"note",
-                          "from the fitted forward simulation: the trailing foot's force is the "
-                          "Lagrange multiplier of eq. 14"}};
-    fit["evaluations"] = f.evaluations;
-    fit["wall_time_ms"] = f.wall_time_ms;
-    fit["converged"] = f.converged;
-    fit["seed"] = r.fit_options.seed;
-    fit["ga_algorithm"] = global_name(r.fit_options.global);
-    fit["local_algorithm"] = local_name(r.fit_options.local);
-    fit["step_s"] = r.fit_options.step_s;
-    fit["effort_weight"] = r.fit_options.effort_weight;
-    fit["max_evaluations"] = r.fit_options.max_evaluations;
-  }
-  out["fit"] = fit;
-  out["stiffness"] = stiffness_json(r);
-  out["warnings"] = warnings_json(r);
-  out["grf"] = {{"right", force_json(r.grf_right, bw)},
-                {"left", force_json(r.grf_left, bw)},
-                {"total", force_json(r.grf_total, bw)}};
-  if (!r.plates.empty()) out["grf"]["plates"] = plates_json(r.plates);
-  out["model"] = {{"preset", preset_name(r.model)},
-                  {"double_support", split_name(r.double_support)},
-                  {"subject", {{"height_m", r.height_m}, {"mass_kg", r.body_mass_kg}}},
-                  {"kinematics", r.default_gait ? "winter_default_gait" : "request"},
-                  {"segment_lengths", r.segments_follow_markers ? "markers" : "rigid"}};
+  if (!r.fit) return fit;
+  fit["evaluations"] = r.fit->evaluations;
+  fit["wall_time_ms"] = r.fit->wall_time_ms;
+  fit["converged"] = r.fit->converged;
+  fit["seed"] = r.fit_options.seed;
+  fit["ga_algorithm"] = global_name(r.fit_options.global);
+  fit["local_algorithm"] = local_name(r.fit_options.local);
+  fit["step_s"] = r.fit_options.step_s;
+  fit["effort_weight"] = r.fit_options.effort_weight;
+  fit["max_evaluations"] = r.fit_options.max_evaluations;
+  return fit;
+}
+
+json model_json(const AnalysisResult& r) {
+  json model = {{"preset", preset_name(r.model)},
+                {"double_support", split_name(r.double_support)},
+                {"subject", {{"height_m", r.height_m}, {"mass_kg", r.body_mass_kg}}},
+                {"kinematics", r.default_gait ? "winter_default_gait" : "request"},
+                {"segment_lengths", r.segments_follow_markers ? "markers" : "rigid"}};
   if (r.hat_com) {
-    out["model"]["hat_com_calibration"] = {
+    model["hat_com_calibration"] = {
         {"method",
          "cop_on_foot: the HAT's fore-aft COM that keeps the predicted single-support "
          "CoP between heel and toe"},
@@ -985,7 +1012,7 @@ json to_json(const AnalysisResult& r) {
         {"cop_excursion_rms_before_m", r.hat_com->excursion_rms_before_m},
         {"cop_excursion_rms_after_m", r.hat_com->excursion_rms_after_m}};
   }
-  out["model"]["residual_reduction"] =
+  model["residual_reduction"] =
       r.hat_correction
           ? json{{"method",
                   "cop_prior: the HAT's fore-aft acceleration corrected so that each "
@@ -994,29 +1021,60 @@ json to_json(const AnalysisResult& r) {
                  {"hat_acceleration_correction_rms_m_s2", r.hat_correction->rms_m_s2},
                  {"cop_shift_rms_m", r.hat_correction->cop_shift_rms_m}}
           : json{{"method", "none"}};
-  if (r.reference) {
-    const auto& ref = *r.reference;
-    out["reference"] = {
-        {"source", "Winter (2009) Appendix A, one subject (56.7 kg), right side measured"},
-        {"moments_nm_per_kg",
-         {{"ankle_r", series_or_null(ref.moments_nm_per_kg[0])},
-          {"knee_r", series_or_null(ref.moments_nm_per_kg[1])},
-          {"hip_r", series_or_null(ref.moments_nm_per_kg[2])}}},
-        {"grf_right_bw",
-         {{"fx", series_or_null(ref.grf_right_fx_bw)},
-          {"fy", series_or_null(ref.grf_right_fy_bw)}}},
-        {"cop_right_x_m", series_or_null(ref.cop_right_rel_ankle_x_m)}};
+  return model;
+}
+
+json winter_reference_json(const ReferenceOut& ref) {
+  return {
+      {"source", "Winter (2009) Appendix A, one subject (56.7 kg), right side measured"},
+      {"moments_nm_per_kg",
+       {{"ankle_r", series_or_null(ref.moments_nm_per_kg[0])},
+        {"knee_r", series_or_null(ref.moments_nm_per_kg[1])},
+        {"hip_r", series_or_null(ref.moments_nm_per_kg[2])}}},
+      {"grf_right_bw",
+       {{"fx", series_or_null(ref.grf_right_fx_bw)}, {"fy", series_or_null(ref.grf_right_fy_bw)}}},
+      {"cop_right_x_m", series_or_null(ref.cop_right_rel_ankle_x_m)}};
+}
+
+json units_json() {
+  return {{"angles", "deg"},
+          {"moments",
+           "net internal joint moment: ankle plantarflexor +, knee extensor +, hip extensor +; N m "
+           "(_nm_per_kg: divided by body mass)"},
+          {"grf", "ground on foot, N (_bw: body weights); x forward, y up"},
+          {"cop_x_m",
+           "m, centre of pressure forward of that foot's ankle joint centre (null: foot unloaded)"},
+          {"time_s", "s from the right heel strike"},
+          {"percent_gait_cycle", "% of the stride, 0 = right heel strike"}};
+}
+
+// The response, section by section (README: the response).
+json to_json(const AnalysisResult& r) {
+  const double bw = r.body_mass_kg * kGravity;
+  json out;
+  out["percent_gait_cycle"] = r.percent_gait_cycle;
+  out["time_s"] = r.time_s;
+  out["events"] = events_json(r);
+  out["phases"] = phases_json(r);
+  out["moments"] = moments_json(r);
+  out["kinematics"] = kinematics_json(r);
+  if (r.fit) {
+    out["moments"]["fitted"] = fitted_moments_json(*r.fit, r.body_mass_kg, false);
+    out["moments"]["fitted_nm_per_kg"] = fitted_moments_json(*r.fit, r.body_mass_kg, true);
+    out["kinematics"]["simulated"] = simulated_angles_json(*r.fit);
+    out["kinematics"]["tracking"] = tracking_json(*r.fit);
+    out["grf_fitted"] = fitted_grf_json(*r.fit, bw);
   }
-  out["units"] = {
-      {"angles", "deg"},
-      {"moments",
-       "net internal joint moment: ankle plantarflexor +, knee extensor +, hip extensor +; N m "
-       "(_nm_per_kg: divided by body mass)"},
-      {"grf", "ground on foot, N (_bw: body weights); x forward, y up"},
-      {"cop_x_m",
-       "m, centre of pressure forward of that foot's ankle joint centre (null: foot unloaded)"},
-      {"time_s", "s from the right heel strike"},
-      {"percent_gait_cycle", "% of the stride, 0 = right heel strike"}};
+  out["fit"] = fit_json(r);
+  out["stiffness"] = stiffness_json(r);
+  out["warnings"] = warnings_json(r);
+  out["grf"] = {{"right", force_json(r.grf_right, bw)},
+                {"left", force_json(r.grf_left, bw)},
+                {"total", force_json(r.grf_total, bw)}};
+  if (!r.plates.empty()) out["grf"]["plates"] = plates_json(r.plates);
+  out["model"] = model_json(r);
+  if (r.reference) out["reference"] = winter_reference_json(*r.reference);
+  out["units"] = units_json();
   return out;
 }
 
