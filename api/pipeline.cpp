@@ -315,18 +315,11 @@ void study_orthosis(const AnalysisRequest& req, const std::vector<InverseDynamic
 
 }  // namespace
 
-AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& control) {
-  const DefaultGait& dg = default_gait();
-  AnalysisResult r;
-  r.default_gait = !req.kinematics;
-  r.model = req.options.model;
-  r.double_support = req.options.double_support;
-  r.body_mass_kg = req.subject.mass_kg;
-  r.filter_cutoff_hz = req.options.filter_cutoff_hz;
-  r.height_m = req.subject.height_m;
+namespace {
 
-  const Body table_body =
-      scale_body(req.subject.height_m, req.subject.mass_kg, req.subject.lengths);
+// The stride's segment angles (the request's, or the default gait scaled to the subject), with
+// its events and where it came from in r.
+SegmentAngles stride_angles(const AnalysisRequest& req, const Body& table_body, AnalysisResult& r) {
   SegmentAngles angles;
   if (req.kinematics) {
     const ChosenStride stride = choose_stride(*req.kinematics, table_body);
@@ -335,7 +328,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     r.stride = stride.origin;
   } else {
     angles = default_angles_for(req.subject.height_m);
-    r.events = dg.events;
+    r.events = default_gait().events;
   }
   if (!req.options.follow_marker_lengths)
     for (auto& len : angles.marker_length_m) len.clear();
@@ -345,96 +338,102 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   if (!bad_events.empty())
     throw RequestError("invalid_events", "kinematics.events", bad_events,
                        ErrorKind::kUnprocessable);
+  return angles;
+}
 
-  const GaitKinematics measured_kin(angles, r.events, req.options.filter_cutoff_hz);
-  const int n = req.options.samples;
-  const double stride = r.events.stride_time_s;
-  for (int k = 0; k < n; ++k) {
-    r.percent_gait_cycle.push_back(100.0 * k / (n - 1));
-    r.time_s.push_back(stride * k / (n - 1));
-  }
+// The model (its HAT calibrated on the kinematics where asked) and the kinematics it is driven by
+// (with the CoP-prior correction where asked and no force plate says otherwise).
+struct ModelledGait {
+  Body body;
+  Model model;
+  GaitKinematics kin;
+};
+
+ModelledGait modelled_gait(const AnalysisRequest& req, const Body& table_body,
+                           const GaitKinematics& measured_kin, AnalysisResult& r) {
   if (req.options.calibrate_hat_com)
     r.hat_com = calibrate_hat_com(table_body, req.options.model, measured_kin, r.time_s);
   const Body body = with_hat_com_offset(table_body, r.hat_com ? r.hat_com->offset_x_m : 0.0);
-  const Model model = make_model(body, req.options.model);
+  Model model = make_model(body, req.options.model);
   // Force plates measure what the prior would guess: with any, the kinematics stay as measured.
   const bool any_grf = req.grf[0] || req.grf[1] || req.grf_plates;
   if (req.options.cop_prior && !any_grf)
     r.hat_correction = estimate_hat_correction(model, measured_kin, r.time_s);
-  const GaitKinematics kin =
-      r.hat_correction
-          ? measured_kin.with_hat_correction(r.hat_correction->time_s, r.hat_correction->ax_m_s2)
-          : measured_kin;
-  for (const auto& p : phases(r.events))
-    r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
+  return {body, std::move(model),
+          r.hat_correction ? measured_kin.with_hat_correction(r.hat_correction->time_s,
+                                                              r.hat_correction->ax_m_s2)
+                           : measured_kin};
+}
 
-  // A force-plate file becomes the per-foot series the array form gives.
-  AnalysisRequest with_plates;
-  std::vector<Warning> plate_warnings;
-  if (req.grf_plates) {
-    FeetFromPlates feet = grf_from_plates(*req.grf_plates, kin, table_body, r.stride.start_s,
-                                          req.options.filter_cutoff_hz);
-    with_plates = req;
-    with_plates.grf = std::move(feet.grf);
-    r.plates = std::move(feet.contacts);
-    plate_warnings = std::move(feet.warnings);
-    if (const auto w = pelvis_origin_warning(*req.kinematics)) plate_warnings.push_back(*w);
-  }
-  const AnalysisRequest& measured_req = req.grf_plates ? with_plates : req;
+// A force-plate file becomes the per-foot series the array form gives: the request as the array
+// form would have it, and the plate's warnings.
+struct PlatesAsFeet {
+  AnalysisRequest request;
+  std::vector<Warning> warnings;
+};
 
-  InverseDynamicsOptions opt;
-  opt.split = req.options.double_support;
-  opt.measured = measured_grf(measured_req, stride);
+std::optional<PlatesAsFeet> plates_as_feet(const AnalysisRequest& req, const GaitKinematics& kin,
+                                           const Body& table_body, AnalysisResult& r) {
+  if (!req.grf_plates) return std::nullopt;
+  FeetFromPlates feet = grf_from_plates(*req.grf_plates, kin, table_body, r.stride.start_s,
+                                        req.options.filter_cutoff_hz);
+  PlatesAsFeet out{req, std::move(feet.warnings)};
+  out.request.grf = std::move(feet.grf);
+  r.plates = std::move(feet.contacts);
+  if (const auto w = pelvis_origin_warning(*req.kinematics)) out.warnings.push_back(*w);
+  return out;
+}
+
+// The angles at the output samples, and where the exports place each foot's CoP in the lab.
+void record_kinematics(const GaitKinematics& kin, const Body& table_body, AnalysisResult& r) {
   for (double t : r.time_s) {
     const KinematicSample ks = kin.at(t);
     for (int s = 0; s < kSegmentCount; ++s) r.reference_angle_rad[s].push_back(ks.q[s]);
-    if (ks.has_hip)  // where the exports place each foot's CoP in the lab
+    if (ks.has_hip)
       for (Side side : {Side::kRight, Side::kLeft}) {
         const FootPositions f = foot_positions(table_body, ks, side);
         r.ankle_position_m[static_cast<int>(side)].push_back(f.ankle_m);
         r.sole_y_m[static_cast<int>(side)].push_back(std::min(f.heel_m.y(), f.toe_m.y()));
       }
   }
-  const GaitAtSamples gait{r.events, r.time_s, r.reference_angle_rad};
-  r.warnings = req.grf_plates ? check_plate_grf(measured_req, gait, body, opt.measured, r.plates)
-                              : check_measured_grf(req, gait, body, opt.measured);
-  r.warnings.insert(r.warnings.begin(), plate_warnings.begin(), plate_warnings.end());
-  if (req.kinematics)
-    r.warnings.insert(r.warnings.begin(), req.kinematics->warnings.begin(),
-                      req.kinematics->warnings.end());
-  const auto id = inverse_dynamics(model, kin, r.time_s, opt);
-  for (auto& w : check_predicted_cop(gait, body, id)) r.warnings.push_back(std::move(w));
-  for (auto& w : check_moment_rates(id, body.mass_kg, r.events.stride_time_s))
-    r.warnings.push_back(std::move(w));
+}
+
+void record_inverse_dynamics(const std::vector<InverseDynamicsSample>& id, AnalysisResult& r) {
+  const auto push = [](ForceSeries& f, const Vec2& v, double cop) {
+    f.fx_n.push_back(v.x());
+    f.fy_n.push_back(v.y());
+    f.cop_rel_ankle_x_m.push_back(cop);
+  };
   for (const auto& s : id) {
     for (int j = 0; j < kJointCount; ++j) r.moments_nm[j].push_back(s.moment_nm[j]);
     for (int side = 0; side < 2; ++side) r.bottom_up[side].push_back(s.bottom_up[side]);
-    const auto push = [](ForceSeries& f, const Vec2& v, double cop) {
-      f.fx_n.push_back(v.x());
-      f.fy_n.push_back(v.y());
-      f.cop_rel_ankle_x_m.push_back(cop);
-    };
     push(r.grf_right, s.grf_n[0], s.cop_rel_ankle_x_m[0]);
     push(r.grf_left, s.grf_n[1], s.cop_rel_ankle_x_m[1]);
     push(r.grf_total, s.total_grf_n, std::nan(""));
   }
+}
 
-  if (r.default_gait) {
-    ReferenceOut ref;
-    const double bw = dg.mass_kg * kGravity;
-    for (double t : r.time_s) {
-      for (int j = 0; j < 3; ++j)
-        ref.moments_nm_per_kg[j].push_back(interpolate(dg.angles.time_s, dg.ref_moment_nm[j], t) /
-                                           dg.mass_kg);
-      ref.grf_right_fx_bw.push_back(interpolate(dg.angles.time_s, dg.ref_fx_n, t) / bw);
-      ref.grf_right_fy_bw.push_back(interpolate(dg.angles.time_s, dg.ref_fy_n, t) / bw);
-      ref.cop_right_rel_ankle_x_m.push_back(interpolate(dg.angles.time_s, dg.ref_cop_x_m, t));
-    }
-    r.reference = std::move(ref);
+// Winter's measured moments, GRF and CoP at the output samples (the default gait is his).
+ReferenceOut winter_reference_at(const std::vector<double>& time_s) {
+  const DefaultGait& dg = default_gait();
+  ReferenceOut ref;
+  const double bw = dg.mass_kg * kGravity;
+  for (double t : time_s) {
+    for (int j = 0; j < 3; ++j)
+      ref.moments_nm_per_kg[j].push_back(interpolate(dg.angles.time_s, dg.ref_moment_nm[j], t) /
+                                         dg.mass_kg);
+    ref.grf_right_fx_bw.push_back(interpolate(dg.angles.time_s, dg.ref_fx_n, t) / bw);
+    ref.grf_right_fy_bw.push_back(interpolate(dg.angles.time_s, dg.ref_fy_n, t) / bw);
+    ref.cop_right_rel_ankle_x_m.push_back(interpolate(dg.angles.time_s, dg.ref_cop_x_m, t));
   }
-  r.ankle_angle_offset_rad = r.default_gait ? dg.published_ankle_offset_rad : 0.0;
-  const auto study_samples = in_study_angles(id, r.default_gait);
-  study_orthosis(req, study_samples, r);
+  return ref;
+}
+
+// The refits of the stiffness study and the moment fit, under the request's runtime limits; a
+// deadline leaves the analysis standing without them, and the response says so.
+void fit_and_refit(const AnalysisRequest& req, const AnalysisControl& control, const Model& model,
+                   const GaitKinematics& kin, const std::vector<InverseDynamicsSample>& id,
+                   const std::vector<InverseDynamicsSample>& study_samples, AnalysisResult& r) {
   FitOptions base_fit = req.options.fit;
   if (control.max_evaluations_cap > 0 && base_fit.max_evaluations > control.max_evaluations_cap) {
     base_fit.max_evaluations = control.max_evaluations_cap;
@@ -454,9 +453,61 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     }
   } catch (const FitCancelled& e) {
     if (!e.deadline) throw;
-    r.deadline_hit = true;  // the analysis stands without the fit; the response says so
+    r.deadline_hit = true;
   }
   r.fit_options = base_fit;
+}
+
+}  // namespace
+
+AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& control) {
+  AnalysisResult r;
+  r.default_gait = !req.kinematics;
+  r.model = req.options.model;
+  r.double_support = req.options.double_support;
+  r.body_mass_kg = req.subject.mass_kg;
+  r.filter_cutoff_hz = req.options.filter_cutoff_hz;
+  r.height_m = req.subject.height_m;
+
+  const Body table_body =
+      scale_body(req.subject.height_m, req.subject.mass_kg, req.subject.lengths);
+  const GaitKinematics measured_kin(stride_angles(req, table_body, r), r.events,
+                                    req.options.filter_cutoff_hz);
+  const int n = req.options.samples;
+  const double stride = r.events.stride_time_s;
+  for (int k = 0; k < n; ++k) {
+    r.percent_gait_cycle.push_back(100.0 * k / (n - 1));
+    r.time_s.push_back(stride * k / (n - 1));
+  }
+  const ModelledGait g = modelled_gait(req, table_body, measured_kin, r);
+  for (const auto& p : phases(r.events))
+    r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
+
+  const std::optional<PlatesAsFeet> plates = plates_as_feet(req, g.kin, table_body, r);
+  const AnalysisRequest& measured_req = plates ? plates->request : req;
+  InverseDynamicsOptions opt;
+  opt.split = req.options.double_support;
+  opt.measured = measured_grf(measured_req, stride);
+  record_kinematics(g.kin, table_body, r);
+  const GaitAtSamples gait{r.events, r.time_s, r.reference_angle_rad};
+  r.warnings = plates ? check_plate_grf(measured_req, gait, g.body, opt.measured, r.plates)
+                      : check_measured_grf(req, gait, g.body, opt.measured);
+  if (plates)
+    r.warnings.insert(r.warnings.begin(), plates->warnings.begin(), plates->warnings.end());
+  if (req.kinematics)
+    r.warnings.insert(r.warnings.begin(), req.kinematics->warnings.begin(),
+                      req.kinematics->warnings.end());
+
+  const auto id = inverse_dynamics(g.model, g.kin, r.time_s, opt);
+  for (auto& w : check_predicted_cop(gait, g.body, id)) r.warnings.push_back(std::move(w));
+  for (auto& w : check_moment_rates(id, g.body.mass_kg, stride)) r.warnings.push_back(std::move(w));
+  record_inverse_dynamics(id, r);
+  if (r.default_gait) r.reference = winter_reference_at(r.time_s);
+  r.ankle_angle_offset_rad = r.default_gait ? default_gait().published_ankle_offset_rad : 0.0;
+
+  const auto study_samples = in_study_angles(id, r.default_gait);
+  study_orthosis(req, study_samples, r);
+  fit_and_refit(req, control, g.model, g.kin, id, study_samples, r);
   require_finite(r);
   return r;
 }
