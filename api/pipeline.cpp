@@ -225,14 +225,15 @@ void run_refits(const AnalysisRequest& req, const FitOptions& base, const Model&
   if (req.options.refit_points <= 0) return;
   const StiffnessStudy& st = r.stiffness;
   const double k_lo = st.k_nm_per_rad.front(), k_hi = st.k_nm_per_rad.back();
-  std::vector<double> ks;
+  std::vector<double> refit_k_nm_per_rad;
   for (int i = 0; i < req.options.refit_points; ++i)
-    ks.push_back(k_lo + (k_hi - k_lo) * i / std::max(1, req.options.refit_points - 1));
-  ks.push_back(st.k_opt_nm_per_rad);
-  std::sort(ks.begin(), ks.end());
+    refit_k_nm_per_rad.push_back(k_lo +
+                                 (k_hi - k_lo) * i / std::max(1, req.options.refit_points - 1));
+  refit_k_nm_per_rad.push_back(st.k_opt_nm_per_rad);
+  std::sort(refit_k_nm_per_rad.begin(), refit_k_nm_per_rad.end());
   PassiveElement element = req.options.stiffness.element;
   element.rest_rad = st.rest_angle_rad;
-  for (double k : ks) {
+  for (double k : refit_k_nm_per_rad) {
     element.k_nm_per_rad = k;
     FitOptions fo = base;
     if (fo.method == FitMethod::kNone) fo.method = FitMethod::kLocal;
