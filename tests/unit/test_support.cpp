@@ -152,3 +152,57 @@ TEST(CopPrior, PriorRunsHeelToToe) {
 
 }  // namespace
 }  // namespace og
+
+namespace og {
+namespace {
+
+// inverse_dynamics() two ways on the same loads: top-down through the constrained chain
+// (kinematics only, the foot-contact split), then bottom-up by Newton-Euler from each loaded foot,
+// fed the top-down answer's own per-foot force and centre of pressure as if measured. The two
+// formulations share only the kinematics, so every moment of a loaded leg must agree (foot7; paper6
+// keeps the stance foot on the floor without its own dynamics, which the bottom-up foot has).
+TEST(InverseDynamics, TopDownChainAndBottomUpNewtonEulerAgreeOnTheSameLoads) {
+  {
+    const Model model = make_model(winter().body, Preset::kFoot7);
+    std::vector<double> t;
+    for (int k = 0; k < 100; ++k) t.push_back(winter().kin.events().stride_time_s * k / 100);
+    InverseDynamicsOptions top_down;
+    top_down.split = DoubleSupportSplit::kFootContact;
+    const auto a = inverse_dynamics(model, winter().kin, t, top_down);
+    const auto loads = [&](double time) {
+      const std::size_t i = static_cast<std::size_t>(
+          std::distance(t.begin(), std::min_element(t.begin(), t.end(), [&](double x, double y) {
+                          return std::abs(x - time) < std::abs(y - time);
+                        })));
+      MeasuredGrf m;
+      const KinematicSample ks = winter().kin.at(time);
+      for (const Side side : {Side::kRight, Side::kLeft}) {
+        const int f = static_cast<int>(side);
+        if (!std::isfinite(a[i].cop_rel_ankle_x_m[f])) continue;
+        const double th = ks.q[foot_of(side)];
+        const Foot& foot = model.body.foot;
+        const double floor_y = std::min(rotate(th, foot.heel_m).y(), rotate(th, foot.toe_m).y());
+        m[f] = MeasuredContact{a[i].grf_n[f], Vec2(a[i].cop_rel_ankle_x_m[f], floor_y)};
+      }
+      return m;
+    };
+    InverseDynamicsOptions bottom_up = top_down;
+    bottom_up.measured = loads;
+    const auto b = inverse_dynamics(model, winter().kin, t, bottom_up);
+    int compared = 0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      for (int f = 0; f < 2; ++f) {
+        if (!b[i].bottom_up[f] || a[i].grf_n[f].y() < 0.05 * model.body.mass_kg * kGravity)
+          continue;
+        for (int j = 0; j < 3; ++j) {
+          ++compared;
+          EXPECT_NEAR(b[i].moment_nm[3 * f + j], a[i].moment_nm[3 * f + j], 1e-9)
+              << "t=" << t[i] << " foot " << f << " joint " << j;
+        }
+      }
+    EXPECT_GT(compared, 3 * 100);  // both stances, nearly every sample
+  }
+}
+
+}  // namespace
+}  // namespace og
