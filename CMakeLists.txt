@@ -62,7 +62,8 @@ add_library(og_api STATIC
   api/pipeline.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp
   api/force_plate_sets.cpp api/support_validation.cpp
   api/opensim_convention.cpp api/text_table.cpp api/grf_text.cpp api/plate_grf.cpp api/sto_export.cpp
-  api/csv_export.cpp api/marker_set.cpp api/trc_text.cpp api/marker_kinematics.cpp)
+  api/csv_export.cpp api/marker_set.cpp api/trc_text.cpp api/marker_kinematics.cpp
+  api/base64.cpp api/c3d_file.cpp api/c3d_input.cpp)
 target_link_libraries(og_api PUBLIC og_core nlohmann_json::nlohmann_json)
 
 set(OPENAPI_OUT ${CMAKE_BINARY_DIR}/generated/embedded_openapi.cpp)

@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include "base64.hpp"
+#include "c3d_input.hpp"
 #include "core/vec2.hpp"
 #include "grf_text.hpp"
 #include "kinematics_text.hpp"
@@ -18,6 +20,12 @@ namespace og::api {
 namespace {
 
 using nlohmann::json;
+
+// A C3D kinematics file, kept while the request is read: its force plates are grf.format c3d's.
+struct C3dTrial {
+  C3dFile file;
+  LabAxes axes;
+};
 
 [[noreturn]] void fail(const std::string& field, const std::string& message,
                        const std::string& code = "invalid_value") {
@@ -279,14 +287,23 @@ KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format
   return k;
 }
 
-// A clinic file in "text" (api/kinematics_text): csv, or OpenSim mot/sto.
-KinematicsInput parse_kinematics_file(const json& j, const std::string& format) {
+// A file's series come from the file: the array forms' keys are refused with it.
+void no_array_keys(const json& j, const std::string& format, const std::string& file_field) {
   for (const char* key : {"time_s", "percent_gait_cycle", "angles_deg", "hip_position_m",
                           "left_hip_position_m", "marker_lengths_m"})
     if (j.contains(key))
       fail(join("kinematics", key), quoted(join("kinematics", key)) +
                                         " goes with the array formats; with format " + format +
-                                        " the file in 'kinematics.text' holds the series");
+                                        " the file in " + quoted(file_field) + " holds the series");
+}
+
+// A clinic file in "text" (api/kinematics_text): csv, or OpenSim mot/sto.
+KinematicsInput parse_kinematics_file(const json& j, const std::string& format) {
+  no_array_keys(j, format, "kinematics.text");
+  if (j.contains("data_base64"))
+    fail("kinematics.data_base64",
+         "'kinematics.data_base64' goes with format c3d (a binary file); a " + format +
+             " file is text, in 'kinematics.text'");
   if (!j.contains("text"))
     fail("kinematics.text",
          "'kinematics.text' (the file's content) is required with format " + format,
@@ -314,13 +331,34 @@ KinematicsInput parse_kinematics_file(const json& j, const std::string& format) 
   return parse_kinematics_mot(content, convention);
 }
 
-KinematicsInput parse_kinematics(const json& j) {
+// A C3D trial (api/c3d_input): its markers, and the file kept for grf.format c3d (its plates).
+KinematicsInput parse_kinematics_c3d(const json& j, std::optional<C3dTrial>& trial) {
+  const std::string field = "kinematics.data_base64";
+  no_array_keys(j, "c3d", field);
+  for (const char* key : {"text", "stride_time_s"})
+    if (j.contains(key))
+      fail(join("kinematics", key), quoted(join("kinematics", key)) +
+                                        " does not go with format c3d: the binary file is in " +
+                                        quoted(field) + " and carries its own frame rate");
+  if (!j.contains("data_base64"))
+    fail(field, quoted(field) + " (the C3D file, base64) is required with format c3d",
+         "missing_field");
+  C3dFile file = read_c3d(decode_base64(text(j["data_base64"], field), field), field);
+  C3dMarkers m = markers_from_c3d(file, field);
+  KinematicsInput k = kinematics_from_markers(m.markers).kinematics;
+  k.ignored_columns = std::move(m.ignored_labels);
+  k.lab_axes = m.axes.text();
+  trial = C3dTrial{std::move(file), m.axes};
+  return k;
+}
+
+KinematicsInput parse_kinematics(const json& j, std::optional<C3dTrial>& c3d) {
   const std::string path = "kinematics";
   object_at(j, path);
-  only_keys(
-      j, path,
-      {"format", "time_s", "percent_gait_cycle", "stride_time_s", "angles_deg", "hip_position_m",
-       "left_hip_position_m", "marker_lengths_m", "events", "text", "stride_index", "convention"});
+  only_keys(j, path,
+            {"format", "time_s", "percent_gait_cycle", "stride_time_s", "angles_deg",
+             "hip_position_m", "left_hip_position_m", "marker_lengths_m", "events", "text",
+             "data_base64", "stride_index", "convention"});
   const std::string format =
       j.contains("format") ? text(j["format"], "kinematics.format") : "segment_angles";
   KinematicsInput k;
@@ -331,14 +369,18 @@ KinematicsInput parse_kinematics(const json& j) {
     k = parse_kinematics_arrays(j, format);
   } else if (format == "csv" || format == "mot" || format == "sto" || format == "trc") {
     k = parse_kinematics_file(j, format);
+  } else if (format == "c3d") {
+    k = parse_kinematics_c3d(j, c3d);
   } else {
     fail("kinematics.format",
-         "'kinematics.format' must be segment_angles, joint_angles, trc, csv or mot (or sto)");
+         "'kinematics.format' must be segment_angles, joint_angles, trc, c3d, csv or mot (or "
+         "sto)");
   }
   if (j.contains("stride_index")) {
     if (!k.recording)
       fail("kinematics.stride_index",
-           "'kinematics.stride_index' picks a stride of a recording (csv with time_s, or mot); "
+           "'kinematics.stride_index' picks a stride of a recording (csv with time_s, mot, trc "
+           "or c3d); "
            "these series are one stride");
     if (j.contains("events"))
       fail("kinematics.stride_index",
@@ -376,16 +418,32 @@ GrfInput parse_grf_side(const json& j, const std::string& path) {
   return g;
 }
 
-// A force-plate file (api/grf_text): OpenSim external loads, and optionally which plate is whose.
-PlateGrfInput parse_grf_file(const json& g) {
-  only_keys(g, "grf", {"format", "text", "plate_to_foot"});
+// A force-plate file: OpenSim external loads (api/grf_text), or the plates of the kinematics' C3D
+// file (api/c3d_input); and optionally which plate is whose.
+PlateGrfInput parse_grf_file(const json& g, const std::optional<C3dTrial>& c3d) {
   const std::string format = text(g["format"], "grf.format");
-  if (format != "mot" && format != "sto")
-    fail("grf.format", "'grf.format' must be mot or sto (or leave it out and give grf.right/left)");
-  if (!g.contains("text"))
-    fail("grf.text", "'grf.text' (the file's content) is required with grf.format",
-         "missing_field");
-  PlateGrfInput p = parse_grf_mot(text(g["text"], "grf.text"));
+  PlateGrfInput p;
+  if (format == "c3d") {
+    if (g.contains("data_base64") || g.contains("text"))
+      fail(g.contains("text") ? "grf.text" : "grf.data_base64",
+           "with grf.format c3d the force plates are read from the kinematics' C3D file "
+           "('kinematics.data_base64'), which holds markers and plates on one clock");
+    only_keys(g, "grf", {"format", "plate_to_foot"});
+    if (!c3d)
+      fail("grf.format",
+           "grf.format c3d takes the force plates of the kinematics' C3D file: give "
+           "kinematics.format c3d with kinematics.data_base64");
+    p = plates_from_c3d(c3d->file, c3d->axes, "kinematics.data_base64");
+  } else {
+    only_keys(g, "grf", {"format", "text", "plate_to_foot"});
+    if (format != "mot" && format != "sto")
+      fail("grf.format",
+           "'grf.format' must be mot, sto or c3d (or leave it out and give grf.right/left)");
+    if (!g.contains("text"))
+      fail("grf.text", "'grf.text' (the file's content) is required with grf.format",
+           "missing_field");
+    p = parse_grf_mot(text(g["text"], "grf.text"));
+  }
   if (g.contains("plate_to_foot")) {
     const json& m = object_at(g["plate_to_foot"], "grf.plate_to_foot");
     for (const auto& [plate, foot] : m.items()) {
@@ -575,11 +633,12 @@ AnalysisRequest parse_request(const json& body) {
   AnalysisRequest r;
   if (!body.contains("subject")) fail("subject", "'subject' is required", "missing_field");
   r.subject = parse_subject(body["subject"]);
-  if (body.contains("kinematics")) r.kinematics = parse_kinematics(body["kinematics"]);
+  std::optional<C3dTrial> c3d;  // a C3D kinematics file, whose plates grf.format c3d takes
+  if (body.contains("kinematics")) r.kinematics = parse_kinematics(body["kinematics"], c3d);
   if (body.contains("grf")) {
     const json& g = object_at(body["grf"], "grf");
     if (g.contains("format")) {
-      r.grf_plates = parse_grf_file(g);
+      r.grf_plates = parse_grf_file(g, c3d);
       if (!r.kinematics)
         fail("grf.format",
              "a force-plate file needs the kinematics recorded with it ('kinematics'): the plates' "
@@ -897,6 +956,7 @@ json to_json(const AnalysisResult& r) {
   out["kinematics"] = {{"reference", reference_angles}};
   if (!r.stride.ignored_columns.empty())
     out["kinematics"]["ignored_columns"] = r.stride.ignored_columns;
+  if (!r.stride.lab_axes.empty()) out["kinematics"]["lab_axes"] = r.stride.lab_axes;
   if (!r.stride.convention_used.empty()) {
     out["kinematics"]["convention_used"] = r.stride.convention_used;
     out["kinematics"]["convention_decided_by"] = r.stride.convention_decided_by;

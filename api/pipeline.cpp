@@ -96,6 +96,7 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
   c.origin.convention_used = k.convention_used;
   c.origin.convention_decided_by = k.convention_decided_by;
   c.origin.convention_evidence = k.convention_evidence;
+  c.origin.lab_axes = k.lab_axes;
   if (!k.recording) {  // one stride by definition: it starts and ends at right heel strikes
     const double t0 = k.time_s.front();
     c.k = k;
@@ -377,7 +378,8 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     with_plates = req;
     with_plates.grf = std::move(feet.grf);
     r.plates = std::move(feet.contacts);
-    plate_warnings = std::move(feet.warnings);
+    plate_warnings = req.grf_plates->warnings;
+    plate_warnings.insert(plate_warnings.end(), feet.warnings.begin(), feet.warnings.end());
     if (const auto w = pelvis_origin_warning(*req.kinematics)) plate_warnings.push_back(*w);
   }
   const AnalysisRequest& measured_req = req.grf_plates ? with_plates : req;

@@ -29,6 +29,10 @@ struct Contact {
 };
 
 std::vector<Contact> contacts_in(const PlateGrfInput& in, double t0, double t1) {
+  // A sample within a microsecond of the stride's edge is on it: clocks made from a rate stored
+  // as a float (a C3D's) put the heel strike's sample that far from the event's time.
+  constexpr double kClockTolerance = 1e-6;
+  t0 -= kClockTolerance, t1 += kClockTolerance;
   std::vector<Contact> out;
   for (std::size_t p = 0; p < in.plates.size(); ++p) {
     const auto& fy = in.plates[p].fy_n;
@@ -81,7 +85,7 @@ PlateAssignment assign(const PlateGrfInput& in, const Contact& c, const GaitKine
   const PlateSeries& plate = in.plates[c.plate];
   PlateAssignment a;
   a.plate = plate.name;
-  a.start_s = in.time_s[c.first] - t0;
+  a.start_s = std::max(0.0, in.time_s[c.first] - t0);  // within the clock tolerance: 0
   a.end_s = in.time_s[c.last] - t0;
   std::array<double, 2> distance{};
   for (std::size_t i = c.first; i <= c.last; ++i) {
@@ -162,7 +166,7 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
                                double stride_start_s, double cutoff_hz) {
   check_mapping(in);
   if (!kin.at(0).has_hip)
-    throw RequestError("grf_needs_hip_path", kField,
+    throw RequestError("grf_needs_hip_path", in.field,
                        "a force-plate file is in lab coordinates, so the kinematics must say where "
                        "the subject is in the lab: give the hip path (pelvis_tx and pelvis_ty in "
                        "a .mot, hip_x_m and hip_y_m in a CSV, or hip_position_m)",
@@ -171,7 +175,7 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
   const double t0 = stride_start_s, t1 = stride_start_s + stride;
   FeetFromPlates out;
   if (in.time_s.back() < t0 || in.time_s.front() > t1)
-    throw RequestError("grf_outside_stride", kField,
+    throw RequestError("grf_outside_stride", in.field,
                        "the file's times (" + fmt(in.time_s.front()) + " to " +
                            fmt(in.time_s.back()) + " s) do not overlap the analysed stride (" +
                            fmt(t0) + " to " + fmt(t1) +
@@ -183,7 +187,7 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
                                 fmt(in.time_s.back()) + " s, not the whole analysed stride (" +
                                 fmt(t0) + " to " + fmt(t1) +
                                 " s): outside it the feet are solved from the kinematics",
-                            kField});
+                            in.field});
   const auto contacts = contacts_in(in, t0, t1);
   std::array<std::vector<Contact>, 2> per_foot;
   for (const Contact& c : contacts) {
@@ -204,7 +208,7 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
     out.warnings.push_back({"grf_no_contact",
                             "no plate carries more than 20 N within the analysed stride: the "
                             "feet are solved from the kinematics alone",
-                            kField});
+                            in.field});
   std::size_t in_stride = 0;
   for (double t : in.time_s) in_stride += t >= t0 && t <= t1;
   const int grid = std::clamp(static_cast<int>(in_stride), kMinGrid, kMaxGrid);
@@ -230,6 +234,7 @@ std::vector<Warning> check_plate_grf(const AnalysisRequest& with_series, const G
                                      const Body& body,
                                      const std::function<MeasuredGrf(double)>& measured,
                                      const std::vector<PlateAssignment>& contacts) {
+  const std::string file_field = with_series.grf_plates ? with_series.grf_plates->field : kField;
   // Which plates a foot's series came from, and whether the mapping put them there.
   const auto origin = [&](const std::string& field) {
     const Side side = field.starts_with("grf.left") ? Side::kLeft : Side::kRight;
@@ -242,7 +247,7 @@ std::vector<Warning> check_plate_grf(const AnalysisRequest& with_series, const G
       }
     return std::pair<std::string, std::string>{
         plates + " (" + side_name(side) + " foot, " + (given ? "given" : "nearest foot") + ")",
-        given ? "grf.plate_to_foot" : kField};
+        given ? "grf.plate_to_foot" : file_field};
   };
   try {
     auto warnings = check_measured_grf(with_series, gait, body, measured);

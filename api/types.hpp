@@ -80,6 +80,7 @@ struct KinematicsInput {
   // .mot: the OpenSim model family whose signs were used (gait2392, rajagopal), what decided it
   // (given, header, coordinate_set, knee_sign, default) and the evidence in words.
   std::string convention_used, convention_decided_by, convention_evidence;
+  std::string lab_axes;           // C3D: the lab axes the sagittal plane was taken from, in words
   std::vector<Warning> warnings;  // suspicious but readable, found while reading the input
 };
 
@@ -93,6 +94,7 @@ struct StrideOrigin {
   int complete_strides = 0;  // detected in a recording: how many there were
   std::vector<std::string> ignored_columns;
   std::string convention_used, convention_decided_by, convention_evidence;  // .mot only
+  std::string lab_axes;                                                     // C3D only
 };
 
 // A measured ground reaction for one foot, over any part of the cycle.
@@ -113,6 +115,8 @@ struct PlateGrfInput {
   std::vector<PlateSeries> plates;
   std::vector<std::string> ignored_columns;  // torques, out-of-plane components, unknown columns
   std::map<std::string, std::optional<Side>> plate_to_foot;  // nullopt: the plate is not used
+  std::string field = "grf.text";  // the request field holding the plates' file, for errors
+  std::vector<Warning> warnings;   // found while reading the file
 };
 
 // One loaded interval of a plate within the analysed stride, the foot it was given to, and why.

@@ -1,9 +1,26 @@
 #include "job_runner.hpp"
 
+#include "api/csv_export.hpp"
 #include "api/json_mapping.hpp"
 #include "api/pipeline.hpp"
+#include "api/sto_export.hpp"
 
 namespace og::server {
+
+const std::array<ResultFile, 3>& result_files() {
+  static const std::array<ResultFile, 3> files = {{
+      {"inverse_dynamics.sto", "text/plain; charset=utf-8", &api::inverse_dynamics_sto},
+      {"external_loads.sto", "text/plain; charset=utf-8", &api::external_loads_sto},
+      {"result.csv", "text/csv; charset=utf-8", &api::result_csv},
+  }};
+  return files;
+}
+
+const ResultFile* result_file(const std::string& name) {
+  for (const ResultFile& f : result_files())
+    if (name == f.name) return &f;
+  return nullptr;
+}
 
 JobOutcome run_job(const api::AnalysisRequest& request, const JobLimits& limits,
                    const std::atomic<bool>& cancel,
@@ -16,7 +33,10 @@ JobOutcome run_job(const api::AnalysisRequest& request, const JobLimits& limits,
   control.progress = progress;
   JobOutcome out;
   try {
-    out.result = api::to_json(api::analyze(request, control));
+    const api::AnalysisResult result = api::analyze(request, control);
+    out.result = api::to_json(result);
+    // Rendered now, while the result is at hand: the stores keep JSON and text, not the result.
+    for (const ResultFile& f : result_files()) out.files[f.name] = f.render(result);
   } catch (const FitCancelled&) {
     out.state = JobState::kCancelled;
   } catch (const api::RequestError& e) {

@@ -1,9 +1,12 @@
 #pragma once
 // One job's analysis, run on a compute thread: the same for every job store, which only differ in
 // where they keep the state this reports.
+#include <array>
 #include <atomic>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "api/types.hpp"
 #include "job_state.hpp"
@@ -17,9 +20,20 @@ struct JobLimits {
   double deadline_s = 300;
 };
 
+// The files a finished analysis is also sent as (POST /api/v1/analyses/<name>, and GET
+// /api/v1/jobs/{id}/<name> for a job's): the ones labs compare (api/*_export).
+struct ResultFile {
+  const char* name;
+  const char* content_type;
+  std::string (*render)(const api::AnalysisResult&);
+};
+const std::array<ResultFile, 3>& result_files();
+const ResultFile* result_file(const std::string& name);  // nullptr for another name
+
 struct JobOutcome {
   JobState state = JobState::kDone;  // done, failed or cancelled
   nlohmann::json result, error;
+  std::map<std::string, std::string> files;  // done: each result file's text, by name
 };
 
 // progress(fraction done, cost so far) is called from the compute threads of the fit.

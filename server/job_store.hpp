@@ -19,12 +19,20 @@ struct JobStoreUnavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A job's state and, when it is done, the text of the result file asked for.
+struct JobFile {
+  JobState state = JobState::kQueued;
+  std::string text;
+};
+
 class JobStore {
  public:
   virtual ~JobStore() = default;
   // The new job's id, or nullopt when the store or the compute queue is full.
   virtual std::optional<std::string> submit(api::AnalysisRequest request) = 0;
   virtual std::optional<nlohmann::json> status(const std::string& id) = 0;
+  // nullopt for an unknown (or expired) job; `name` is one of result_files().
+  virtual std::optional<JobFile> file(const std::string& id, const std::string& name) = 0;
   virtual bool cancel(const std::string& id) = 0;
   virtual void cancel_all() = 0;            // this replica's jobs (shutdown)
   virtual std::size_t running() const = 0;  // on this replica

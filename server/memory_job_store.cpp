@@ -14,6 +14,7 @@ struct MemoryJobStore::Job {
   std::mutex mutex;  // guards the fields below
   JobState state = JobState::kQueued;
   nlohmann::json result, error;
+  std::map<std::string, std::string> files;
   std::chrono::steady_clock::time_point finished;
 };
 
@@ -50,6 +51,7 @@ std::optional<std::string> MemoryJobStore::submit(api::AnalysisRequest request) 
     job->state = out.state;
     job->result = std::move(out.result);
     job->error = std::move(out.error);
+    job->files = std::move(out.files);
     if (out.state == JobState::kDone) job->progress = 1.0;
     job->finished = std::chrono::steady_clock::now();
   });
@@ -61,15 +63,16 @@ std::optional<std::string> MemoryJobStore::submit(api::AnalysisRequest request) 
   return job->id;
 }
 
+std::shared_ptr<MemoryJobStore::Job> MemoryJobStore::find(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  expire_locked();
+  const auto it = jobs_.find(id);
+  return it == jobs_.end() ? nullptr : it->second;
+}
+
 std::optional<nlohmann::json> MemoryJobStore::status(const std::string& id) {
-  std::shared_ptr<Job> job;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    expire_locked();
-    const auto it = jobs_.find(id);
-    if (it == jobs_.end()) return std::nullopt;
-    job = it->second;
-  }
+  const std::shared_ptr<Job> job = find(id);
+  if (!job) return std::nullopt;
   std::lock_guard<std::mutex> lock(job->mutex);
   JobSnapshot s{job->id,     job->state, job->progress.load(), job->cost_so_far.load(),
                 job->result, job->error, std::nullopt};
@@ -78,6 +81,14 @@ std::optional<nlohmann::json> MemoryJobStore::status(const std::string& id) {
                          limits_.keep_finished - (std::chrono::steady_clock::now() - job->finished))
                          .count();
   return job_status_json(s);
+}
+
+std::optional<JobFile> MemoryJobStore::file(const std::string& id, const std::string& name) {
+  const std::shared_ptr<Job> job = find(id);
+  if (!job) return std::nullopt;
+  std::lock_guard<std::mutex> lock(job->mutex);
+  const auto f = job->files.find(name);
+  return JobFile{job->state, f == job->files.end() ? "" : f->second};
 }
 
 bool MemoryJobStore::cancel(const std::string& id) {

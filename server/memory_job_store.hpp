@@ -15,6 +15,7 @@ class MemoryJobStore final : public JobStore {
 
   std::optional<std::string> submit(api::AnalysisRequest request) override;
   std::optional<nlohmann::json> status(const std::string& id) override;
+  std::optional<JobFile> file(const std::string& id, const std::string& name) override;
   bool cancel(const std::string& id) override;
   void cancel_all() override;
   std::size_t running() const override;
@@ -23,6 +24,7 @@ class MemoryJobStore final : public JobStore {
  private:
   struct Job;
   void expire_locked();
+  std::shared_ptr<Job> find(const std::string& id);  // expires old jobs first; nullptr if none
 
   ComputePool& pool_;
   JobLimits limits_;

@@ -39,12 +39,13 @@ end
 return 0)";
 
 // Records a job's end unless it already ended (reaped while its replica was cut off).
-// KEYS: job, lease, active. ARGV: status, result, error, progress, seconds to keep, id.
+// KEYS: job, lease, active. ARGV: status, result, error, progress, seconds to keep, id, the
+// result files (a JSON object of name: text).
 const char* kFinishScript = R"(
 local s = redis.call('HGET', KEYS[1], 'status')
 if s ~= 'queued' and s ~= 'running' then return 0 end
 redis.call('HSET', KEYS[1], 'status', ARGV[1], 'result', ARGV[2], 'error', ARGV[3],
-           'progress', ARGV[4])
+           'progress', ARGV[4], 'files', ARGV[7])
 redis.call('EXPIRE', KEYS[1], ARGV[5])
 redis.call('DEL', KEYS[2])
 redis.call('SREM', KEYS[3], ARGV[6])
@@ -196,7 +197,8 @@ struct RedisJobStore::Impl {
       requests.command({"EVAL", kFinishScript, "3", job_key(id), lease_key(id), kActive,
                         job_state_name(out.state), out.result.is_null() ? "" : out.result.dump(),
                         out.error.is_null() ? "" : out.error.dump(),
-                        json(out.state == JobState::kDone ? 1.0 : progress).dump(), keep_s(), id});
+                        json(out.state == JobState::kDone ? 1.0 : progress).dump(), keep_s(), id,
+                        json(out.files).dump()});
     } catch (const JobStoreUnavailable& e) {
       // The lease lapses without renewal, so another replica fails the job with the reason.
       std::fprintf(stderr, "job %s: cannot record its end: %s\n", id.c_str(), e.what());
@@ -335,6 +337,20 @@ std::optional<json> RedisJobStore::status(const std::string& id) {
   if (job_finished(s.state))
     s.expires_in_s = std::max(0LL, c.command({"TTL", job_key(id)}).integer);
   return job_status_json(s);
+}
+
+std::optional<JobFile> RedisJobStore::file(const std::string& id, const std::string& name) {
+  auto& c = impl_->requests;
+  impl_->reap(c, id);
+  const Reply fields = c.command({"HMGET", job_key(id), "status", "files"});
+  if (fields.elements.size() != 2 || fields.elements[0].type == REDIS_REPLY_NIL)
+    return std::nullopt;
+  JobFile f;
+  f.state = job_state_from_name(fields.elements[0].str).value_or(JobState::kFailed);
+  const json files = json::parse(fields.elements[1].str, nullptr, false);
+  if (files.is_object() && files.contains(name) && files[name].is_string())
+    f.text = files[name].get<std::string>();
+  return f;
 }
 
 bool RedisJobStore::cancel(const std::string& id) {

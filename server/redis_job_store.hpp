@@ -28,6 +28,7 @@ class RedisJobStore final : public JobStore {
 
   std::optional<std::string> submit(api::AnalysisRequest request) override;
   std::optional<nlohmann::json> status(const std::string& id) override;
+  std::optional<JobFile> file(const std::string& id, const std::string& name) override;
   bool cancel(const std::string& id) override;
   void cancel_all() override;
   std::size_t running() const override;

@@ -7,11 +7,9 @@
 #include <optional>
 #include <variant>
 
-#include "api/csv_export.hpp"
 #include "api/json_mapping.hpp"
 #include "api/names.hpp"
 #include "api/pipeline.hpp"
-#include "api/sto_export.hpp"
 #include "error_response.hpp"
 #include "server/embedded_openapi.hpp"
 
@@ -50,32 +48,29 @@ std::chrono::steady_clock::time_point deadline_after(double seconds) {
              std::chrono::duration<double>(seconds));
 }
 
-// How a finished analysis is sent: the response JSON, or a file a lab compares (api/*_export).
-using Render = HttpResponse (*)(const api::AnalysisResult&);
-
-HttpResponse as_json(const api::AnalysisResult& r) {
-  return json_response(200, api::to_json(r).dump());
-}
-
-template <std::string (*Export)(const api::AnalysisResult&)>
-HttpResponse as_text(const api::AnalysisResult& r) {
-  HttpResponse res = json_response(200, Export(r));
-  res.content_type =
-      Export == &api::result_csv ? "text/csv; charset=utf-8" : "text/plain; charset=utf-8";
+// How a finished analysis is sent: the response JSON (nullptr), or a file a lab compares.
+HttpResponse rendered(const api::AnalysisResult& r, const ResultFile* file) {
+  if (!file) return json_response(200, api::to_json(r).dump());
+  HttpResponse res = json_response(200, file->render(r));
+  res.content_type = file->content_type;
   return res;
 }
 
+// "Accept: text/csv" asks for the CSV where JSON is the default (POST /api/v1/analyses, GET
+// /api/v1/jobs/{id}).
+bool accepts_csv(const HttpRequest& req) { return req.header("Accept").rfind("text/csv", 0) == 0; }
+
 // The analysis on a compute thread; this HTTP thread waits for it.
 HttpResponse analyze_on_pool(ServiceState& s, api::AnalysisRequest request,
-                             Render render = as_json) {
+                             const ResultFile* file) {
   api::AnalysisControl control;
   control.deadline = deadline_after(s.options.deadline_s);
   control.max_evaluations_cap = s.options.max_evaluations;
   auto promise = std::make_shared<std::promise<HttpResponse>>();
   auto result = promise->get_future();
-  const bool queued = s.pool.submit([promise, control, render, r = std::move(request)] {
+  const bool queued = s.pool.submit([promise, control, file, r = std::move(request)] {
     try {
-      promise->set_value(render(api::analyze(r, control)));
+      promise->set_value(rendered(api::analyze(r, control), file));
     } catch (const api::RequestError& e) {
       promise->set_value(error_response(e));
     } catch (const std::exception&) {
@@ -92,29 +87,16 @@ HttpResponse analyze_on_pool(ServiceState& s, api::AnalysisRequest request,
 
 // POST /api/v1/analyses answers JSON, or the CSV export for "Accept: text/csv"; the .sto and
 // .csv siblings answer their file whatever the Accept header says.
-HttpResponse post_analysis_rendered(ServiceState& s, const HttpRequest& req, Render render) {
+HttpResponse post_analysis_rendered(ServiceState& s, const HttpRequest& req,
+                                    const ResultFile* file) {
   auto parsed = read_analysis_request(req);
   if (auto* error = std::get_if<HttpResponse>(&parsed)) return std::move(*error);
   auto& request = std::get<api::AnalysisRequest>(parsed);
   const std::string method = api::fit_method_name(request.options.fit.method);
-  if (render == as_json && req.header("Accept").rfind("text/csv", 0) == 0)
-    render = as_text<api::result_csv>;
-  HttpResponse res = analyze_on_pool(s, std::move(request), render);
+  if (!file && accepts_csv(req)) file = result_file("result.csv");
+  HttpResponse res = analyze_on_pool(s, std::move(request), file);
   if (res.status == 200) s.metrics.count_analysis(method);
   return res;
-}
-
-HttpResponse post_analysis(ServiceState& s, const HttpRequest& req) {
-  return post_analysis_rendered(s, req, as_json);
-}
-HttpResponse post_analysis_csv(ServiceState& s, const HttpRequest& req) {
-  return post_analysis_rendered(s, req, as_text<api::result_csv>);
-}
-HttpResponse post_inverse_dynamics_sto(ServiceState& s, const HttpRequest& req) {
-  return post_analysis_rendered(s, req, as_text<api::inverse_dynamics_sto>);
-}
-HttpResponse post_external_loads_sto(ServiceState& s, const HttpRequest& req) {
-  return post_analysis_rendered(s, req, as_text<api::external_loads_sto>);
 }
 
 HttpResponse post_job(ServiceState& s, const HttpRequest& req) {
@@ -135,7 +117,22 @@ HttpResponse post_job(ServiceState& s, const HttpRequest& req) {
   return res;
 }
 
+// A job's result file, as the POST siblings give it; 409 until the job is done.
+HttpResponse job_file(ServiceState& s, const std::string& id, const ResultFile& kind) {
+  const auto file = s.jobs.file(id, kind.name);
+  if (!file) return error_response(404, "not_found", "no such job (finished jobs expire)");
+  if (file->state != JobState::kDone)
+    return error_response(409, "job_not_done",
+                          std::string("the job is ") + job_state_name(file->state) + "; its " +
+                              kind.name + " exists once it is done (GET /api/v1/jobs/" + id +
+                              " for its status)");
+  HttpResponse res = json_response(200, file->text);
+  res.content_type = kind.content_type;
+  return res;
+}
+
 HttpResponse get_job(ServiceState& s, const HttpRequest& req) {
+  if (accepts_csv(req)) return job_file(s, req.path_params.at(0), *result_file("result.csv"));
   const auto status = s.jobs.status(req.path_params.at(0));
   if (!status) return error_response(404, "not_found", "no such job (finished jobs expire)");
   return json_response(200, status->dump());
@@ -164,10 +161,10 @@ HttpResponse get_metrics(ServiceState& s) {
 
 // The job endpoints answer 503 while a shared job store cannot be reached, as for a full queue:
 // the client retries, and readiness takes the replica out of rotation meanwhile.
-HttpResponse with_job_store(ServiceState& s, const HttpRequest& req,
-                            HttpResponse (*f)(ServiceState&, const HttpRequest&)) {
+template <class F>
+HttpResponse with_job_store(const F& f) {
   try {
-    return f(s, req);
+    return f();
   } catch (const JobStoreUnavailable&) {
     HttpResponse res =
         error_response(503, "job_store_unavailable", "the job store cannot be reached; retry");
@@ -185,21 +182,29 @@ Handler constant(std::string body) {
 
 Router make_routes(ServiceState& s) {
   Router r;
-  const auto with_state = [&s](HttpResponse (*f)(ServiceState&, const HttpRequest&)) {
-    return [&s, f](const HttpRequest& req) { return f(s, req); };
-  };
-  r.add("POST", "/api/v1/analyses", "/api/v1/analyses", with_state(post_analysis));
-  r.add("POST", "/api/v1/analyses/result.csv", "/api/v1/analyses/result\\.csv",
-        with_state(post_analysis_csv));
-  r.add("POST", "/api/v1/analyses/inverse_dynamics.sto", "/api/v1/analyses/inverse_dynamics\\.sto",
-        with_state(post_inverse_dynamics_sto));
-  r.add("POST", "/api/v1/analyses/external_loads.sto", "/api/v1/analyses/external_loads\\.sto",
-        with_state(post_external_loads_sto));
+  r.add("POST", "/api/v1/analyses", "/api/v1/analyses",
+        [&s](const HttpRequest& req) { return post_analysis_rendered(s, req, nullptr); });
+  // One POST sibling per result file, and one GET per job's: /api/v1/analyses/<name> and
+  // /api/v1/jobs/{id}/<name>.
+  for (const ResultFile& f : result_files()) {
+    std::string pattern = f.name;
+    pattern.insert(pattern.find('.'), "\\");
+    r.add("POST", std::string("/api/v1/analyses/") + f.name, "/api/v1/analyses/" + pattern,
+          [&s, &f](const HttpRequest& req) { return post_analysis_rendered(s, req, &f); });
+  }
   const auto with_jobs = [&s](HttpResponse (*f)(ServiceState&, const HttpRequest&)) {
-    return [&s, f](const HttpRequest& req) { return with_job_store(s, req, f); };
+    return [&s, f](const HttpRequest& req) { return with_job_store([&] { return f(s, req); }); };
   };
   r.add("POST", "/api/v1/jobs", "/api/v1/jobs", with_jobs(post_job));
   r.add("GET", "/api/v1/jobs/{id}", "/api/v1/jobs/([^/]+)", with_jobs(get_job));
+  for (const ResultFile& f : result_files()) {
+    std::string pattern = f.name;
+    pattern.insert(pattern.find('.'), "\\");
+    r.add("GET", std::string("/api/v1/jobs/{id}/") + f.name, "/api/v1/jobs/([^/]+)/" + pattern,
+          [&s, &f](const HttpRequest& req) {
+            return with_job_store([&] { return job_file(s, req.path_params.at(0), f); });
+          });
+  }
   r.add("DELETE", "/api/v1/jobs/{id}", "/api/v1/jobs/([^/]+)", with_jobs(delete_job));
   r.add("GET", "/api/v1/reference", "/api/v1/reference", constant(api::reference_json().dump()));
   r.add("GET", "/api/v1/openapi.json", "/api/v1/openapi.json",

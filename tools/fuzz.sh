@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-20}"
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DORTHOGAIT_FUZZ=ON \
   -DORTHOGAIT_TESTS=OFF -DORTHOGAIT_BENCH=OFF > /dev/null
-targets=(fuzz_request_json fuzz_csv_kinematics fuzz_mot_kinematics fuzz_grf_mot fuzz_trc_markers fuzz_analysis)
+targets=(fuzz_request_json fuzz_csv_kinematics fuzz_mot_kinematics fuzz_grf_mot fuzz_trc_markers fuzz_c3d fuzz_analysis)
 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]}"
 mkdir -p build-fuzz/crashes
 status=0

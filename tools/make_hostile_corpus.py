@@ -2,8 +2,11 @@
 """Writes tests/api/hostile/: 100 malformed or hostile analysis requests, each of which the server
 must answer with a 4xx and a JSON error (never a 5xx, a hang or a crash). Standard library only;
 deterministic, so the corpus regenerates byte for byte."""
+import base64
 import json
+import math
 import os
+import struct
 
 OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests", "api", "hostile")
 BASE = {"subject": {"height_m": 1.65, "mass_kg": 65.0}}
@@ -110,7 +113,91 @@ def file_cases():
     out.append(req({"format": "trc", "text": "\n".join(back)}))
     out.append(req({"format": "trc", "text": trc, "stride_time_s": 1.0}))
     out.append(req({"format": "trc", "text": trc.replace("\tRGT\t", "\t\tRGT", 1)}))
+    out += c3d_cases(req, kin_mot)
     return out
+
+
+def c3d_cases(req, kin_mot):
+    """Hostile C3D trials (kinematics.data_base64, grf.format c3d): cut short, a wrong parameter
+    block, absurd counts, NaN in a marker and in a force plate's channel, bad base64."""
+    with open(os.path.join(SAMPLES, "winter_gait.c3d"), "rb") as f:
+        good = f.read()
+    data_start = (struct.unpack_from("<H", good, 16)[0] - 1) * 512
+    frame_bytes = 11 * 16 + 12 * 4  # the sample's 11 markers (x, y, z, residual) and 12 channels
+
+    def c3d(data, plates=True):
+        kin = {"format": "c3d", "data_base64": base64.b64encode(data).decode("ascii")}
+        return req(kin, {"format": "c3d"} if plates else None)
+
+    def patched(offset, fmt, *value):
+        b = bytearray(good)
+        struct.pack_into(fmt, b, offset, *value)
+        return bytes(b)
+
+    def parameter_data(key):
+        """The byte offset of parameter GROUP:NAME's values in the sample."""
+        pos, groups, params = 512 + 4, {}, {}
+        while True:
+            n, gid = struct.unpack_from("<bb", good, pos)
+            if n == 0:
+                break
+            name = good[pos + 2:pos + 2 + abs(n)].decode("ascii")
+            offset = struct.unpack_from("<h", good, pos + 2 + abs(n))[0]
+            if gid < 0:
+                groups[-gid] = name
+            else:
+                ndims = good[pos + 5 + abs(n)]
+                params[(gid, name)] = pos + 6 + abs(n) + ndims
+            if offset == 0:
+                break
+            pos += 2 + abs(n) + offset
+        group, name = key.split(":")
+        return next(v for (g, n), v in params.items() if groups[g] == group and n == name)
+
+    nan = math.nan
+    return [
+        c3d(good[: len(good) // 2]),                           # truncated in the data
+        c3d(good[:300]),                                       # truncated in the header
+        c3d(good[:1100]),                                      # truncated in the parameters
+        c3d(patched(1, "<B", 0x51)),                           # not a C3D file
+        c3d(patched(0, "<B", 5)),                              # the parameters in a data block
+        c3d(patched(0, "<B", 1)),                              # the parameters in the header
+        c3d(patched(0, "<B", 200)),                            # the parameters past the end
+        c3d(patched(512 + 2, "<B", 255)),                      # 255 parameter blocks
+        c3d(patched(512 + 3, "<B", 90)),                       # an unknown processor
+        c3d(patched(512 + 52, "<b", 7)),                       # POINT:USED of type 7
+        c3d(patched(512 + 11, "<h", 30000)),                   # a record pointing past the section
+        c3d(patched(512 + 11, "<h", -40)),                     # a record pointing backwards
+        c3d(patched(8, "<H", 65535)),                          # 65535 frames announced
+        c3d(patched(2, "<H", 60000)),                          # 60000 points in the header
+        c3d(patched(4, "<H", 65535)),                          # 65535 analog values a frame
+        c3d(patched(6, "<H", 200)),                            # first frame after the last
+        c3d(patched(parameter_data("POINT:DATA_START"), "<h", 2)),  # data inside the parameters
+        c3d(patched(parameter_data("POINT:SCALE"), "<f", 0.0)),     # point scale 0
+        c3d(patched(parameter_data("POINT:RATE"), "<f", nan)),      # frame rate NaN
+        c3d(patched(parameter_data("POINT:UNITS"), "<2s", b"in")),  # inches
+        c3d(patched(parameter_data("FORCE_PLATFORM:TYPE"), "<h", 3)),
+        c3d(patched(parameter_data("FORCE_PLATFORM:CHANNEL"), "<h", 99)),
+        c3d(patched(parameter_data("FORCE_PLATFORM:CORNERS"), "<12f", *[0.0] * 12)),
+        c3d(patched(parameter_data("FORCE_PLATFORM:USED"), "<h", 30)),
+        c3d(patched(parameter_data("ANALOG:SCALE"), "<f", nan)),
+        c3d(patched(data_start + frame_bytes * 30 + 16 * 4, "<f", nan)),        # NaN marker
+        c3d(patched(data_start + frame_bytes * 30 + 16 * 4 + 4, "<f", 1e30)),   # marker at 1e27 m
+        c3d(patched(data_start + frame_bytes * 60 + 176 + 4 * 8, "<f", nan)),   # NaN in Fz2
+        c3d(patched(data_start + frame_bytes * 60 + 176 + 4 * 8, "<f", 1e12)),  # 1e12 N in Fz2
+        c3d(b"\x00" * 4096),
+        c3d(os.urandom(0) + bytes(range(256)) * 8),
+        req({"format": "c3d", "data_base64": "AAAA*AAA"}),
+        req({"format": "c3d", "data_base64": ""}),
+        req({"format": "c3d", "data_base64": 42}),
+        req({"format": "c3d"}),
+        req({"format": "c3d", "data_base64": "QQ", "text": "x"}),
+        req(kin_mot, {"format": "c3d"}),
+        req({"format": "c3d", "data_base64": base64.b64encode(good).decode("ascii")},
+            {"format": "c3d", "data_base64": "QQ=="}),
+        req({"format": "c3d", "data_base64": base64.b64encode(good).decode("ascii")},
+            {"format": "c3d", "plate_to_foot": {"plate_9": "left"}}),
+    ]
 
 
 def main():

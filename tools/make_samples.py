@@ -14,11 +14,17 @@ gait's samples), as a recording would:
                    stance, plate 2 the second's (his one plate, stepped on once per stride);
   winter_gait.trc  the same gait as markers (Plug-in Gait names, mm): trochanters, knees, ankles,
                    heels and toes down each leg's marker lines, and a shoulder on the trunk line.
+  winter_gait.c3d  the .trc's markers and the GRF .mot's two plates in one C3D trial (a lab's
+                   frame: Z up, walking along +Y, right markers 90 mm to +X, left to -X), the
+                   plates as AMTI-style type-2 force platforms (six analog channels each, N and
+                   N mm, about a transducer 40 mm under the surface), one analog sample a frame.
 """
 import math
 import csv
 import os
 import sys
+
+import c3d_write
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SRC = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "data", "winter_default_gait.csv")
@@ -240,6 +246,58 @@ def write_trc(path, meta, rows, period):
         f.write("\n".join(head + body) + "\n")
 
 
+def table_rows(path, first_row):
+    """A text file's rows of numbers from line first_row on (1-based), split on tabs."""
+    with open(path) as f:
+        lines = f.read().splitlines()[first_row - 1:]
+    return [[float(c) for c in line.split("\t")] for line in lines if line.strip()]
+
+
+def write_c3d(path, trc_path, grf_path):
+    """The .trc's markers and the GRF .mot's plates, the same numbers, as one C3D trial."""
+    markers = table_rows(trc_path, 7)
+    with open(grf_path) as f:
+        lines = f.read().splitlines()
+    start = lines.index("endheader") + 1
+    labels = lines[start].split("\t")
+    grf = table_rows(grf_path, start + 2)
+    assert len(grf) == len(markers)
+    lateral_mm = {"R": 90.0, "L": -90.0}
+
+    def lab(x_mm, y_mm, side):  # .trc (x forward, y up) -> C3D (X right, Y forward, Z up)
+        return (lateral_mm[side], x_mm, y_mm)
+
+    frames = [[lab(r[2 + 3 * k], r[3 + 3 * k], m[0]) for k, m in enumerate(TRC_MARKERS)]
+              for r in markers]
+    plates, columns = [], []
+    for k, stem in enumerate(GRF_PLATES):
+        col = {c: labels.index(f"{stem}_{c}") for c in ("vx", "vy", "px", "py")}
+        loaded = [r for r in grf if r[col["vy"]] != 0]
+        cy = 1000 * sum(r[col["px"]] for r in loaded) / len(loaded)
+        cx = lateral_mm["R"]
+        # Plate axes: x along -Y, y along -X, z down; corners +x+y, -x+y, -x-y, +x-y.
+        corners = [(cx - 200, cy - 300, 0.0), (cx - 200, cy + 300, 0.0),
+                   (cx + 200, cy + 300, 0.0), (cx + 200, cy - 300, 0.0)]
+        plates.append({"type": 2, "corners": corners, "origin": (0.0, 0.0, 40.0),
+                       "channels": list(range(6 * k + 1, 6 * k + 7))})
+        columns.append(col)
+    analogs = []
+    for r in grf:
+        row = []
+        for plate, col in zip(plates, columns):
+            force = (0.0, r[col["vx"]], r[col["vy"]])
+            cop = lab(1000 * r[col["px"]], 0.0, "R")  # on the plate's surface (his CoP's y ~ 0)
+            row += c3d_write.plate_channels(force, cop, plate) if force[2] != 0 else [0.0] * 6
+        analogs.append(row)
+    analog_labels = [f"{q}{k + 1}" for k in range(len(plates)) for q in ("Fx", "Fy", "Fz", "Mx", "My", "Mz")]
+    units = ["N", "N", "N", "Nmm", "Nmm", "Nmm"] * len(plates)
+    with open(trc_path) as f:
+        rate = float(f.read().splitlines()[2].split("\t")[0])
+    data = c3d_write.c3d_bytes(rate, TRC_MARKERS, frames, analog_labels, units, analogs, 1, plates)
+    with open(path, "wb") as f:
+        f.write(data)
+
+
 def main():
     meta, rows = read_default_gait(SRC)
     data, period = repeated(rows)
@@ -248,6 +306,8 @@ def main():
     write_mot(os.path.join(OUT, "winter_gait.mot"), meta, data, period)
     write_grf_mot(os.path.join(OUT, "winter_gait_grf.mot"), rows, period)
     write_trc(os.path.join(OUT, "winter_gait.trc"), meta, rows, period)
+    write_c3d(os.path.join(OUT, "winter_gait.c3d"), os.path.join(OUT, "winter_gait.trc"),
+              os.path.join(OUT, "winter_gait_grf.mot"))
     print(f"wrote {len(data)} samples ({STRIDES} strides) to {OUT}")
 
 

@@ -80,6 +80,12 @@ before(async () => {
   const short = readFileSync(root + "data/samples/winter_gait.csv", "utf8").split("\n").slice(0, 20).join("\n");
   await call("POST", "/api/v1/analyses", "/api/v1/analyses", { subject, kinematics: { format: "csv", text: short } });
   await call("PUT", "/api/v1/analyses", "/api/v1/analyses", {});
+  // A C3D trial: markers and force plates from one binary file.
+  const c3d = readFileSync(root + "data/samples/winter_gait.c3d").toString("base64");
+  await call("POST", "/api/v1/analyses", "/api/v1/analyses", {
+    subject, kinematics: { format: "c3d", data_base64: c3d }, grf: { format: "c3d" }, options: { fit: { method: "none" } } });
+  await call("POST", "/api/v1/analyses", "/api/v1/analyses", {
+    subject, kinematics: { format: "c3d", data_base64: c3d.slice(0, 4000) } });
   for (const p of ["/api/v1/analyses/inverse_dynamics.sto", "/api/v1/analyses/external_loads.sto",
                    "/api/v1/analyses/result.csv"]) {
     await call("POST", p, p, { subject, options: { fit: { method: "none" } } });
@@ -92,9 +98,16 @@ before(async () => {
     if (r.body.status === "done") break;
     await new Promise((r) => setTimeout(r, 50));
   }
+  const jobFiles = ["inverse_dynamics.sto", "external_loads.sto", "result.csv"];
+  for (const f of jobFiles) await call("GET", `/api/v1/jobs/${quick.body.id}/${f}`, `/api/v1/jobs/{id}/${f}`);
+  await call("GET", `/api/v1/jobs/${quick.body.id}`, "/api/v1/jobs/{id}", undefined, { Accept: "text/csv" });
   const long = await call("POST", "/api/v1/jobs", "/api/v1/jobs", { subject, options: { fit: { method: "ga", max_evaluations: 5000000 } } });
   await new Promise((r) => setTimeout(r, 300));
   await call("GET", `/api/v1/jobs/${long.body.id}`, "/api/v1/jobs/{id}");
+  for (const f of jobFiles) {
+    await call("GET", `/api/v1/jobs/${long.body.id}/${f}`, `/api/v1/jobs/{id}/${f}`);
+    await call("GET", `/api/v1/jobs/no-such-job/${f}`, `/api/v1/jobs/{id}/${f}`);
+  }
   await call("DELETE", `/api/v1/jobs/${long.body.id}`, "/api/v1/jobs/{id}");
   await call("GET", "/api/v1/jobs/no-such-job", "/api/v1/jobs/{id}");
   await call("DELETE", "/api/v1/jobs/no-such-job", "/api/v1/jobs/{id}");
@@ -118,10 +131,17 @@ test("every endpoint was called and answered", () => {
   const statuses = seen.map(([p, m, s]) => `${m} ${p} ${s}`);
   for (const expected of ["post /api/v1/analyses 200", "post /api/v1/analyses 400", "post /api/v1/analyses 415",
     "post /api/v1/analyses 422", "put /api/v1/analyses 405", "post /api/v1/jobs 202", "get /api/v1/jobs/{id} 200",
-    "delete /api/v1/jobs/{id} 202", "get /api/v1/jobs/{id} 404", "get /readyz 200", "post /healthz 405"])
+    "delete /api/v1/jobs/{id} 202", "get /api/v1/jobs/{id} 404", "get /readyz 200", "post /healthz 405",
+    "get /api/v1/jobs/{id}/inverse_dynamics.sto 200", "get /api/v1/jobs/{id}/inverse_dynamics.sto 409",
+    "get /api/v1/jobs/{id}/result.csv 404"])
     assert.ok(statuses.includes(expected), `${expected} in ${statuses.join(", ")}`);
   const done = seen.find(([p, m, s, t, b]) => p === "/api/v1/jobs/{id}" && b?.status === "done");
   assert.ok(done, "a job answered done with its result");
+  const csv = seen.find(([p, m, s, t]) => p === "/api/v1/jobs/{id}" && s === 200 && t === "text/csv");
+  assert.ok(csv && csv[4].startsWith("#"), "Accept: text/csv on a done job gives its result.csv");
+  const c3d = seen.find(([p, m, s, t, b]) => p === "/api/v1/analyses" && s === 200 && b?.kinematics?.lab_axes);
+  assert.equal(c3d?.[4].kinematics.lab_axes, "forward +Y, up +Z");
+  assert.ok(statuses.includes("post /api/v1/analyses 422"), "a truncated C3D is a 422");
 });
 
 test("every real answer matches the OpenAPI document", () => {

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "api/default_gait.hpp"
 #include "api/json_mapping.hpp"
 #include "api/pipeline.hpp"
 
@@ -25,12 +26,40 @@ inline og::api::RequestError error_of(const nlohmann::json& req) {
   return og::api::RequestError("accepted", "<accepted>", "");
 }
 
-// A shipped sample file (data/samples/) as text.
+// The shipped samples hold the default gait twice; the second stride is its own samples: that
+// stride's events in the files' clock.
+inline nlohmann::json second_stride_events() {
+  const auto& e = og::api::default_gait().events;
+  const double T = e.stride_time_s;
+  return {{"heel_strike_r_s", T},
+          {"toe_off_l_s", T + e.toe_off_l_s},
+          {"heel_strike_l_s", T + e.heel_strike_l_s},
+          {"toe_off_r_s", T + e.toe_off_r_s},
+          {"stride_time_s", T}};
+}
+
+// A shipped sample file (data/samples/), text or binary.
 inline std::string sample(const char* name) {
   std::ifstream f(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "samples" / name);
   std::stringstream s;
   s << f.rdbuf();
   return s.str();
+}
+
+// A binary file as base64 text (a C3D's kinematics.data_base64).
+inline std::string base64(const std::string& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
+    out += digits[v >> 18 & 63];
+    out += digits[v >> 12 & 63];
+    out += i + 1 < bytes.size() ? digits[v >> 6 & 63] : '=';
+    out += i + 2 < bytes.size() ? digits[v & 63] : '=';
+  }
+  return out;
 }
 
 }  // namespace og::test

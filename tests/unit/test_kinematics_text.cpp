@@ -276,7 +276,7 @@ TEST(KinematicsText, EveryErrorNamesItsFieldLineAndColumn) {
       {"nRows mismatch",
        file("mot", mot(kMotHeader + "nRows=30\n", kMotLabels, "0\t0\t0\t0\t0\t0\t0\t0\t0\t0\t0")),
        "kinematics.text", "invalid_value", "nRows=30 but there are 25 data rows", 400},
-      {"unknown format", file("c3d", "x"), "kinematics.format", "invalid_value", "csv or mot", 400},
+      {"unknown format", file("xls", "x"), "kinematics.format", "invalid_value", "csv or mot", 400},
       {"text missing", json{{"format", "csv"}}, "kinematics.text", "missing_field", "required",
        400},
       {"text with arrays", text_with_arrays, "kinematics.text", "invalid_value", "goes with", 400},

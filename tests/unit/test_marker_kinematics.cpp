@@ -8,8 +8,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "api/c3d_input.hpp"
 #include "api/default_gait.hpp"
 #include "api/marker_kinematics.hpp"
+#include "c3d_writer.hpp"
 #include "core/periodic_lowpass.hpp"
 #include "request_helpers.hpp"
 
@@ -91,6 +93,43 @@ TEST(MarkerKinematics, WinterA1MarkersGiveHisA4JointAngles) {
     std::printf("A.1 markers -> A.4 %s: RMS %.2f deg\n", names[j], rms);
     EXPECT_LE(rms, 1.0) << names[j];
   }
+}
+
+// Winter's A.1 as a C3D trial (mm, Z up, walking along +X, 16-bit integers at 0.1 mm as old
+// systems stored them, the MIPS byte order) reads as the same markers: the same segment angles
+// as the .trc to within the integers' 0.1 mm.
+TEST(MarkerKinematics, WinterA1AsC3dGivesTheAnglesOfTheTrc) {
+  if (!fs::exists(kWinter / "winter_A1_raw_coordinates.csv"))
+    GTEST_SKIP() << "no ../shared/data/winter beside the project";
+  const auto rows = csv_rows(kWinter / "winter_A1_raw_coordinates.csv");
+  og::test::C3dTrial t;
+  t.processor = og::test::C3dProcessor::kMips;
+  t.floats = false;
+  t.point_scale = 0.1;
+  t.rate_hz = 69.9;
+  t.point_labels = {"rib", "hip", "knee", "fibula", "ankle", "heel", "mt5", "toe"};
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    std::vector<std::optional<std::array<double, 3>>> frame;
+    for (int m = 0; m < 8; ++m)
+      frame.push_back(std::array<double, 3>{10 * std::stod(rows[r][2 + 2 * m]), 150,
+                                            10 * std::stod(rows[r][3 + 2 * m])});
+    t.frames.push_back(frame);
+  }
+  const std::string field = "kinematics.data_base64";
+  const auto c3d =
+      og::api::markers_from_c3d(og::api::read_c3d(og::test::c3d_file(t), field), field);
+  EXPECT_EQ(c3d.axes.text(), "forward +X, up +Z");
+  const auto from_c3d = og::api::kinematics_from_markers(c3d.markers, false);
+  const auto from_trc = og::api::kinematics_from_markers(og::api::parse_trc(winter_trc()), false);
+  double worst = 0;
+  for (const auto& [name, angles] : from_trc.kinematics.angles_deg) {
+    const auto& other = from_c3d.kinematics.angles_deg.at(name);
+    ASSERT_EQ(other.size(), angles.size());
+    for (std::size_t i = 0; i < angles.size(); ++i)
+      worst = std::max(worst, std::abs(other[i] - angles[i]));
+  }
+  std::printf("Winter A.1 as C3D vs .trc: segment angles within %.1e deg\n", worst);
+  EXPECT_LT(worst, 0.05);
 }
 
 // The shipped .trc (the default gait's markers, two strides) analysed with its second stride's

@@ -25,16 +25,7 @@ using og::test::sample;
 
 const og::api::DefaultGait& winter() { return og::api::default_gait(); }
 
-// The sample's second stride is the default gait's own samples: its events in the files' clock.
-json second_stride_events() {
-  const auto& e = winter().events;
-  const double T = e.stride_time_s;
-  return {{"heel_strike_r_s", T},
-          {"toe_off_l_s", T + e.toe_off_l_s},
-          {"heel_strike_l_s", T + e.heel_strike_l_s},
-          {"toe_off_r_s", T + e.toe_off_r_s},
-          {"stride_time_s", T}};
-}
+using og::test::second_stride_events;
 
 json request(const json& grf, bool events = true) {
   json kin = {{"format", "mot"}, {"text", sample("winter_gait.mot")}};
@@ -143,7 +134,7 @@ json winter_kinematics_at_second_stride() {
   return k;
 }
 
-// README's table: the file against the arrays, for three kinematics of the same stride.
+// README's table: the file against the arrays, for the kinematics forms of the same stride.
 TEST(PlateGrf, WhatSeparatesTheFileFromTheArrays) {
   const double kg = winter().mass_kg;
   json measured_lengths = request(nullptr);
@@ -151,16 +142,28 @@ TEST(PlateGrf, WhatSeparatesTheFileFromTheArrays) {
                                                       {"thigh", *winter().lengths.thigh_m}};
   json markers = measured_lengths;
   markers["kinematics"] = winter_kinematics_at_second_stride();
-  const std::pair<const char*, json> cases[] = {
-      {".mot, lengths from height", request(nullptr)},
-      {".mot, Winter's segment lengths", measured_lengths},
-      {"arrays with marker lengths", markers}};
+  // The same markers as a .trc with the GRF .mot, and as one C3D trial with its plates.
+  json trc = measured_lengths;
+  trc["kinematics"] = {
+      {"format", "trc"}, {"text", sample("winter_gait.trc")}, {"events", second_stride_events()}};
+  json c3d = measured_lengths;
+  c3d["kinematics"] = {{"format", "c3d"},
+                       {"data_base64", og::test::base64(sample("winter_gait.c3d"))},
+                       {"events", second_stride_events()}};
+  const struct {
+    const char* name;
+    json base, file;
+  } cases[] = {{".mot, lengths from height", request(nullptr), plate_file()},
+               {".mot, Winter's segment lengths", measured_lengths, plate_file()},
+               {"arrays with marker lengths", markers, plate_file()},
+               {".trc markers, Winter's segment lengths", trc, plate_file()},
+               {".c3d markers and plates, Winter's segment lengths", c3d, {{"format", "c3d"}}}};
   std::printf("| kinematics | ankle_r | knee_r | hip_r | fx_r | fy_r |\n");
   std::vector<double> worst;
-  for (const auto& [name, base] : cases) {
+  for (const auto& [name, base, file] : cases) {
     json with_arrays = base, with_file = base;
     with_arrays["grf"] = winter_arrays();
-    with_file["grf"] = plate_file();
+    with_file["grf"] = file;
     const auto a = analysed(with_arrays), f = analysed(with_file);
     std::vector<bool> stance;
     for (double t : f.time_s) stance.push_back(t <= f.events.toe_off_r_s);
@@ -179,6 +182,9 @@ TEST(PlateGrf, WhatSeparatesTheFileFromTheArrays) {
   // The model's own ankle on Winter's marker leaves the filter alone: the smallest difference.
   EXPECT_LT(worst[2], worst[0]);
   EXPECT_LT(worst[2], 0.1);
+  // The C3D trial is the .trc and the GRF .mot in one file: the same row.
+  EXPECT_NEAR(worst[4], worst[3], 1e-3);
+  EXPECT_LT(worst[4], 0.1);
 }
 
 TEST(PlateGrf, ADetectedStrideCutsThePlatesByTime) {

@@ -1,0 +1,325 @@
+#include "c3d_file.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "types.hpp"
+
+namespace og::api {
+namespace {
+
+constexpr std::size_t kBlock = 512;
+
+enum class Processor { kIntel, kDec, kMips };
+
+std::string upper(std::string s) {
+  for (char& c : s)
+    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  return s;
+}
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\0')) s.pop_back();
+  std::size_t start = 0;
+  while (start < s.size() && s[start] == ' ') ++start;
+  return s.substr(start);
+}
+
+// The bytes and the file's number formats; every read is bounds-checked.
+class Bytes {
+ public:
+  Bytes(std::string_view b, std::string field) : b_(b), field_(std::move(field)) {}
+
+  [[noreturn]] void fail(const std::string& message) const {
+    throw RequestError("invalid_c3d", field_, "C3D file: " + message, ErrorKind::kUnprocessable);
+  }
+
+  std::size_t size() const { return b_.size(); }
+
+  // [pos, pos + n) lies in the file, else the error names what ran past its end.
+  void need(std::uint64_t pos, std::uint64_t n, const std::string& what) const {
+    if (pos > b_.size() || n > b_.size() - pos)
+      fail(what + " (bytes " + std::to_string(pos) + " to " + std::to_string(pos + n) +
+           ") runs past the end of the file (" + std::to_string(b_.size()) + " bytes): truncated?");
+  }
+
+  std::uint8_t u8(std::size_t pos) const { return static_cast<std::uint8_t>(b_[pos]); }
+  int i8(std::size_t pos) const { return static_cast<std::int8_t>(u8(pos)); }
+  int u16(std::size_t pos) const {
+    return processor_ == Processor::kMips ? u8(pos) << 8 | u8(pos + 1) : u8(pos + 1) << 8 | u8(pos);
+  }
+  int i16(std::size_t pos) const { return static_cast<std::int16_t>(u16(pos)); }
+  double f32(std::size_t pos) const {
+    std::uint32_t w = processor_ == Processor::kMips
+                          ? std::uint32_t{u8(pos)} << 24 | std::uint32_t{u8(pos + 1)} << 16 |
+                                std::uint32_t{u8(pos + 2)} << 8 | u8(pos + 3)
+                          : std::uint32_t{u8(pos + 3)} << 24 | std::uint32_t{u8(pos + 2)} << 16 |
+                                std::uint32_t{u8(pos + 1)} << 8 | u8(pos);
+    if (processor_ != Processor::kDec) return std::bit_cast<float>(w);
+    // VAX F-floating: the two 16-bit halves swapped against IEEE, and an exponent bias of 129
+    // (hidden bit 0.1f) where IEEE's is 127 (1.f): a factor of 4.
+    w = w << 16 | w >> 16;
+    return std::bit_cast<float>(w) / 4.0;
+  }
+  std::string text(std::size_t pos, std::size_t n) const { return std::string(b_.substr(pos, n)); }
+
+  void set_processor(Processor p) { processor_ = p; }
+
+ private:
+  std::string_view b_;
+  std::string field_;
+  Processor processor_ = Processor::kIntel;
+};
+
+std::string at(std::size_t pos) { return "byte " + std::to_string(pos); }
+
+// The parameter section: groups (negative id) and parameters (positive id: their group's).
+void read_parameters(const Bytes& b, std::size_t start, std::size_t end, C3dFile& f) {
+  std::map<int, std::string> groups;
+  std::vector<std::pair<int, std::pair<std::string, C3dParameter>>> params;
+  std::size_t pos = start;
+  while (pos + 2 <= end) {
+    const int length = b.i8(pos), id = b.i8(pos + 1);
+    if (length == 0 || id == 0) break;  // the section's end
+    const std::size_t n = static_cast<std::size_t>(std::abs(length));
+    if (pos + 4 + n > end)
+      b.fail(at(pos) + ": a parameter record runs past the parameter section's end (" + at(end) +
+             ")");
+    const std::string name = upper(b.text(pos + 2, n));
+    for (char c : name)
+      if (c < 0x20 || c > 0x7e)
+        b.fail(at(pos + 2) +
+               ": a group or parameter name with a non-printable character: not a "
+               "parameter record (wrong parameter block?)");
+    const int offset = b.i16(pos + 2 + n);
+    const std::size_t content = pos + 4 + n;
+    if (id < 0) {
+      if (groups.contains(-id))
+        b.fail(at(pos) + ": group id " + std::to_string(-id) + " is used twice ('" + groups[-id] +
+               "', '" + name + "')");
+      groups[-id] = name;
+    } else {
+      const std::string where = at(pos) + " (parameter " + name + ")";
+      if (content + 2 > end) b.fail(where + ": the record ends before its type");
+      C3dParameter p;
+      p.type = b.i8(content);
+      if (p.type != -1 && p.type != 1 && p.type != 2 && p.type != 4)
+        b.fail(where + ": type " + std::to_string(p.type) +
+               " is none of -1 (characters), 1 (byte), 2 (integer) and 4 (float)");
+      const std::size_t ndims = b.u8(content + 1);
+      if (content + 2 + ndims > end) b.fail(where + ": its dimensions run past the section's end");
+      std::uint64_t count = 1;
+      for (std::size_t d = 0; d < ndims; ++d) {
+        p.dims.push_back(b.u8(content + 2 + d));
+        count *= static_cast<std::uint64_t>(p.dims.back());
+        if (count * 4 > end) b.fail(where + ": dimensions larger than the parameter section");
+      }
+      const std::size_t width = static_cast<std::size_t>(std::abs(p.type));
+      const std::size_t data = content + 2 + ndims;
+      if (data + count * width > end)
+        b.fail(where + ": its " + std::to_string(count) +
+               " values run past the parameter section's end (" + at(end) + ")");
+      if (p.type == -1) {
+        const std::size_t len = p.dims.empty() ? count : static_cast<std::size_t>(p.dims[0]);
+        const std::size_t strings = len == 0 ? 0 : count / len;
+        for (std::size_t s = 0; s < strings; ++s)
+          p.strings.push_back(trimmed(b.text(data + s * len, len)));
+      } else {
+        for (std::size_t i = 0; i < count; ++i) {
+          const std::size_t q = data + i * width;
+          p.numbers.push_back(p.type == 1 ? b.i8(q) : p.type == 2 ? b.i16(q) : b.f32(q));
+        }
+      }
+      params.push_back({id, {name, std::move(p)}});
+    }
+    if (offset == 0) break;  // the last record
+    if (offset < 0)
+      b.fail(at(pos + 2 + n) + ": a parameter record points backwards (" + std::to_string(offset) +
+             ")");
+    pos = pos + 2 + n + static_cast<std::size_t>(offset);
+  }
+  for (auto& [id, named] : params) {
+    const auto g = groups.find(id);
+    if (g == groups.end()) continue;  // a parameter of no group: unreachable by name
+    f.parameters[g->second + ":" + named.first] = std::move(named.second);
+  }
+}
+
+// A count stored as a 16-bit integer: files past 32767 store it unsigned.
+std::size_t as_count(double v) { return static_cast<std::size_t>(v < 0 ? v + 65536 : v); }
+
+// The first value of a numeric parameter, or nullopt when absent or empty.
+std::optional<double> scalar(const C3dFile& f, const std::string& key, const Bytes& b) {
+  const C3dParameter* p = f.parameter(key);
+  if (!p) return std::nullopt;
+  if (p->numbers.empty()) {
+    if (p->type == -1) b.fail("parameter " + key + " holds characters; a number was expected");
+    return std::nullopt;
+  }
+  return p->numbers[0];
+}
+
+// LABELS, then LABELS2, LABELS3, ... (a parameter holds at most 255 names).
+std::vector<std::string> labels(const C3dFile& f, const std::string& group,
+                                const std::string& name) {
+  std::vector<std::string> out;
+  for (int i = 1;; ++i) {
+    const C3dParameter* p = f.parameter(group + ":" + name + (i == 1 ? "" : std::to_string(i)));
+    if (!p) break;
+    out.insert(out.end(), p->strings.begin(), p->strings.end());
+  }
+  return out;
+}
+
+// A per-channel numeric parameter (ANALOG:SCALE, ANALOG:OFFSET), `fallback` when absent.
+std::vector<double> per_channel(const C3dFile& f, const std::string& key, std::size_t channels,
+                                double fallback, const Bytes& b) {
+  const C3dParameter* p = f.parameter(key);
+  if (!p) return std::vector<double>(channels, fallback);
+  if (p->numbers.size() < channels)
+    b.fail("parameter " + key + " has " + std::to_string(p->numbers.size()) + " values for " +
+           std::to_string(channels) + " analog channels (ANALOG:USED)");
+  for (std::size_t c = 0; c < channels; ++c)
+    if (!std::isfinite(p->numbers[c]))
+      b.fail("parameter " + key + " value " + std::to_string(c + 1) + " is not a finite number");
+  return {p->numbers.begin(), p->numbers.begin() + static_cast<std::ptrdiff_t>(channels)};
+}
+
+}  // namespace
+
+const C3dParameter* C3dFile::parameter(const std::string& group_colon_name) const {
+  const auto it = parameters.find(group_colon_name);
+  return it == parameters.end() ? nullptr : &it->second;
+}
+
+C3dFile read_c3d(std::string_view bytes, const std::string& field) {
+  Bytes b(bytes, field);
+  b.need(0, kBlock, "the header block");
+  const std::size_t parameter_block = b.u8(0);
+  if (b.u8(1) != 0x50)
+    b.fail("byte 2 is " + std::to_string(b.u8(1)) +
+           ", where a C3D file has 80 (0x50): not a C3D file");
+  if (parameter_block < 2)
+    b.fail("byte 1 puts the parameter section in block " + std::to_string(parameter_block) +
+           "; block 1 is the header");
+  const std::size_t pstart = (parameter_block - 1) * kBlock;
+  b.need(pstart, 4, "the parameter section's first 4 bytes");
+  const int processor = b.u8(pstart + 3);
+  if (processor < 84 || processor > 86)
+    b.fail(at(pstart + 3) + " (the processor type) is " + std::to_string(processor) +
+           ", none of 84 (Intel), 85 (DEC) and 86 (MIPS): wrong parameter block?");
+  b.set_processor(processor == 84   ? Processor::kIntel
+                  : processor == 85 ? Processor::kDec
+                                    : Processor::kMips);
+  const std::size_t pblocks = b.u8(pstart + 2);
+  if (pblocks == 0) b.fail(at(pstart + 2) + ": the parameter section has 0 blocks");
+  b.need(pstart, pblocks * kBlock,
+         "the parameter section (" + std::to_string(pblocks) + " blocks from " + at(pstart) + ")");
+
+  C3dFile f;
+  read_parameters(b, pstart + 4, pstart + pblocks * kBlock, f);
+
+  // Header words 2-12; the parameters take precedence where both say a thing.
+  const std::size_t header_points = static_cast<std::size_t>(b.u16(2));
+  const std::size_t analog_total = static_cast<std::size_t>(b.u16(4));
+  const int first = b.u16(6), last = b.u16(8);
+  const double header_scale = b.f32(12);
+  const std::size_t header_data_block = static_cast<std::size_t>(b.u16(16));
+  const double header_rate = b.f32(20);
+
+  const std::size_t points =
+      f.parameter("POINT:USED") ? as_count(*scalar(f, "POINT:USED", b)) : header_points;
+  if (points != header_points)
+    b.fail("parameter POINT:USED is " + std::to_string(points) +
+           " but the header (bytes 3-4) "
+           "counts " +
+           std::to_string(header_points) + " points");
+  const double scale = scalar(f, "POINT:SCALE", b).value_or(header_scale);
+  if (!std::isfinite(scale) || scale == 0)
+    b.fail("the point scale (POINT:SCALE, header bytes 13-16) is " + std::to_string(scale) +
+           ": not a finite, non-zero number");
+  f.point_rate_hz = scalar(f, "POINT:RATE", b).value_or(header_rate);
+  if (!(f.point_rate_hz > 0 && f.point_rate_hz <= 1e5))
+    b.fail("the frame rate (POINT:RATE, header bytes 21-24) is " + std::to_string(f.point_rate_hz) +
+           " Hz; expected more than 0 and at most 100000");
+  if (last < first)
+    b.fail("the header's last frame (" + std::to_string(last) + ") is before its first (" +
+           std::to_string(first) + ")");
+  f.first_frame = first;
+  f.frames = static_cast<std::size_t>(last - first + 1);
+
+  const std::size_t channels =
+      f.parameter("ANALOG:USED") ? as_count(*scalar(f, "ANALOG:USED", b)) : 0;
+  if (channels == 0 && analog_total != 0)
+    b.fail("the header (bytes 5-6) has " + std::to_string(analog_total) +
+           " analog values per frame but ANALOG:USED is 0 or absent");
+  if (channels > 0 && analog_total % channels != 0)
+    b.fail("the header's " + std::to_string(analog_total) +
+           " analog values per frame (bytes 5-6) are not a whole number of samples of the " +
+           std::to_string(channels) + " channels of ANALOG:USED");
+  f.analog_per_frame = channels ? analog_total / channels : 0;
+  f.analog_rate_hz = f.point_rate_hz * static_cast<double>(f.analog_per_frame);
+
+  const std::size_t data_block = f.parameter("POINT:DATA_START")
+                                     ? as_count(*scalar(f, "POINT:DATA_START", b))
+                                     : header_data_block;
+  if (data_block < parameter_block + pblocks)
+    b.fail("the data section starts in block " + std::to_string(data_block) +
+           " (POINT:DATA_START, header bytes 17-18), inside the header or the parameters "
+           "(blocks 1 to " +
+           std::to_string(parameter_block + pblocks - 1) + ")");
+  const bool floats = scale < 0;
+  const std::size_t width = floats ? 4 : 2;
+  const std::uint64_t frame_bytes = (std::uint64_t{points} * 4 + analog_total) * width;
+  const std::size_t dstart = (data_block - 1) * kBlock;
+  b.need(dstart, frame_bytes * f.frames,
+         "the data section: " + std::to_string(f.frames) + " frames of " + std::to_string(points) +
+             " points and " + std::to_string(analog_total) + " analog values");
+
+  f.point_labels = labels(f, "POINT", "LABELS");
+  f.point_labels.resize(points);
+  if (const C3dParameter* u = f.parameter("POINT:UNITS"); u && !u->strings.empty())
+    f.point_units = u->strings[0];
+  f.analog_labels = labels(f, "ANALOG", "LABELS");
+  f.analog_labels.resize(channels);
+  f.analog_units = labels(f, "ANALOG", "UNITS");
+  f.analog_units.resize(channels);
+  const auto analog_scale = per_channel(f, "ANALOG:SCALE", channels, 1.0, b);
+  auto offsets = per_channel(f, "ANALOG:OFFSET", channels, 0.0, b);
+  const double gen_scale = scalar(f, "ANALOG:GEN_SCALE", b).value_or(1.0);
+  if (!std::isfinite(gen_scale)) b.fail("parameter ANALOG:GEN_SCALE is not a finite number");
+  bool unsigned_analog = false;
+  if (const C3dParameter* fmt = f.parameter("ANALOG:FORMAT"); fmt && !fmt->strings.empty())
+    unsigned_analog = upper(fmt->strings[0]) == "UNSIGNED";
+  if (unsigned_analog)
+    for (double& o : offsets) o = o < 0 ? o + 65536 : o;
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  f.points.reserve(points * f.frames);
+  f.analogs.reserve(analog_total * f.frames);
+  const auto value = [&](std::size_t pos) { return floats ? b.f32(pos) : b.i16(pos); };
+  for (std::size_t frame = 0; frame < f.frames; ++frame) {
+    std::size_t pos = dstart + frame * frame_bytes;
+    for (std::size_t p = 0; p < points; ++p, pos += 4 * width) {
+      const double residual = value(pos + 3 * width);
+      std::array<double, 3> xyz{};
+      for (int k = 0; k < 3; ++k) xyz[k] = value(pos + k * width) * (floats ? 1.0 : scale);
+      const bool finite = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+      // Invalid: a negative residual (the C3D convention) or all zeros (what several writers put
+      // in a gap); a real marker exactly on the lab's origin is not a case to keep.
+      if (!(residual >= 0) || !finite || (xyz[0] == 0 && xyz[1] == 0 && xyz[2] == 0))
+        xyz = {nan, nan, nan};
+      f.points.push_back(xyz);
+    }
+    for (std::size_t s = 0; s < analog_total; ++s, pos += width) {
+      const std::size_t c = s % channels;
+      const double raw = floats ? b.f32(pos) : unsigned_analog ? b.u16(pos) : b.i16(pos);
+      f.analogs.push_back((raw - offsets[c]) * analog_scale[c] * gen_scale);
+    }
+  }
+  return f;
+}
+
+}  // namespace og::api

@@ -1,0 +1,26 @@
+// libFuzzer: the C3D reader, the marker set's kinematics from its points and the force plates
+// from its analog channels. Every input ends in a result or a RequestError.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "api/c3d_input.hpp"
+#include "api/marker_kinematics.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  const std::string field = "kinematics.data_base64";
+  try {
+    const og::api::C3dFile f = og::api::read_c3d(bytes, field);
+    og::api::LabAxes axes;
+    try {
+      const auto m = og::api::markers_from_c3d(f, field);
+      axes = m.axes;
+      og::api::kinematics_from_markers(m.markers);
+    } catch (const og::api::RequestError&) {
+    }
+    og::api::plates_from_c3d(f, axes, field);
+  } catch (const og::api::RequestError&) {
+  }
+  return 0;
+}
