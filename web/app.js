@@ -44,12 +44,41 @@ async function buildRequest() {
   };
   const file = $("kinematics-file").files[0];
   if (file) {
-    const ext = file.name.split(".").pop().toLowerCase();
-    request.kinematics = { format: ext === "csv" || ext === "trc" ? ext : "mot", text: await file.text() };
+    const ext = extension(file);
+    request.kinematics = ext === "c3d"
+      ? { format: "c3d", data_base64: base64(await file.arrayBuffer()) }
+      : { format: ext === "csv" || ext === "trc" ? ext : "mot", text: await file.text() };
+    const events = eventsEntered();
+    if (events) request.kinematics.events = events;
   }
   const grfFile = $("grf-file").files[0];
   if (grfFile) request.grf = { format: "mot", text: await grfFile.text() };
+  else if (file && extension(file) === "c3d" && $("c3d-plates").checked) request.grf = { format: "c3d" };
   return request;
+}
+
+const extension = (file) => file.name.split(".").pop().toLowerCase();
+
+// A binary file as the base64 text a JSON request carries.
+function base64(buffer) {
+  const bytes = new Uint8Array(buffer);
+  let binary = "";
+  for (let i = 0; i < bytes.length; i += 0x8000)
+    binary += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+  return btoa(binary);
+}
+
+// The gait-event inputs and the request field each fills (kinematics.events).
+const EVENT_INPUTS = [["ev-heel-strike-r", "heel_strike_r_s"], ["ev-toe-off-l", "toe_off_l_s"],
+  ["ev-heel-strike-l", "heel_strike_l_s"], ["ev-toe-off-r", "toe_off_r_s"],
+  ["ev-stride-time", "stride_time_s"]];
+
+// The events typed in (numbers as typed; NaN where not a number), or null when all are empty.
+function eventsEntered() {
+  if (EVENT_INPUTS.every(([id]) => $(id).value.trim() === "")) return null;
+  const events = {};
+  for (const [id, key] of EVENT_INPUTS) if ($(id).value.trim() !== "") events[key] = number(id);
+  return events;
 }
 
 // Numbers the browser could not read (empty or not numeric) are refused here, next to the field,
@@ -64,6 +93,16 @@ function localErrors(request) {
   check(request.options.stiffness.k_min_nm_per_rad, "options.stiffness.k_min_nm_per_rad");
   check(request.options.stiffness.k_max_nm_per_rad, "options.stiffness.k_max_nm_per_rad");
   check(request.options.stiffness.rest_angle_deg, "options.stiffness.rest_angle_deg");
+  const events = request.kinematics?.events;
+  if (events) {
+    for (const [, key] of EVENT_INPUTS) check(events[key], `kinematics.events.${key}`);
+    for (const [, key] of EVENT_INPUTS.slice(0, 4))
+      if (!(key in events)) errors.push({ field: `kinematics.events.${key}`, message: "needed with the other events" });
+  } else if (!request.kinematics && eventsEntered()) {
+    errors.push({ field: "kinematics.events", message: "events go with a kinematics file: the default gait has its own" });
+  }
+  if (request.grf?.format === "mot" && request.kinematics?.format === "c3d" && $("c3d-plates").checked)
+    errors.push({ field: "grf", message: "choose one: the C3D trial's force plates or a force-plate file" });
   return errors;
 }
 
@@ -372,7 +411,15 @@ function gaitSource(r) {
     return `Not this subject's own gait: without a kinematics file, this is the default gait, ` +
       `Winter's normal walking (one adult, Appendix A) scaled to ${subject.height_m.toFixed(2)} m and ` +
       `${subject.mass_kg.toFixed(1)} kg. Add a kinematics file to analyse the subject's own walking.`;
-  return `The gait is the uploaded kinematics file's (${subject.height_m.toFixed(2)} m, ${subject.mass_kg.toFixed(1)} kg).`;
+  const ev = r.events || {};
+  const start = Number(ev.stride_start_s || 0).toFixed(3);
+  const stride = ev.source === "given"
+    ? `the stride from ${start} s named by the gait events entered`
+    : `the stride from ${start} s, its gait events detected from the kinematics (heel strikes ` +
+      `about 0.04 s early on Winter's gait: enter the force plates' events where known)`;
+  const axes = r.kinematics?.lab_axes ? ` C3D lab axes: ${r.kinematics.lab_axes}.` : "";
+  return `The gait is the uploaded kinematics file's, ${stride} (${subject.height_m.toFixed(2)} m, ` +
+    `${subject.mass_kg.toFixed(1)} kg).${axes}`;
 }
 
 // How the moments were obtained where no force plate measured them: the split and the correction.
@@ -445,6 +492,11 @@ document.addEventListener("DOMContentLoaded", () => {
   $("analysis-form").addEventListener("submit", analyse);
   $("cancel").addEventListener("click", () => { cancelRequested = true; $("status").textContent = "Cancelling…"; });
   $("rest-optimize").addEventListener("change", () => { $("rest-angle").disabled = $("rest-optimize").checked; });
+  // A C3D trial may carry its own force plates: the choice is offered for one.
+  $("kinematics-file").addEventListener("change", () => {
+    const file = $("kinematics-file").files[0];
+    $("c3d-plates").disabled = !(file && extension(file) === "c3d");
+  });
   $("download-json").addEventListener("click", () => lastResult && download("orthogait.json", "application/json", JSON.stringify(lastResult, null, 1)));
   $("download-csv").addEventListener("click", () => lastResult && download("orthogait.csv", "text/csv", toCsv(lastResult)));
 });

@@ -69,6 +69,9 @@ ttl=$(rcli TTL "orthogait:job:$job")
 check "the finished job expires in Redis ($ttl s of 30)" bash -c "[ $ttl -gt 0 ] && [ $ttl -le 30 ]"
 get "$URL_a/api/v1/jobs/$job"
 check "a returns the same result" body_has '.status == "done" and .result.fit.method == "ga"'
+get "$URL_b/api/v1/jobs/$job/inverse_dynamics.sto"
+check "b gives a's job as inverse_dynamics.sto (kept in Redis)" \
+  bash -c "[ $status = 200 ] && head -1 '$work/body' | grep -q '^Inverse Dynamics Generalized Forces'"
 
 # --- a burst: every job of it ends done (none lost between its keys and its lease) ----------------
 burst=()

@@ -176,6 +176,22 @@ check "force-plate .mot with kinematics .mot: $(head -c 200 "$work/body")" [ "$s
 check "force-plate contact given to the right foot" body_has '.grf.plates[0].foot == "right" and .grf.plates[0].decided_by == "nearest_foot"'
 check "kinematics convention reported" body_has '.kinematics.convention_used == "gait2392" and .kinematics.convention_decided_by == "knee_sign"'
 
+# A C3D trial: the .trc's markers and the GRF .mot's plates in one binary file, base64.
+base64 -w0 "$root/data/samples/winter_gait.c3d" > "$work/c3d.b64"
+jq -n --rawfile data "$work/c3d.b64" \
+  '{subject: {height_m: 1.62, mass_kg: 56.7}, kinematics: {format: "c3d", data_base64: $data},
+    grf: {format: "c3d"}, options: {fit: {method: "none"}}}' > "$work/c3d.json"
+post /api/v1/analyses "$work/c3d.json"
+check "C3D markers and force plates: $(head -c 200 "$work/body")" [ "$status" = 200 ]
+check "C3D: lab axes found, a plate given to the right foot" \
+  body_has '.kinematics.lab_axes == "forward +Y, up +Z" and .grf.plates[0].foot == "right" and (.grf.plates[0].plate | startswith("plate_"))'
+head -c 2000 "$work/c3d.b64" > "$work/c3d_short.b64"
+jq -n --rawfile data "$work/c3d_short.b64" \
+  '{subject: {height_m: 1.62, mass_kg: 56.7}, kinematics: {format: "c3d", data_base64: $data}}' > "$work/c3d_short.json"
+post /api/v1/analyses "$work/c3d_short.json"
+check "a truncated C3D is a 422 naming kinematics.data_base64" \
+  bash -c "[ $status = 422 ] && jq -e '.error.field == \"kinematics.data_base64\" and (.error.message | test(\"truncated\"))' '$work/body' > /dev/null"
+
 # --- files labs compare: OpenSim .sto and the CSV, from the same request ----------------------
 post /api/v1/analyses/inverse_dynamics.sto "$work/plates.json" -D "$work/headers"
 check "inverse_dynamics.sto 200" [ "$status" = 200 ]
@@ -211,6 +227,18 @@ watch_job "$BASE/api/v1/jobs/$job"
 check "job progress moved (seen $moved rising values)" [ "$moved" -ge 2 ]
 check "job done with a result" body_has '.status == "done" and .progress == 1 and (.result.fit.method == "ga")'
 check "job reports cost_so_far, and best_cost as its alias" body_has '(.cost_so_far | type == "number") and .cost_so_far > 0 and .best_cost == .cost_so_far'
+# A done job's result as the files the POST siblings give.
+get -D "$work/headers" "$BASE/api/v1/jobs/$job/inverse_dynamics.sto"
+check "job inverse_dynamics.sto 200, text" \
+  bash -c "[ $status = 200 ] && grep -qi '^Content-Type: text/plain' '$work/headers' && head -1 '$work/body' | grep -q '^Inverse Dynamics Generalized Forces'"
+get "$BASE/api/v1/jobs/$job/external_loads.sto"
+check "job external_loads.sto" bash -c "[ $status = 200 ] && grep -q 'r_ground_force_vx.r_ground_force_vy' '$work/body'"
+get "$BASE/api/v1/jobs/$job/result.csv"; cp "$work/body" "$work/job.csv"
+check "job result.csv: 101 rows after its header" bash -c "[ $status = 200 ] && [ \$(grep -cv '^#' '$work/job.csv') = 102 ]"
+get -H 'Accept: text/csv' -D "$work/headers" "$BASE/api/v1/jobs/$job"
+check "GET job with Accept: text/csv = its result.csv" \
+  bash -c "[ $status = 200 ] && grep -qi '^Content-Type: text/csv' '$work/headers' && cmp -s '$work/body' '$work/job.csv'"
+get "$BASE/api/v1/jobs/no-such-job/result.csv"; check "unknown job's file 404" [ "$status" = 404 ]
 post /api/v1/jobs "$work/ga.json"
 job=$(jq -r .id "$work/body")
 sleep 0.2
@@ -222,6 +250,9 @@ for _ in $(seq 100); do
   sleep 0.05
 done
 check "job cancelled" body_has '.status == "cancelled"'
+get "$BASE/api/v1/jobs/$job/inverse_dynamics.sto"
+check "a cancelled job's file is a 409 naming its state" \
+  bash -c "[ $status = 409 ] && jq -e '.error.code == \"job_not_done\" and (.error.message | test(\"cancelled\"))' '$work/body' > /dev/null"
 get "$BASE/api/v1/jobs/no-such-job"; check "unknown job 404" [ "$status" = 404 ]
 
 # --- errors, each with its status and field ----------------------------------------------------

@@ -56,7 +56,8 @@ class C3dBytes {
   void f32(double v) {
     std::uint32_t w = std::bit_cast<std::uint32_t>(static_cast<float>(v));
     if (p_ == C3dProcessor::kDec) {
-      w = std::bit_cast<std::uint32_t>(static_cast<float>(v * 4));
+      // No negative zero: a sign bit with a zero exponent is DEC's reserved operand.
+      w = std::bit_cast<std::uint32_t>(static_cast<float>(v == 0 ? 0.0 : v * 4));
       w = w << 16 | w >> 16;
     }
     if (p_ == C3dProcessor::kMips) {
