@@ -113,7 +113,11 @@ async function reset(page) {
   await page.fill("#k-max", "");
   await page.setInputFiles("#kinematics-file", []);
   await page.setInputFiles("#grf-file", []);
+  for (const id of EVENT_IDS) await page.fill(`#${id}`, "");
 }
+
+const EVENT_IDS = ["ev-heel-strike-r", "ev-toe-off-l", "ev-heel-strike-l", "ev-toe-off-r", "ev-stride-time"];
+const EVENT_KEYS = ["heel_strike_r_s", "toe_off_l_s", "heel_strike_l_s", "toe_off_r_s", "stride_time_s"];
 
 async function shot(page, name, fullPage = true) {
   await page.screenshot({ path: path.join(artifacts, `${name}.png`), fullPage });
@@ -280,6 +284,89 @@ for (const [width, options] of WIDTHS) {
     await page.waitForFunction((s) => document.querySelector(s).textContent.length > 0, error);
     assert.equal(await page.textContent(error), bad.body.error.message);
     await page.setInputFiles("#grf-file", []);
+  });
+
+  test(`${width}: a C3D trial brings its own force plates, and the gait events typed in name the stride`, async () => {
+    await reset(page);
+    await page.selectOption("#fit-method", "none");
+    assert.ok(await page.isDisabled("#c3d-plates"), "the C3D plates choice is offered without a C3D file");
+    await page.setInputFiles("#kinematics-file", path.join(web, "samples/winter_gait.c3d"));
+    assert.ok(await page.isEnabled("#c3d-plates") && await page.isChecked("#c3d-plates"));
+    await page.locator("#grf-file").locator("xpath=ancestor::fieldset").screenshot({ path: path.join(artifacts, `files-c3d-${width}.png`) });
+    // The sample's second stride is the default gait's own: its events one stride on.
+    const e = lastApi[width].events;
+    const T = e.stride_time_s;
+    // Rounded down, so that the stride typed ends within the recording.
+    const typed = [T, T + e.toe_off_l_s, T + e.heel_strike_l_s, T + e.toe_off_r_s, T]
+      .map((v) => (Math.floor(v * 1e4) / 1e4).toFixed(4));
+    for (let i = 0; i < EVENT_IDS.length; i++) await page.fill(`#${EVENT_IDS[i]}`, typed[i]);
+    const [request] = await Promise.all([page.waitForRequest("**/api/v1/analyses"), page.click("#analyse")]);
+    const sent = JSON.parse(request.postData());
+    assert.equal(sent.kinematics.format, "c3d");
+    assert.ok(sent.kinematics.data_base64.length > 40000, "the C3D file was not sent whole");
+    assert.deepEqual(sent.grf, { format: "c3d" });
+    assert.deepEqual(Object.keys(sent.kinematics.events), EVENT_KEYS);
+    assert.deepEqual(Object.values(sent.kinematics.events), typed.map(Number));
+    await page.waitForFunction(() => document.getElementById("status").textContent.startsWith("Done") ||
+      document.getElementById("status").textContent === "", null, { timeout: 60000 });
+    assert.equal(await page.textContent("#status"), "Done.", await page.textContent("#form-error"));
+    const gait = await page.textContent("#gait-source");
+    assert.match(gait, /named by the gait events entered/);
+    assert.match(gait, /C3D lab axes: forward \+Y, up \+Z/);
+    const api = await (await fetch(base + "/api/v1/analyses", {
+      method: "POST", headers: { "Content-Type": "application/json" }, body: request.postData() })).json();
+    assert.equal(api.events.source, "given");
+    assert.equal(api.grf.plates[0].plate, "plate_2");
+    assert.equal(api.grf.plates[0].foot, "right");
+    // The event inputs stay within the screen, labelled, at this width.
+    const { width: vw } = page.viewportSize();
+    for (const id of EVENT_IDS) {
+      const b = await box(page, `#${id}`);
+      assert.ok(b.left >= 0 && b.right <= vw, `#${id} at ${b.left}..${b.right} px of ${vw}`);
+    }
+    await page.locator("#events").screenshot({ path: path.join(artifacts, `events-${width}.png`) });
+    await page.locator("#gait-source").scrollIntoViewIfNeeded();
+    await page.locator("#about-section").screenshot({ path: path.join(artifacts, `c3d-about-${width}.png`) });
+
+    // One event left out is refused by its input before anything is sent.
+    await page.fill("#ev-toe-off-r", "");
+    let sentAgain = false;
+    const watch = (r) => { if (r.url().endsWith("/api/v1/analyses")) sentAgain = true; };
+    page.on("request", watch);
+    await page.click("#analyse");
+    const missing = '[data-field="kinematics.events.toe_off_r_s"]';
+    await page.waitForFunction((sel) => document.querySelector(sel).textContent.length > 0, missing);
+    assert.equal(await page.textContent(missing), "needed with the other events");
+    page.off("request", watch);
+    assert.equal(sentAgain, false);
+    assert.equal(await resultsHidden(page), true, "a refused request leaves no old result on screen");
+    // Events out of order: the server's message, by the events.
+    await page.fill("#ev-toe-off-r", typed[3]);
+    await page.fill("#ev-toe-off-l", (T - 0.05).toFixed(4));
+    const bad = await submitAndAskApi(page);
+    assert.equal(bad.status, 400);
+    assert.equal(bad.body.error.field, "kinematics.events");
+    const order = '#events > [data-field="kinematics.events"]';
+    await page.waitForFunction((sel) => document.querySelector(sel).textContent.length > 0, order);
+    assert.equal(await page.textContent(order), bad.body.error.message);
+    await page.locator("#events").screenshot({ path: path.join(artifacts, `events-error-${width}.png`) });
+    // A force-plate file with the C3D's own plates checked: one or the other.
+    await page.setInputFiles("#grf-file", path.join(web, "samples/winter_gait_grf.mot"));
+    await page.fill("#ev-toe-off-l", typed[1]);
+    await page.click("#analyse");
+    await page.waitForFunction(() => document.querySelector('[data-field="grf"]').textContent.length > 0);
+    assert.match(await page.textContent('[data-field="grf"]'), /choose one/);
+    await reset(page);
+  });
+
+  test(`${width}: gait events without a kinematics file are refused by the events`, async () => {
+    await reset(page);
+    await page.fill("#ev-heel-strike-r", "0.1");
+    await page.click("#analyse");
+    const sel = '#events > [data-field="kinematics.events"]';
+    await page.waitForFunction((s) => document.querySelector(s).textContent.length > 0, sel);
+    assert.match(await page.textContent(sel), /go with a kinematics file/);
+    await reset(page);
   });
 
   test(`${width}: a fit that did not converge says so plainly`, async () => {
