@@ -10,4 +10,7 @@ namespace og::api {
 // naming the character's position.
 std::string decode_base64(std::string_view text, const std::string& field);
 
+// The base64 text of `bytes`, padded (what a client sends; the command line's C3D files).
+std::string encode_base64(std::string_view bytes);
+
 }  // namespace og::api

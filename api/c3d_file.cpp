@@ -147,8 +147,13 @@ void read_parameters(const Bytes& b, std::size_t start, std::size_t end, C3dFile
   }
 }
 
-// A count stored as a 16-bit integer: files past 32767 store it unsigned.
-std::size_t as_count(double v) { return static_cast<std::size_t>(v < 0 ? v + 65536 : v); }
+// A count stored as a 16-bit integer: files past 32767 store it unsigned. Anything else (a float
+// parameter out of that range) is refused before it is converted.
+std::size_t as_count(double v, const std::string& key, const Bytes& b) {
+  if (!(v >= -32768 && v < 65536) || v != std::floor(v))
+    b.fail("parameter " + key + " is " + std::to_string(v) + ", not a count of 0 to 65535");
+  return static_cast<std::size_t>(v < 0 ? v + 65536 : v);
+}
 
 // The first value of a numeric parameter, or nullopt when absent or empty.
 std::optional<double> scalar(const C3dFile& f, const std::string& key, const Bytes& b) {
@@ -229,8 +234,9 @@ C3dFile read_c3d(std::string_view bytes, const std::string& field) {
   const std::size_t header_data_block = static_cast<std::size_t>(b.u16(16));
   const double header_rate = b.f32(20);
 
-  const std::size_t points =
-      f.parameter("POINT:USED") ? as_count(*scalar(f, "POINT:USED", b)) : header_points;
+  const std::size_t points = f.parameter("POINT:USED")
+                                 ? as_count(*scalar(f, "POINT:USED", b), "POINT:USED", b)
+                                 : header_points;
   if (points != header_points)
     b.fail("parameter POINT:USED is " + std::to_string(points) +
            " but the header (bytes 3-4) "
@@ -251,7 +257,7 @@ C3dFile read_c3d(std::string_view bytes, const std::string& field) {
   f.frames = static_cast<std::size_t>(last - first + 1);
 
   const std::size_t channels =
-      f.parameter("ANALOG:USED") ? as_count(*scalar(f, "ANALOG:USED", b)) : 0;
+      f.parameter("ANALOG:USED") ? as_count(*scalar(f, "ANALOG:USED", b), "ANALOG:USED", b) : 0;
   if (channels == 0 && analog_total != 0)
     b.fail("the header (bytes 5-6) has " + std::to_string(analog_total) +
            " analog values per frame but ANALOG:USED is 0 or absent");
@@ -262,9 +268,10 @@ C3dFile read_c3d(std::string_view bytes, const std::string& field) {
   f.analog_per_frame = channels ? analog_total / channels : 0;
   f.analog_rate_hz = f.point_rate_hz * static_cast<double>(f.analog_per_frame);
 
-  const std::size_t data_block = f.parameter("POINT:DATA_START")
-                                     ? as_count(*scalar(f, "POINT:DATA_START", b))
-                                     : header_data_block;
+  const std::size_t data_block =
+      f.parameter("POINT:DATA_START")
+          ? as_count(*scalar(f, "POINT:DATA_START", b), "POINT:DATA_START", b)
+          : header_data_block;
   if (data_block < parameter_block + pblocks)
     b.fail("the data section starts in block " + std::to_string(data_block) +
            " (POINT:DATA_START, header bytes 17-18), inside the header or the parameters "

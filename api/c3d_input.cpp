@@ -147,10 +147,12 @@ PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::
     return *p;
   };
   const auto& used = param("USED");
-  const std::size_t n =
-      used.numbers.empty() ? 0 : static_cast<std::size_t>(std::max(0.0, used.numbers[0]));
-  if (n == 0)
-    fail(field, "FORCE_PLATFORM:USED is 0: the file has no force plates", "missing_column");
+  const double count = used.numbers.empty() ? 0 : used.numbers[0];
+  if (!(count >= 1 && count <= 255))
+    fail(field,
+         "FORCE_PLATFORM:USED is " + text::num(count) + ": the file has no force plates to read",
+         "missing_column");
+  const std::size_t n = static_cast<std::size_t>(count);
   const auto values = [&](const std::string& name, std::size_t per_plate) {
     const auto& p = param(name);
     if (p.numbers.size() < per_plate * n)
@@ -193,8 +195,8 @@ PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::
   for (std::size_t k = 0; k < n; ++k) {
     const std::string plate = "plate_" + std::to_string(k + 1);
     const std::string of = " of " + plate + " (FORCE_PLATFORM entry " + std::to_string(k + 1) + ")";
-    const int t = static_cast<int>(type[k]);
-    if (t != 2 && t != 4)
+    const int t = type[k] == 2 ? 2 : type[k] == 4 ? 4 : 0;
+    if (t == 0)
       fail(field, "FORCE_PLATFORM:TYPE" + of + " is " + text::num(type[k]) +
                       "; types 2 and 4 (Fx, Fy, Fz, Mx, My, Mz) are read");
     Eigen::Matrix<double, 6, 6> cal = Eigen::Matrix<double, 6, 6>::Identity();

@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "api/base64.hpp"
 #include "api/csv_export.hpp"
 #include "api/json_mapping.hpp"
 #include "api/pipeline.hpp"
@@ -79,6 +80,7 @@ struct FileFlags {
 std::optional<api::RequestError> read_file_flags(const std::vector<std::string>& args,
                                                  FileFlags& out) {
   nlohmann::json& req = out.request;
+  std::string c3d_path;  // a --kinematics C3D trial, whose plates --grf may name
   for (std::size_t i = 0; i < args.size(); i += 2) {
     const std::string& flag = args[i];
     if (i + 1 >= args.size()) return api::RequestError("invalid_flag", "", flag + " needs a value");
@@ -87,8 +89,23 @@ std::optional<api::RequestError> read_file_flags(const std::vector<std::string>&
       const auto text = read_file(value);
       if (!text) return api::RequestError("unreadable_file", field, "cannot read '" + value + "'");
       const std::string ext = value.substr(value.find_last_of('.') + 1);
-      if (std::string(field) == "kinematics.text")
-        req["kinematics"]["format"] = ext == "csv" ? "csv" : ext == "sto" ? "sto" : "mot";
+      const bool kinematics = std::string(field) == "kinematics.text";
+      if (ext == "c3d" && kinematics) {
+        // A binary trial: base64, as a client sends it.
+        req["kinematics"] = {{"format", "c3d"}, {"data_base64", api::encode_base64(*text)}};
+        c3d_path = value;
+        return std::nullopt;
+      }
+      if (ext == "c3d") {  // --grf: the plates of the kinematics' C3D trial
+        if (value != c3d_path)
+          return api::RequestError("invalid_flag", "grf.format",
+                                   "--grf with a .c3d takes the force plates of the --kinematics "
+                                   "C3D trial: give that same file, after --kinematics");
+        req["grf"] = {{"format", "c3d"}};
+        return std::nullopt;
+      }
+      if (kinematics)
+        req["kinematics"]["format"] = ext == "csv" || ext == "trc" || ext == "sto" ? ext : "mot";
       else
         req["grf"]["format"] = ext == "sto" ? "sto" : "mot";
       req[std::string(field).substr(0, std::string(field).find('.'))]["text"] = *text;

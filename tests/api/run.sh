@@ -185,6 +185,10 @@ post /api/v1/analyses "$work/c3d.json"
 check "C3D markers and force plates: $(head -c 200 "$work/body")" [ "$status" = 200 ]
 check "C3D: lab axes found, a plate given to the right foot" \
   body_has '.kinematics.lab_axes == "forward +Y, up +Z" and .grf.plates[0].foot == "right" and (.grf.plates[0].plate | startswith("plate_"))'
+post /api/v1/analyses/inverse_dynamics.sto "$work/c3d.json"
+"$bin" analyze --kinematics "$root/data/samples/winter_gait.c3d" --grf "$root/data/samples/winter_gait.c3d" \
+  --height-m 1.62 --mass-kg 56.7 --fit none --format sto > "$work/cli_c3d.sto"
+check "orthogait analyze --kinematics X.c3d --grf X.c3d = the service's inverse_dynamics.sto" cmp -s "$work/cli_c3d.sto" "$work/body"
 head -c 2000 "$work/c3d.b64" > "$work/c3d_short.b64"
 jq -n --rawfile data "$work/c3d_short.b64" \
   '{subject: {height_m: 1.62, mass_kg: 56.7}, kinematics: {format: "c3d", data_base64: $data}}' > "$work/c3d_short.json"
