@@ -53,4 +53,24 @@ TEST(DataRegeneration, ChildStrideReproducesTheCommittedFile) {
   fs::remove(out);
 }
 
+// data/samples/ (the clinic formats and the C3D trial) is what tools/make_samples.py makes from
+// the shipped default gait, byte for byte: the samples need nothing beside the project.
+TEST(DataRegeneration, SamplesReproduceByteForByte) {
+  const fs::path root = ORTHOGAIT_SOURCE_DIR;
+  if (std::system("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
+  const fs::path out = fs::temp_directory_path() / ("og_samples_" + std::to_string(::getpid()));
+  const std::string cmd = "python3 '" + (root / "tools" / "make_samples.py").string() + "' '" +
+                          (root / "data" / "winter_default_gait.csv").string() + "' '" +
+                          out.string() + "' > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  int compared = 0;
+  for (const auto& f : fs::directory_iterator(out)) {
+    EXPECT_EQ(slurp(f.path()), slurp(root / "data" / "samples" / f.path().filename()))
+        << f.path().filename() << " differs from the committed copy";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 5);
+  fs::remove_all(out);
+}
+
 }  // namespace
