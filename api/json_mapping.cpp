@@ -345,7 +345,7 @@ KinematicsInput parse_kinematics_c3d(const json& j, std::optional<C3dTrial>& tri
          "missing_field");
   C3dFile file = read_c3d(decode_base64(text(j["data_base64"], field), field), field);
   C3dMarkers m = markers_from_c3d(file, field);
-  KinematicsInput k = kinematics_from_markers(m.markers).kinematics;
+  KinematicsInput k = kinematics_from_markers(m.markers, true, field).kinematics;
   k.ignored_columns = std::move(m.ignored_labels);
   k.lab_axes = m.axes.text();
   trial = C3dTrial{std::move(file), m.axes};

@@ -8,7 +8,6 @@
 namespace og::api {
 namespace {
 
-constexpr const char* kField = "kinematics.text";
 constexpr double kFlatWithinM = 0.015;
 
 // The path of the first of the landmark's names the file has; nullptr when none.
@@ -59,7 +58,8 @@ double distance(const Vec2& a, const Vec2& b) { return (a - b).norm(); }
 
 }  // namespace
 
-MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides) {
+MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides,
+                                         const std::string& field) {
   MarkerKinematics out;
   KinematicsInput& k = out.kinematics;
   k.format = AngleFormat::kSegmentAngles;
@@ -79,7 +79,7 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
     const bool right = side == Side::kRight;
     if (!missing.empty()) {
       if (!both_sides && !right) continue;
-      throw RequestError("missing_column", kField,
+      throw RequestError("missing_column", field,
                          std::string("the file: no ") + (right ? "right" : "left") +
                              "-side marker for " + missing +
                              "; the planar model needs both legs (README: the marker set)",
@@ -117,7 +117,7 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
     out.sides.push_back(right ? "right" : "left");
   }
   if (k.hip_x_m.size() > 1 && k.hip_x_m.back() < k.hip_x_m.front())
-    throw RequestError("invalid_value", kField,
+    throw RequestError("invalid_value", field,
                        "the file: the right hip moves towards -X; the model needs walking along "
                        "+X of the file's frame",
                        ErrorKind::kUnprocessable);

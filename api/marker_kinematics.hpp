@@ -16,7 +16,9 @@ struct MarkerKinematics {
 };
 
 // both_sides: a request needs both legs (a RequestError naming the missing markers otherwise);
-// false reads what one side gives (e.g. Winter's right-side film).
-MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides = true);
+// false reads what one side gives (e.g. Winter's right-side film). field: the request field that
+// held the file (kinematics.text, or kinematics.data_base64 for a C3D trial).
+MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides = true,
+                                         const std::string& field = "kinematics.text");
 
 }  // namespace og::api

@@ -139,6 +139,12 @@ TEST(C3d, APlateGivesTheForceOnTheBodyAndItsCentreOfPressure) {
     EXPECT_NEAR(g.plates[0].cop_y_m[s], 0, 1e-9);
   }
   EXPECT_TRUE(g.warnings.empty());
+  // As a request the trial lacks the rest of the marker set: said of the C3D's field.
+  const auto e = og::test::error_of(c3d_request(og::test::c3d_file(t), false));
+  EXPECT_EQ(e.field, field);
+  EXPECT_EQ(e.code, "missing_column");
+  EXPECT_NE(std::string(e.what()).find("no right-side marker for trunk_top"), std::string::npos)
+      << e.what();
 }
 
 double rms(const std::vector<double>& a, const std::vector<double>& b, double scale) {
