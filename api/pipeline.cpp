@@ -96,6 +96,7 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
   c.origin.convention_used = k.convention_used;
   c.origin.convention_decided_by = k.convention_decided_by;
   c.origin.convention_evidence = k.convention_evidence;
+  c.origin.lab_axes = k.lab_axes;
   if (!k.recording) {  // one stride by definition: it starts and ends at right heel strikes
     const double t0 = k.time_s.front();
     c.k = k;
@@ -367,7 +368,7 @@ ModelledGait modelled_gait(const AnalysisRequest& req, const Body& table_body,
 }
 
 // A force-plate file becomes the per-foot series the array form gives: the request as the array
-// form would have it, and the plate's warnings.
+// form would have it, and the file's and the plates' warnings.
 struct PlatesAsFeet {
   AnalysisRequest request;
   std::vector<Warning> warnings;
@@ -378,7 +379,8 @@ std::optional<PlatesAsFeet> plates_as_feet(const AnalysisRequest& req, const Gai
   if (!req.grf_plates) return std::nullopt;
   FeetFromPlates feet = grf_from_plates(*req.grf_plates, kin, table_body, r.stride.start_s,
                                         req.options.filter_cutoff_hz);
-  PlatesAsFeet out{req, std::move(feet.warnings)};
+  PlatesAsFeet out{req, req.grf_plates->warnings};
+  out.warnings.insert(out.warnings.end(), feet.warnings.begin(), feet.warnings.end());
   out.request.grf = std::move(feet.grf);
   r.plates = std::move(feet.contacts);
   if (const auto w = pelvis_origin_warning(*req.kinematics)) out.warnings.push_back(*w);
