@@ -385,8 +385,8 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   InverseDynamicsOptions opt;
   opt.split = req.options.double_support;
   opt.measured = measured_grf(measured_req, stride);
-  for (double t : r.time_s) {
-    const KinematicSample ks = kin.at(t);
+  const std::vector<KinematicSample> samples = kin.sample(r.time_s);
+  for (const KinematicSample& ks : samples) {
     for (int s = 0; s < kSegmentCount; ++s) r.reference_angle_rad[s].push_back(ks.q[s]);
     if (ks.has_hip)  // where the exports place each foot's CoP in the lab
       for (Side side : {Side::kRight, Side::kLeft}) {
@@ -402,7 +402,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   if (req.kinematics)
     r.warnings.insert(r.warnings.begin(), req.kinematics->warnings.begin(),
                       req.kinematics->warnings.end());
-  const auto id = inverse_dynamics(model, kin, r.time_s, opt);
+  const auto id = inverse_dynamics(model, kin, r.time_s, samples, opt);
   for (auto& w : check_predicted_cop(gait, body, id)) r.warnings.push_back(std::move(w));
   for (const auto& s : id) {
     for (int j = 0; j < kJointCount; ++j) r.moments_nm[j].push_back(s.moment_nm[j]);

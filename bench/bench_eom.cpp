@@ -1,5 +1,8 @@
 // The chain's equations of motion and the inverse dynamics of one cycle, per call, both presets;
-// JSON on stdout (median over repeated batches).
+// JSON on stdout (median over repeated batches). The cycle is timed in its two passes: sampling
+// the filtered kinematics at the 101 times (kinematics_cycle_us) and the dynamics from those
+// samples (inverse_dynamics_cycle_us); inverse_dynamics_with_sampling_cycle_us is both in one
+// call, as inverse_dynamics(model, kin, times, options) runs them.
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -36,6 +39,7 @@ int main() {
   std::vector<double> times;
   for (int k = 0; k < 101; ++k) times.push_back(g.events.stride_time_s * k / 100);
   const KinematicSample ks = kin.at(0.3);
+  const std::vector<KinematicSample> samples = kin.sample(times);
   nlohmann::json out = nlohmann::json::object();
   volatile double sink = 0;
   for (Preset preset : {Preset::kPaper6, Preset::kFoot7}) {
@@ -53,17 +57,33 @@ int main() {
         sink = sink + f.qdd[0];
       });
     };
-    out[name] = {{"eom_ns", ns_per_call(15, 20000,
-                                        [&] {
-                                          compute_eom(c, q, qd, s);
-                                          sink = sink + s.c[0];
-                                        })},
-                 {"forward_single_support_ns", forward_ns(false)},
-                 {"forward_double_support_ns", forward_ns(true)},
-                 {"inverse_dynamics_cycle_us",
-                  ns_per_call(15, 50, [&] {
-                    sink = sink + inverse_dynamics(model, kin, times, {})[50].moment_nm[0];
-                  }) / 1000}};
+    out[name] = {
+        {"eom_ns", ns_per_call(15, 20000,
+                               [&] {
+                                 compute_eom(c, q, qd, s);
+                                 sink = sink + s.c[0];
+                               })},
+        {"mass_matrix_ns", ns_per_call(15, 20000,
+                                       [&] {
+                                         forward_kinematics(c, q, qd, s);
+                                         mass_matrix(c, s);
+                                         sink = sink + s.B(0, 0);
+                                       })},
+        {"forward_single_support_ns", forward_ns(false)},
+        {"forward_double_support_ns", forward_ns(true)},
+        {"kinematics_cycle_us",
+         ns_per_call(15, 200, [&] { sink = sink + kin.sample(times)[50].q[0]; }) / 1000},
+        {"inverse_dynamics_cycle_us",
+         ns_per_call(15, 200,
+                     [&] {
+                       sink =
+                           sink + inverse_dynamics(model, kin, times, samples, {})[50].moment_nm[0];
+                     }) /
+             1000},
+        {"inverse_dynamics_with_sampling_cycle_us",
+         ns_per_call(15, 100, [&] {
+           sink = sink + inverse_dynamics(model, kin, times, {})[50].moment_nm[0];
+         }) / 1000}};
   }
   std::cout << nlohmann::json(
                    {{"benchmark", "EOM and inverse dynamics, one thread (median of 15 batches)"},

@@ -36,6 +36,15 @@ Chain build_chain(const Body& b, Preset preset, Side root, Pivot pivot) {
       {seg(sw, kShankR), b.shank, -shank_len, b.shank.com_m - shank_len, JointKind::kKnee, sw, +1});
   c.links.push_back(
       {seg(sw, kFootR), b.foot.body, b.foot.toe_m, b.foot.body.com_m, JointKind::kAnkle, sw, -1});
+  const int n = c.size();
+  c.segment_link.fill(-1);
+  for (auto& by_side : c.joint_link) by_side.fill(-1);
+  for (int p = n - 1; p >= 0; --p) {
+    c.mass_outward_kg[p] = p + 1 < n ? c.mass_outward_kg[p + 1] + c.links[p + 1].body.mass_kg : 0.0;
+    const Link& L = c.links[p];
+    c.segment_link[L.segment] = p;
+    c.joint_link[static_cast<int>(L.joint)][static_cast<int>(L.joint_side)] = p;
+  }
   return c;
 }
 
@@ -45,61 +54,73 @@ VecN link_values(const Chain& chain, const double* v) {
   return q;
 }
 
-void compute_eom(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s,
-                 const Vec2& gravity, const LinkOffsets* offsets) {
+void forward_kinematics(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s) {
   const int n = chain.size();
-  s.W.resize(n);
-  s.C.resize(n);
-  s.joint_pos.resize(n + 1);
-  s.com_pos.resize(n);
-  std::vector<double> m_out(n + 1, 0.0);  // mass outward of link p (links p+1..n)
-  for (int p = n - 1; p >= 0; --p)
-    m_out[p] = m_out[p + 1] + (p + 1 < n ? chain.links[p + 1].body.mass_kg : 0.0);
   s.joint_pos[0] = Vec2(0, 0);
-  for (int p = 0; p < n; ++p) {
-    s.W[p] = rotate(q[p], chain.links[p].next_m);
-    s.C[p] = rotate(q[p], chain.links[p].com_m);
-    s.com_pos[p] = s.joint_pos[p] + s.C[p];
-    s.joint_pos[p + 1] = s.joint_pos[p] + s.W[p];
-  }
-  // E_p = (mass outward of p) W_p + m_p C_p: the first moment of everything carried by link p.
-  std::vector<Vec2> E(n);
-  for (int p = 0; p < n; ++p) E[p] = m_out[p] * s.W[p] + chain.links[p].body.mass_kg * s.C[p];
-  // Weight of each link in its field, and of everything outward of link p.
-  std::vector<Vec2> weight(n), weight_out(n + 1, Vec2(0, 0));
-  for (int p = n - 1; p >= 0; --p) {
-    weight[p] = chain.links[p].body.mass_kg * (offsets ? gravity - (*offsets)[p] : gravity);
-    weight_out[p] = weight_out[p + 1] + (p + 1 < n ? weight[p + 1] : Vec2(0, 0));
-  }
-
-  s.B.resize(n, n);
-  s.c.resize(n);
   s.J.resize(2, n);
   s.Jdot_qd.setZero();
   for (int p = 0; p < n; ++p) {
-    const auto& L = chain.links[p];
-    s.B(p, p) = m_out[p] * s.W[p].squaredNorm() + L.body.mass_kg * s.C[p].squaredNorm() +
-                L.body.inertia_kgm2;
-    // -dV/dq_p (= perp(E_p).g = -g E_p.x for plain gravity)
-    double cp = perp(s.W[p]).dot(weight_out[p]) + perp(s.C[p]).dot(weight[p]);
-    for (int q2 = 0; q2 < n; ++q2) {
-      if (q2 == p) continue;
-      const double bpq = p < q2 ? s.W[p].dot(E[q2]) : s.W[q2].dot(E[p]);
-      s.B(p, q2) = bpq;
-      // sum_i m_i (w_ip x w_iq) q'_q^2 (docs/model.md §2: -G_pq sin(theta_p - theta_q) q'_q^2)
-      const double spq = p < q2 ? cross(s.W[p], E[q2]) : cross(E[p], s.W[q2]);
-      cp += spq * qd[q2] * qd[q2];
-    }
-    s.c[p] = cp;
+    const Link& L = chain.links[p];
+    const double cs = std::cos(q[p]), sn = std::sin(q[p]);  // one pair per link, for both vectors
+    s.W[p] = Vec2(cs * L.next_m.x() - sn * L.next_m.y(), sn * L.next_m.x() + cs * L.next_m.y());
+    s.C[p] = Vec2(cs * L.com_m.x() - sn * L.com_m.y(), sn * L.com_m.x() + cs * L.com_m.y());
+    s.com_pos[p] = s.joint_pos[p] + s.C[p];
+    s.joint_pos[p + 1] = s.joint_pos[p] + s.W[p];
+    // E_p = (mass outward of p) W_p + m_p C_p: the first moment of everything carried by link p.
+    s.E[p] = chain.mass_outward_kg[p] * s.W[p] + L.body.mass_kg * s.C[p];
     s.J.col(p) = perp(s.W[p]);
     s.Jdot_qd -= s.W[p] * qd[p] * qd[p];
   }
 }
 
-std::vector<Vec2> com_accelerations(const Chain& chain, const ChainState& s, const VecN& qd,
-                                    const VecN& qdd) {
+void mass_matrix(const Chain& chain, ChainState& s) {
   const int n = chain.size();
-  std::vector<Vec2> a(n);
+  s.B.resize(n, n);
+  for (int p = 0; p < n; ++p) {
+    const Segment& m = chain.links[p].body;
+    s.B(p, p) = chain.mass_outward_kg[p] * s.W[p].squaredNorm() + m.mass_kg * s.C[p].squaredNorm() +
+                m.inertia_kgm2;
+    for (int q2 = p + 1; q2 < n; ++q2) s.B(p, q2) = s.B(q2, p) = s.W[p].dot(s.E[q2]);
+  }
+}
+
+void bias_forces(const Chain& chain, const VecN& qd, ChainState& s, const Vec2& gravity,
+                 const LinkOffsets* offsets) {
+  const int n = chain.size();
+  // Weight of each link in its field, and of everything outward of link p.
+  LinkVectors weight;
+  for (int p = 0; p < n; ++p)
+    weight[p] = chain.links[p].body.mass_kg * (offsets ? gravity - (*offsets)[p] : gravity);
+  s.c.resize(n);
+  // sum_i m_i (w_ip x w_iq) q'_q^2 over q != p (docs/model.md §2: -G_pq sin(theta_p - theta_q)
+  // q'_q^2) is E_p x (sum_{q<p} W_q q'_q^2) + W_p x (sum_{q>p} E_q q'_q^2): two running sums.
+  LinkVectors inner;  // sum_{q<p} W_q q'_q^2
+  Vec2 sum(0, 0);
+  for (int p = 0; p < n; ++p) {
+    inner[p] = sum;
+    sum += s.W[p] * (qd[p] * qd[p]);
+  }
+  Vec2 weight_out(0, 0), outer(0, 0);  // outer: sum_{q>p} E_q q'_q^2
+  for (int p = n - 1; p >= 0; --p) {
+    // -dV/dq_p (= perp(E_p).g = -g E_p.x for plain gravity)
+    s.c[p] = perp(s.W[p]).dot(weight_out) + perp(s.C[p]).dot(weight[p]) + cross(s.E[p], inner[p]) +
+             cross(s.W[p], outer);
+    weight_out += weight[p];
+    outer += s.E[p] * (qd[p] * qd[p]);
+  }
+}
+
+void compute_eom(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s,
+                 const Vec2& gravity, const LinkOffsets* offsets) {
+  forward_kinematics(chain, q, qd, s);
+  mass_matrix(chain, s);
+  bias_forces(chain, qd, s, gravity, offsets);
+}
+
+LinkVectors com_accelerations(const Chain& chain, const ChainState& s, const VecN& qd,
+                              const VecN& qdd) {
+  const int n = chain.size();
+  LinkVectors a;
   Vec2 joint_acc(0, 0);
   for (int p = 0; p < n; ++p) {
     a[p] = joint_acc + perp(s.C[p]) * qdd[p] - s.C[p] * qd[p] * qd[p];

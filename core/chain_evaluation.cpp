@@ -6,12 +6,6 @@ SegmentId foot_of(Side s) { return s == Side::kRight ? kFootR : kFootL; }
 
 namespace {
 
-int hat_link(const Chain& c) {
-  int h = 0;
-  while (c.links[h].segment != kTrunk) ++h;
-  return h;
-}
-
 // The motion the segments' stretch adds to the rigid chain (gait_kinematics.hpp): link p's
 // vectors scale by 1 + e_p, so its root-side joint moves by D_p = sum_{k<p} e_k W_k and its COM by
 // D_p + e_p C_p, with V' = q' perp(V) and V'' = q'' perp(V) - q'^2 V for a link vector V.
@@ -20,7 +14,8 @@ struct StretchMotion {
   LinkOffsets com_acc;
 };
 
-StretchMotion stretch_motion(const Chain& c, const KinematicSample& ks) {
+// Needs forward_kinematics at the sample (the link vectors W and C).
+StretchMotion stretch_motion(const Chain& c, const KinematicSample& ks, const ChainState& s) {
   StretchMotion m;
   m.com_acc.fill(Vec2(0, 0));
   Vec2 v(0, 0), a(0, 0);
@@ -30,29 +25,49 @@ StretchMotion stretch_motion(const Chain& c, const KinematicSample& ks) {
     const int seg = c.links[p].segment;
     const double e = ks.stretch[seg], ed = ks.stretch_rate_1_s[seg], edd = ks.stretch_acc_1_s2[seg];
     const double w = ks.qd[seg], al = ks.qdd[seg];
-    const auto acc = [&](const Vec2& body) {
-      const Vec2 V = rotate(ks.q[seg], body);
+    const auto acc = [&](const Vec2& V) {
       return Vec2(edd * V + 2 * ed * w * perp(V) + e * (al * perp(V) - w * w * V));
     };
-    m.com_acc[p] = a + acc(c.links[p].com_m);
-    const Vec2 W = rotate(ks.q[seg], c.links[p].next_m);
+    m.com_acc[p] = a + acc(s.C[p]);
+    const Vec2& W = s.W[p];
     v += ed * W + e * w * perp(W);
-    a += acc(c.links[p].next_m);
+    a += acc(W);
   }
   m.joint_vel[c.size()] = v;
   m.joint_acc[c.size()] = a;
   return m;
 }
 
-}  // namespace
+// The sample's link coordinates and one kinematics pass.
+struct LinkState {
+  VecN q, qd, qdd;
+};
 
-LinkOffsets link_offsets(const Chain& c, const KinematicSample& ks, const Vec2& root_acc) {
-  LinkOffsets o = stretch_motion(c, ks).com_acc;
-  o[hat_link(c)] += ks.hat_correction_m_s2;
+LinkState sample_kinematics(const Chain& c, const KinematicSample& ks, ChainState& s) {
+  LinkState l{link_values(c, ks.q.data()), link_values(c, ks.qd.data()),
+              link_values(c, ks.qdd.data())};
+  forward_kinematics(c, l.q, l.qd, s);
+  return l;
+}
+
+// The hip is the HAT link's root joint: its motion relative to the pinned root.
+Vec2 root_acc_of(const Chain& c, const KinematicSample& ks, const ChainState& s,
+                 const StretchMotion& m, const VecN& qd, const VecN& qdd) {
+  if (!ks.has_hip) return Vec2(0, 0);
+  const int h = c.link_of(kTrunk);
+  Vec2 hip_rel = m.joint_acc[h];
+  for (int p = 0; p < h; ++p) hip_rel += perp(s.W[p]) * qdd[p] - s.W[p] * qd[p] * qd[p];
+  return ks.hip_acc_m_s2[static_cast<int>(c.root)] - hip_rel;
+}
+
+LinkOffsets offsets_of(const Chain& c, const KinematicSample& ks, const StretchMotion& m,
+                       const Vec2& root_acc) {
+  LinkOffsets o = m.com_acc;
+  const int h = c.link_of(kTrunk);
+  o[h] += ks.hat_correction_m_s2;
   if (ks.has_hip) {
     const auto root = static_cast<int>(c.root);
     const Vec2& root_hip = ks.hip_acc_m_s2[root];
-    const int h = hat_link(c);
     o[h] += ks.hat_acc_m_s2 - root_hip;
     for (int i = h + 1; i < c.size(); ++i) o[i] += ks.hip_acc_m_s2[1 - root] - root_hip;
   }
@@ -60,28 +75,32 @@ LinkOffsets link_offsets(const Chain& c, const KinematicSample& ks, const Vec2& 
   return o;
 }
 
-Vec2 root_acceleration(const Chain& c, const KinematicSample& ks, ChainState& s) {
-  if (!ks.has_hip) return Vec2(0, 0);
-  const VecN q = link_values(c, ks.q.data()), qd = link_values(c, ks.qd.data()),
-             qdd = link_values(c, ks.qdd.data());
-  compute_eom(c, q, qd, s);
-  // The hip is the HAT link's root joint: its acceleration relative to the pinned root.
-  const int h = hat_link(c);
-  Vec2 hip_rel = stretch_motion(c, ks).joint_acc[h];
-  for (int p = 0; p < h; ++p) hip_rel += perp(s.W[p]) * qdd[p] - s.W[p] * qd[p] * qd[p];
-  return ks.hip_acc_m_s2[static_cast<int>(c.root)] - hip_rel;
-}
-
-Vec2 end_frame_velocity(const Chain& c, const KinematicSample& ks, ChainState& s) {
-  const StretchMotion m = stretch_motion(c, ks);
+Vec2 end_frame_vel_of(const Chain& c, const KinematicSample& ks, const ChainState& s,
+                      const StretchMotion& m, const VecN& qd) {
   const Vec2 end_stretch = m.joint_vel[c.size() - 1];  // the end link's root-side joint
   if (!ks.has_hip) return end_stretch;
-  const VecN q = link_values(c, ks.q.data()), qd = link_values(c, ks.qd.data());
-  compute_eom(c, q, qd, s);
-  const int h = hat_link(c);
+  const int h = c.link_of(kTrunk);
   Vec2 hip_rel = m.joint_vel[h];
   for (int p = 0; p < h; ++p) hip_rel += perp(s.W[p]) * qd[p];
   return ks.hip_vel_m_s[1 - static_cast<int>(c.root)] - hip_rel + end_stretch;
+}
+
+}  // namespace
+
+PrescribedMotion prescribed_motion(const Chain& c, const KinematicSample& ks, ChainState& s) {
+  const LinkState l = sample_kinematics(c, ks, s);
+  const StretchMotion m = stretch_motion(c, ks, s);
+  PrescribedMotion out;
+  out.root_acc = root_acc_of(c, ks, s, m, l.qd, l.qdd);
+  out.offsets = offsets_of(c, ks, m, out.root_acc);
+  out.end_acc = out.root_acc + out.offsets[c.size() - 1] + s.J * l.qdd + s.Jdot_qd;
+  out.end_frame_vel = end_frame_vel_of(c, ks, s, m, l.qd);
+  return out;
+}
+
+Vec2 end_frame_velocity(const Chain& c, const KinematicSample& ks, ChainState& s) {
+  const LinkState l = sample_kinematics(c, ks, s);
+  return end_frame_vel_of(c, ks, s, stretch_motion(c, ks, s), l.qd);
 }
 
 void evaluate_chain(const Model& model, const KinematicSample& ks, Side root, ChainEvaluation& e) {
@@ -90,17 +109,20 @@ void evaluate_chain(const Model& model, const KinematicSample& ks, Side root, Ch
 
 void evaluate_chain(const Chain& chain, const KinematicSample& ks, ChainEvaluation& e) {
   e.chain = &chain;
-  e.root_acc = root_acceleration(*e.chain, ks, e.s);
-  e.q = link_values(*e.chain, ks.q.data());
-  e.qd = link_values(*e.chain, ks.qd.data());
-  e.qdd = link_values(*e.chain, ks.qdd.data());
-  e.offsets = link_offsets(*e.chain, ks, e.root_acc);
-  compute_eom(*e.chain, e.q, e.qd, e.s, Vec2(0, -kGravity) - e.root_acc, &e.offsets);
-  e.acc = com_accelerations(*e.chain, e.s, e.qd, e.qdd);
+  LinkState l = sample_kinematics(chain, ks, e.s);
+  const StretchMotion m = stretch_motion(chain, ks, e.s);
+  e.root_acc = root_acc_of(chain, ks, e.s, m, l.qd, l.qdd);
+  e.offsets = offsets_of(chain, ks, m, e.root_acc);
+  mass_matrix(chain, e.s);
+  bias_forces(chain, l.qd, e.s, Vec2(0, -kGravity) - e.root_acc, &e.offsets);
+  e.q = l.q;
+  e.qd = l.qd;
+  e.qdd = l.qdd;
+  e.acc = com_accelerations(chain, e.s, e.qd, e.qdd);
   e.total.setZero();
-  for (int i = 0; i < e.chain->size(); ++i) {
+  for (int i = 0; i < chain.size(); ++i) {
     e.acc[i] += e.root_acc + e.offsets[i];
-    e.total += e.chain->links[i].body.mass_kg * (e.acc[i] + Vec2(0, kGravity));
+    e.total += chain.links[i].body.mass_kg * (e.acc[i] + Vec2(0, kGravity));
   }
 }
 

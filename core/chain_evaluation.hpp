@@ -9,11 +9,13 @@
 
 namespace og {
 
+// One sample on one chain: its kinematics and EOM (ChainState, every pass), the prescribed motion
+// and the links' absolute accelerations.
 struct ChainEvaluation {
   const Chain* chain = nullptr;
   ChainState s;
   VecN q, qd, qdd;
-  std::vector<Vec2> acc;  // absolute COM accelerations (root acceleration and offsets included)
+  LinkVectors acc;  // absolute COM accelerations (root acceleration and offsets included)
   Vec2 root_acc{0, 0};
   LinkOffsets offsets{};
   Vec2 total{0, 0};  // whole-body ground reaction, sum m_i (a_i + g) (eq. 18-19)
@@ -23,10 +25,10 @@ void evaluate_chain(const Model& model, const KinematicSample& ks, Side root, Ch
 // The same with the chain given (e.g. kept across an interval whose pivot would flip).
 void evaluate_chain(const Chain& chain, const KinematicSample& ks, ChainEvaluation& e);
 
-// The root pivot's acceleration that makes the chain's hip follow the root leg's hip path (zero
-// without a hip path). `scratch` is overwritten.
-Vec2 root_acceleration(const Chain& chain, const KinematicSample& ks, ChainState& scratch);
-
+// What a sample prescribes beyond the chain's own coordinates, from one kinematics pass, which it
+// leaves in `s` (forward_kinematics at the sample; B and c untouched). A forward simulation
+// reads it at each stage time.
+//
 // Each part moves with the markers that define it. The chain has one hip point, which follows the
 // root leg's hip; the other leg hangs from its own hip, and the HAT rides on the right hip, the
 // path its angle is measured from (Winter's trunk line runs from the right trochanter to the rib
@@ -39,10 +41,20 @@ Vec2 root_acceleration(const Chain& chain, const KinematicSample& ks, ChainState
 // the chain. Thighs and shanks with marker lengths stretch as the markers do (gait_kinematics.hpp):
 // everything outward of a stretching link moves with it, and the root accelerates so that the
 // stretched chain's hip follows the path.
-LinkOffsets link_offsets(const Chain& chain, const KinematicSample& ks, const Vec2& root_acc);
+struct PrescribedMotion {
+  // The root pivot's acceleration that makes the chain's hip follow the root leg's hip path (zero
+  // without a hip path).
+  Vec2 root_acc{0, 0};
+  LinkOffsets offsets{};
+  // The end point's absolute acceleration on the reference: a0 + o_end + J q'' + J' q'.
+  Vec2 end_acc{0, 0};
+  Vec2 end_frame_vel{0, 0};  // end_frame_velocity
+};
+PrescribedMotion prescribed_motion(const Chain& chain, const KinematicSample& ks, ChainState& s);
 
 // The velocity of the frame the chain's end link moves in: the root's plus the end link's offset,
 // that is the other leg's hip path plus that leg's stretch (zero for rigid links and no hip path).
+// `scratch` is overwritten.
 Vec2 end_frame_velocity(const Chain& chain, const KinematicSample& ks, ChainState& scratch);
 
 SegmentId foot_of(Side s);

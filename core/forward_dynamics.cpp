@@ -1,35 +1,90 @@
 #include "forward_dynamics.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/LU>
+#include <cmath>
 
 namespace og {
+namespace {
+
+// B = L D L^T for a mass matrix (symmetric positive definite, at most kMaxLinks): a plain
+// unblocked factorisation without square roots, with D's reciprocals kept, so that the solves
+// multiply; at this size the latency of the divisions is most of the cost.
+class MassFactor {
+ public:
+  explicit MassFactor(const MatN& B) : n_(static_cast<int>(B.rows())) {
+    double U[kMaxLinks][kMaxLinks];  // U[j][k] = L[j][k] D[k]
+    for (int j = 0; j < n_; ++j) {
+      double d = B(j, j);
+      for (int k = 0; k < j; ++k) d -= L_[j][k] * U[j][k];
+      inv_d_[j] = 1.0 / d;
+      for (int i = j + 1; i < n_; ++i) {
+        double v = B(i, j);
+        for (int k = 0; k < j; ++k) v -= L_[i][k] * U[j][k];
+        U[i][j] = v;
+        L_[i][j] = v * inv_d_[j];
+      }
+    }
+  }
+  // x <- B^-1 x
+  template <class V>
+  void solve_in_place(V& x) const {
+    for (int i = 0; i < n_; ++i) {
+      double v = x[i];
+      for (int k = 0; k < i; ++k) v -= L_[i][k] * x[k];
+      x[i] = v;
+    }
+    for (int i = n_ - 1; i >= 0; --i) {
+      double v = x[i] * inv_d_[i];
+      for (int k = i + 1; k < n_; ++k) v -= L_[k][i] * x[k];
+      x[i] = v;
+    }
+  }
+
+ private:
+  int n_;
+  double L_[kMaxLinks][kMaxLinks]{};
+  double inv_d_[kMaxLinks]{};
+};
+
+}  // namespace
+
+void accelerations_from_kinematics(const Chain& chain, const VecN& qd, const VecN& M,
+                                   const Vec2& root_acc, const LinkOffsets* offsets,
+                                   bool constrained, const Vec2& end_target_acc, ChainState& s,
+                                   ForwardStep& out) {
+  const int n = chain.size();
+  mass_matrix(chain, s);
+  bias_forces(chain, qd, s, Vec2(0, -kGravity) - root_acc, offsets);
+  const MassFactor B(s.B);
+  out.qdd = s.c + generalised_from_moments(M);
+  B.solve_in_place(out.qdd);
+  if (!constrained) {
+    out.lambda_n.setZero();
+    return;
+  }
+  // The bordered system [B -J^T; J 0][q''; lambda] = [c + Q; b] by its Schur complement:
+  // q'' = z + Y lambda with z = B^-1 (c + Q), Y = B^-1 J^T, and (J Y) lambda = b - J z.
+  const Vec2 end_offset = offsets ? (*offsets)[n - 1] : Vec2(0, 0);
+  // absolute end acceleration = target
+  const Vec2 b = end_target_acc - s.Jdot_qd - root_acc - end_offset;
+  Mat2N Yt = s.J;  // rows: the columns of Y
+  VecN y0 = Yt.row(0).transpose(), y1 = Yt.row(1).transpose();
+  B.solve_in_place(y0);
+  B.solve_in_place(y1);
+  Eigen::Matrix2d S;
+  S << s.J.row(0).dot(y0), s.J.row(0).dot(y1), s.J.row(1).dot(y0), s.J.row(1).dot(y1);
+  const Vec2 r = b - s.J * out.qdd;
+  out.lambda_n = S.inverse() * r;
+  out.qdd += y0 * out.lambda_n.x() + y1 * out.lambda_n.y();
+}
 
 void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, const VecN& M,
                            const Vec2& root_acc, const LinkOffsets* offsets, bool constrained,
                            const Vec2& end_target_acc, ChainState& s, ForwardStep& out) {
   const int n = chain.size();
-  compute_eom(chain, q, qd, s, Vec2(0, -kGravity) - root_acc, offsets);
-  const Vec2 end_offset = offsets ? (*offsets)[n - 1] : Vec2(0, 0);
-  const VecN rhs = s.c + generalised_from_moments(M);
-  if (!constrained) {
-    out.qdd = s.B.ldlt().solve(rhs);
-    out.lambda_n.setZero();
-  } else {
-    using MatK =
-        Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLinks + 2, kMaxLinks + 2>;
-    using VecK = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLinks + 2, 1>;
-    MatK K = MatK::Zero(n + 2, n + 2);
-    K.topLeftCorner(n, n) = s.B;
-    K.topRightCorner(n, 2) = -s.J.transpose();
-    K.bottomLeftCorner(2, n) = s.J;
-    VecK b(n + 2);
-    b.head(n) = rhs;
-    // absolute end acceleration = target
-    b.tail(2) = end_target_acc - s.Jdot_qd - root_acc - end_offset;
-    const VecK x = K.partialPivLu().solve(b);
-    out.qdd = x.head(n);
-    out.lambda_n = x.tail(2);
-  }
+  forward_kinematics(chain, q, qd, s);
+  accelerations_from_kinematics(chain, qd, M, root_acc, offsets, constrained, end_target_acc, s,
+                                out);
   const auto acc = com_accelerations(chain, s, qd, out.qdd);
   out.total_grf_n.setZero();
   for (int i = 0; i < n; ++i)

@@ -23,12 +23,20 @@ struct ForwardStep {
   Vec2 total_grf_n{0, 0};
 };
 
-// Accelerations at one state. root_acc: the root pivot's acceleration (gravity becomes g - a0);
-// offsets: the links' prescribed accelerations relative to the chain (chain.hpp; null: none);
-// end_target_acc: the end point's wanted absolute acceleration (double support).
+// Accelerations at one state, all passes. root_acc: the root pivot's acceleration (gravity
+// becomes g - a0); offsets: the links' prescribed accelerations relative to the chain (chain.hpp;
+// null: none); end_target_acc: the end point's wanted absolute acceleration (double support).
 void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, const VecN& M,
                            const Vec2& root_acc, const LinkOffsets* offsets, bool constrained,
                            const Vec2& end_target_acc, ChainState& s, ForwardStep& out);
+
+// The same from the kinematics already in `s` (forward_kinematics at this q, q'), as the
+// integrator has them from the constraint's target: fills B and c, out.qdd and out.lambda_n, not
+// out.total_grf_n.
+void accelerations_from_kinematics(const Chain& chain, const VecN& qd, const VecN& M,
+                                   const Vec2& root_acc, const LinkOffsets* offsets,
+                                   bool constrained, const Vec2& end_target_acc, ChainState& s,
+                                   ForwardStep& out);
 
 // The prescribed motion of the root over an interval: its acceleration (and the links' offsets)
 // at the RK4 stage times t0 + j h / 2, j = 0 .. 2 * steps.

@@ -13,7 +13,7 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
   // End point p(t) = r(t) + P(q(t)): the prescribed motion r of the frame the end link moves in
   // (the root's, plus the end link's offset) is integrated alongside the chain, and so is the end
   // point's wanted path e(t) (from in.end_acc).
-  compute_eom(c, q0, qd0, s);
+  forward_kinematics(c, q0, qd0, s);
   VecN q = q0, qd = qd0;
   Vec2 r(0, 0), v = in.end_frame_vel0;
   const Vec2 p0 = s.joint_pos[n];
@@ -22,19 +22,23 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
     return in.root_acc[stage] + (in.offsets.empty() ? Vec2(0, 0) : in.offsets[stage][n - 1]);
   };
   ForwardStep f;
+  // One kinematics pass per stage serves the constraint's target and the dynamics; the first
+  // stage of a step is at the state whose drift the previous step measured (kinematics in s).
+  bool kinematics_at_state = true;
   const auto deriv = [&](const VecN& qq, const VecN& vv, const Vec2& rr, const Vec2& rv,
                          const Vec2& ee, const Vec2& eev, int stage, VecN& dq, VecN& dv) {
+    if (!kinematics_at_state) forward_kinematics(c, qq, vv, s);
+    kinematics_at_state = false;
     Vec2 target(0, 0);
     if (in.constrained) {
-      compute_eom(c, qq, vv, s);
       const Vec2 p = rr + s.joint_pos[n], pv = rv + s.J * vv;
       target = in.end_acc[stage] - 2 * a * (pv - eev) - a * a * (p - ee);
     }
     VecN M = torque.at0 + (in.ramp_t0_s + 0.5 * h * stage) * torque.slope;
     if (!in.springs.empty()) M += spring_torques(in, qq, stage);
-    forward_accelerations(c, qq, vv, M, in.root_acc[stage],
-                          in.offsets.empty() ? nullptr : &in.offsets[stage], in.constrained, target,
-                          s, f);
+    accelerations_from_kinematics(c, vv, M, in.root_acc[stage],
+                                  in.offsets.empty() ? nullptr : &in.offsets[stage], in.constrained,
+                                  target, s, f);
     dq = vv;
     dv = f.qdd;
   };
@@ -71,7 +75,8 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
     advance(e, ev, E, ea0, eam, ea1);
     double drift = 0;
     if (in.constrained) {
-      compute_eom(c, q, qd, s);
+      forward_kinematics(c, q, qd, s);
+      kinematics_at_state = true;
       drift = (r + s.joint_pos[n] - e).norm();
     }
     if (!node(j + 1, q, qd, drift)) return j + 1;

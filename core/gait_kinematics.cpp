@@ -11,12 +11,14 @@ GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events,
                                HatPath hat)
     : events_(events), hat_(hat) {
   const int n = static_cast<int>(a.time_s.size()) - 1;
-  signals_.reserve(kSegmentCount);
+  std::vector<PeriodicSignal> signals;
   for (const auto& series : a.angle_rad)
-    signals_.emplace_back(resample_uniform(a.time_s, series, n), events.stride_time_s, cutoff_hz);
+    signals.emplace_back(resample_uniform(a.time_s, series, n), events.stride_time_s, cutoff_hz);
   for (const auto* series : {&a.hip_x_m, &a.hip_y_m, &a.hip_l_x_m, &a.hip_l_y_m})
-    if (!series->empty())
-      hip_.emplace_back(resample_uniform(a.time_s, *series, n), events.stride_time_s, cutoff_hz);
+    if (!series->empty()) {
+      signals.emplace_back(resample_uniform(a.time_s, *series, n), events.stride_time_s, cutoff_hz);
+      ++hip_signals_;
+    }
   for (int seg = 0; seg < kSegmentCount; ++seg) {
     const auto& len = a.marker_length_m[seg];
     if (len.empty()) continue;
@@ -30,28 +32,32 @@ GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events,
       if (!(v > 0)) throw std::invalid_argument(what + " must be positive");
       v = v / mean - 1;
     }
-    stretch_.emplace_back(seg, PeriodicSignal(stretch, events.stride_time_s, cutoff_hz));
+    signals.emplace_back(stretch, events.stride_time_s, cutoff_hz);
+    stretch_segments_.push_back(seg);
   }
+  bank_ = PeriodicSignalBank(signals);
 }
 
 KinematicSample GaitKinematics::at(double t) const {
+  std::array<SignalSample, kSegmentCount + 4 + kSegmentCount> v;
+  bank_.at(t, v.data());
   KinematicSample s{};
   for (int i = 0; i < kSegmentCount; ++i) {
-    const auto v = signals_[i].at(t);
-    s.q[i] = v.value;
-    s.qd[i] = v.rate;
-    s.qdd[i] = v.accel;
+    s.q[i] = v[i].value;
+    s.qd[i] = v[i].rate;
+    s.qdd[i] = v[i].accel;
   }
-  if (hip_.size() >= 2) {
+  if (hip_signals_ >= 2) {
     s.has_hip = true;
     for (int side = 0; side < 2; ++side) {
-      if (side == 1 && hip_.size() == 2) {  // the right hip stands for both
+      if (side == 1 && hip_signals_ == 2) {  // the right hip stands for both
         s.hip_pos_m[1] = s.hip_pos_m[0];
         s.hip_vel_m_s[1] = s.hip_vel_m_s[0];
         s.hip_acc_m_s2[1] = s.hip_acc_m_s2[0];
         break;
       }
-      const auto x = hip_[2 * side].at(t), y = hip_[2 * side + 1].at(t);
+      const SignalSample& x = v[kSegmentCount + 2 * side];
+      const SignalSample& y = v[kSegmentCount + 2 * side + 1];
       s.hip_pos_m[side] = Vec2(x.value, y.value);
       s.hip_vel_m_s[side] = Vec2(x.rate, y.rate);
       s.hip_acc_m_s2[side] = Vec2(x.accel, y.accel);
@@ -61,13 +67,21 @@ KinematicSample GaitKinematics::at(double t) const {
         hat_ == HatPath::kRightHip ? right : Vec2(right.x(), 0.5 * (right.y() + left.y()));
   }
   if (!correction_t_.empty()) s.hat_correction_m_s2 = Vec2(periodic_linear(t), 0);
-  for (const auto& [seg, signal] : stretch_) {
-    const auto v = signal.at(t);
-    s.stretch[seg] = v.value;
-    s.stretch_rate_1_s[seg] = v.rate;
-    s.stretch_acc_1_s2[seg] = v.accel;
+  for (std::size_t k = 0; k < stretch_segments_.size(); ++k) {
+    const int seg = stretch_segments_[k];
+    const SignalSample& e = v[kSegmentCount + hip_signals_ + k];
+    s.stretch[seg] = e.value;
+    s.stretch_rate_1_s[seg] = e.rate;
+    s.stretch_acc_1_s2[seg] = e.accel;
   }
   return s;
+}
+
+std::vector<KinematicSample> GaitKinematics::sample(const std::vector<double>& times_s) const {
+  std::vector<KinematicSample> out;
+  out.reserve(times_s.size());
+  for (double t : times_s) out.push_back(at(t));
+  return out;
 }
 
 GaitKinematics GaitKinematics::with_hat_correction(const std::vector<double>& times_s,

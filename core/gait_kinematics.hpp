@@ -54,6 +54,9 @@ class GaitKinematics {
   GaitKinematics(const SegmentAngles& angles, const GaitEvents& events, double cutoff_hz,
                  HatPath hat = HatPath::kPelvisCentreVertical);
   KinematicSample at(double t_s) const;
+  // at() at each time: the kinematic pass a caller runs once and hands to every dynamics pass
+  // over the same times (inverse_dynamics), instead of each one filtering again.
+  std::vector<KinematicSample> sample(const std::vector<double>& times_s) const;
   const GaitEvents& events() const { return events_; }
   // The same kinematics with a HAT acceleration correction, fore-aft, given at times over the
   // cycle (linear between them, periodic).
@@ -63,10 +66,12 @@ class GaitKinematics {
  private:
   GaitEvents events_;
   HatPath hat_;
-  std::vector<PeriodicSignal> signals_;
-  std::vector<PeriodicSignal> hip_;                      // right x, y (then left x, y) when given
-  std::vector<std::pair<int, PeriodicSignal>> stretch_;  // segment, relative stretch
-  std::vector<double> correction_t_, correction_ax_;     // empty: none
+  // Every filtered series in one bank: the segment angles, the hip paths (right x, y, then left
+  // x, y when given), the relative stretches (of stretch_segments_, in that order).
+  PeriodicSignalBank bank_;
+  int hip_signals_ = 0;
+  std::vector<int> stretch_segments_;
+  std::vector<double> correction_t_, correction_ax_;  // empty: none
   double periodic_linear(double t_s) const;
 };
 

@@ -34,9 +34,10 @@ HatComCalibration calibrate_hat_com(const Body& body, Preset preset, const GaitK
   const double range = kRangeOfHeight * body.height_m;
   const std::array<double, 3> at = {-range, 0.0, range};
   std::array<std::vector<InverseDynamicsSample>, 3> pass;
+  const std::vector<KinematicSample> samples = kin.sample(single);  // the same for each pass
   for (int k = 0; k < 3; ++k)
-    pass[k] =
-        inverse_dynamics(make_model(with_hat_com_offset(body, at[k]), preset), kin, single, {});
+    pass[k] = inverse_dynamics(make_model(with_hat_com_offset(body, at[k]), preset), kin, single,
+                               samples, {});
   const auto excursion_ms = [&](double dx) {
     const double u = dx / range;  // -1, 0, 1 at the three passes
     const double l0 = u * (u - 1) / 2, l1 = 1 - u * u, l2 = u * (u + 1) / 2;  // Lagrange basis

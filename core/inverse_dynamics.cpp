@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "chain_evaluation.hpp"
 #include "newton_euler.hpp"
@@ -18,20 +19,15 @@ SegmentId shank_of(Side s) { return s == Side::kRight ? kShankR : kShankL; }
 SegmentId thigh_of(Side s) { return s == Side::kRight ? kThighR : kThighL; }
 
 Vec2 joint_position(const ChainEvaluation& e, JointKind kind, Side side) {
-  for (int i = 0; i < e.chain->size(); ++i) {
-    const auto& L = e.chain->links[i];
-    if (L.joint == kind && (L.joint_side == side || kind == JointKind::kHip))
-      return e.s.joint_pos[i];
-  }
-  return Vec2(0, 0);  // paper6: the root ankle is the origin
+  const int i = e.chain->link_of(kind, side);
+  return i >= 0 ? e.s.joint_pos[i] : Vec2(0, 0);  // paper6: the root ankle is the origin
 }
 
 SegmentMotion motion_of(const Model& model, const ChainEvaluation& e, const KinematicSample& ks,
                         SegmentId seg) {
-  for (int i = 0; i < e.chain->size(); ++i) {
+  if (const int i = e.chain->link_of(seg); i >= 0) {
     const auto& L = e.chain->links[i];
-    if (L.segment == seg)
-      return {L.body.mass_kg, L.body.inertia_kgm2, e.s.com_pos[i], e.acc[i], ks.qdd[seg]};
+    return {L.body.mass_kg, L.body.inertia_kgm2, e.s.com_pos[i], e.acc[i], ks.qdd[seg]};
   }
   // paper6 root foot: not a link; it turns about the pinned ankle at the origin.
   const auto& f = model.body.foot.body;
@@ -72,15 +68,25 @@ VecN end_generalised_force(const ChainEvaluation& e, const Vec2& f, const Vec2& 
 std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const GaitKinematics& kin,
                                                     const std::vector<double>& times,
                                                     const InverseDynamicsOptions& opt) {
+  return inverse_dynamics(model, kin, times, kin.sample(times), opt);
+}
+
+std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const GaitKinematics& kin,
+                                                    const std::vector<double>& times,
+                                                    const std::vector<KinematicSample>& samples,
+                                                    const InverseDynamicsOptions& opt) {
+  if (samples.size() != times.size())
+    throw std::invalid_argument("inverse dynamics: one kinematic sample per time");
   const auto ph = phases(kin.events());
   const double min_load_n = 0.02 * model.body.mass_kg * kGravity;
   std::vector<InverseDynamicsSample> out;
   out.reserve(times.size());
   ChainEvaluation e;
   const KinematicSource source = [&kin](double t_s) { return kin.at(t_s); };
-  for (double t : times) {
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
     const Phase& phase = phase_at(ph, t);
-    const KinematicSample ks = kin.at(t);
+    const KinematicSample& ks = samples[i];
     const MeasuredGrf measured = opt.measured ? opt.measured(t) : MeasuredGrf{};
     const SupportChoice support =
         choose_support(model, ks, phase, t, opt.split, measured, source, e);

@@ -47,5 +47,11 @@ struct InverseDynamicsOptions {
 std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const GaitKinematics& kin,
                                                     const std::vector<double>& times_s,
                                                     const InverseDynamicsOptions& options);
+// The same from the kinematics already sampled at those times (kin.sample(times_s)); kin is read
+// only where the support needs another time (the smooth transition's heel strike).
+std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const GaitKinematics& kin,
+                                                    const std::vector<double>& times_s,
+                                                    const std::vector<KinematicSample>& samples,
+                                                    const InverseDynamicsOptions& options);
 
 }  // namespace og

@@ -54,21 +54,15 @@ Half make_half(const KinematicSource& kin, const Chain& chain, bool constrained,
   s.step_s = sign * dt / 2 / s.steps;
   s.baumgarte_per_s = opt.baumgarte_per_s;
   s.element = opt.orthosis;
-  const auto link_of = [&](SegmentId seg) {
-    for (int i = 0; i < chain.size(); ++i)
-      if (chain.links[i].segment == seg) return i;
-    return -1;
-  };
   for (Side side : {Side::kRight, Side::kLeft}) {
     if (opt.orthosis.k_nm_per_rad == 0 || !opt.orthosis.acts_on(side)) continue;
     IntervalSetup::Spring sp;
-    for (int i = 0; i < chain.size(); ++i)
-      if (chain.links[i].joint == opt.orthosis.joint && chain.links[i].joint_side == side)
-        sp.link = i, sp.sign = chain.links[i].clinical_sign;
+    sp.link = chain.link_of(opt.orthosis.joint, side);
+    if (sp.link >= 0) sp.sign = chain.links[sp.link].clinical_sign;
     sp.side = side;
     const JointAngleSegments seg = joint_angle_segments(opt.orthosis.joint, side);
-    sp.plus = link_of(seg.plus);
-    sp.minus = link_of(seg.minus);
+    sp.plus = chain.link_of(seg.plus);
+    sp.minus = chain.link_of(seg.minus);
     s.springs.push_back(sp);
   }
   for (int j = 0; j <= 2 * s.steps; ++j) {
@@ -80,16 +74,11 @@ Half make_half(const KinematicSource& kin, const Chain& chain, bool constrained,
       if (opt.orthosis_zero_shift)
         sp.zero_shift_rad.push_back(opt.orthosis_zero_shift(tc + j * s.step_s / 2, sp.side));
     }
-    s.root_acc.push_back(root_acceleration(chain, ks, scratch));
-    s.offsets.push_back(link_offsets(chain, ks, s.root_acc.back()));
-    const Vec2 end_offset = s.offsets.back()[chain.size() - 1];
-    if (constrained) {  // the reference's own end-point acceleration: a0 + o_end + J q'' + J' q'
-      const VecN q = link_values(chain, ks.q.data()), qd = link_values(chain, ks.qd.data()),
-                 qdd = link_values(chain, ks.qdd.data());
-      compute_eom(chain, q, qd, scratch);
-      s.end_acc.push_back(s.root_acc.back() + end_offset + scratch.J * qdd + scratch.Jdot_qd);
-    }
-    if (j == 0) s.end_frame_vel0 = end_frame_velocity(chain, ks, scratch);
+    const PrescribedMotion m = prescribed_motion(chain, ks, scratch);
+    s.root_acc.push_back(m.root_acc);
+    s.offsets.push_back(m.offsets);
+    if (constrained) s.end_acc.push_back(m.end_acc);
+    if (j == 0) s.end_frame_vel0 = m.end_frame_vel;
     if (j > 0 && j % 2 == 0) {
       h.q_ref.push_back(link_values(chain, ks.q.data()));
       h.qd_ref.push_back(link_values(chain, ks.qd.data()));

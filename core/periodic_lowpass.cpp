@@ -55,6 +55,57 @@ SignalSample PeriodicSignal::at(double t) const {
   return s;
 }
 
+PeriodicSignalBank::PeriodicSignalBank(const std::vector<PeriodicSignal>& signals)
+    : count_(static_cast<int>(signals.size())) {
+  if (signals.empty()) return;
+  period_ = signals.front().period_;
+  harmonics_ = static_cast<int>(signals.front().cos_.size());
+  cos_.resize(static_cast<std::size_t>(harmonics_) * count_);
+  sin_.resize(cos_.size());
+  for (int j = 0; j < count_; ++j) {
+    const PeriodicSignal& p = signals[j];
+    if (p.period_ != period_ || static_cast<int>(p.cos_.size()) != harmonics_)
+      throw std::invalid_argument("a signal bank needs one period and one sample count");
+    x0_.push_back(p.x0_);
+    trend_.push_back(p.trend_);
+    mean_.push_back(p.mean_);
+    for (int i = 0; i < harmonics_; ++i) {
+      cos_[static_cast<std::size_t>(i) * count_ + j] = p.cos_[i];
+      sin_[static_cast<std::size_t>(i) * count_ + j] = p.sin_[i];
+    }
+  }
+}
+
+void PeriodicSignalBank::at(double t, SignalSample* out) const {
+  constexpr int kMax = 32;
+  if (count_ > kMax) throw std::invalid_argument("a signal bank holds at most 32 signals");
+  double value[kMax], rate[kMax], accel[kMax];
+  for (int j = 0; j < count_; ++j) {
+    value[j] = x0_[j] + trend_[j] * t + mean_[j];
+    rate[j] = trend_[j];
+    accel[j] = 0.0;
+  }
+  const double w0 = 2 * kPi / period_;
+  const double c1 = std::cos(w0 * t), s1 = std::sin(w0 * t);
+  double c = c1, sn = s1;
+  for (int i = 0; i < harmonics_; ++i) {
+    const double w = w0 * static_cast<double>(i + 1);
+    const double ww = -w * w;
+    const double* a = &cos_[static_cast<std::size_t>(i) * count_];
+    const double* b = &sin_[static_cast<std::size_t>(i) * count_];
+    for (int j = 0; j < count_; ++j) {
+      const double u = a[j] * c + b[j] * sn;
+      value[j] += u;
+      rate[j] += w * (-a[j] * sn + b[j] * c);
+      accel[j] += ww * u;
+    }
+    const double next_c = c * c1 - sn * s1;
+    sn = sn * c1 + c * s1;
+    c = next_c;
+  }
+  for (int j = 0; j < count_; ++j) out[j] = {value[j], rate[j], accel[j]};
+}
+
 std::vector<double> resample_uniform(const std::vector<double>& t, const std::vector<double>& x,
                                      int n) {
   std::vector<double> out(n + 1);

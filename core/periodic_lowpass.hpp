@@ -19,9 +19,29 @@ class PeriodicSignal {
   SignalSample at(double t_s) const;
 
  private:
+  friend class PeriodicSignalBank;
   double period_ = 1, x0_ = 0, trend_ = 0;
   std::vector<double> cos_, sin_;  // harmonic k >= 1 amplitudes (already filtered)
   double mean_ = 0;
+};
+
+// Signals over one cycle (one period, one sample count) evaluated together: the harmonics'
+// cosines and sines at t are computed once for all, and the signals run side by side in the
+// innermost loop, which the compiler vectorises. Each value is the one PeriodicSignal::at gives,
+// operation for operation.
+class PeriodicSignalBank {
+ public:
+  PeriodicSignalBank() = default;
+  // Throws std::invalid_argument when the signals' periods or sample counts differ.
+  explicit PeriodicSignalBank(const std::vector<PeriodicSignal>& signals);
+  int size() const { return count_; }
+  void at(double t_s, SignalSample* out) const;  // size() samples, in the signals' order
+
+ private:
+  int count_ = 0, harmonics_ = 0;
+  double period_ = 1;
+  std::vector<double> x0_, trend_, mean_;
+  std::vector<double> cos_, sin_;  // [harmonic][signal]
 };
 
 // Linear interpolation of (t, x) onto n+1 equally spaced times over [t.front(), t.back()].
