@@ -5,10 +5,10 @@ FROM debian:12 AS build
 WORKDIR /src
 COPY . .
 RUN bash tools/setup.sh \
- && strip build/bin/orthogait
+ && strip build/bin/orthogait build/bin/orthogait-serve
 
 FROM debian:12-slim
-# The shared libraries the binary links (ldd build/bin/orthogait): NLopt, cpp-httplib (with
+# The shared libraries the service links (ldd build/bin/orthogait-serve): NLopt, cpp-httplib (with
 # OpenSSL, zlib, brotli), hiredis; libstdc++ comes with the base image.
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
@@ -16,7 +16,7 @@ RUN apt-get update -qq \
  && apt-get clean \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /var/log/apt /var/log/dpkg.log \
  && useradd --system --uid 10001 --no-create-home --shell /usr/sbin/nologin orthogait
-COPY --from=build /src/build/bin/orthogait /usr/local/bin/orthogait
+COPY --from=build /src/build/bin/orthogait /src/build/bin/orthogait-serve /usr/local/bin/
 COPY --from=build /src/web/index.html /src/web/app.js /src/web/style.css /opt/orthogait/web/
 COPY --from=build /src/web/vendor /opt/orthogait/web/vendor
 COPY --from=build /src/web/samples /opt/orthogait/web/samples

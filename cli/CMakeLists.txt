@@ -1,4 +1,9 @@
-# The command line, build/bin/orthogait: calls api/ directly, and server/ for `serve`.
+# The command line, build/bin/orthogait: calls api/ directly; `serve` runs orthogait-serve, the
+# service, beside it. The command line takes only the CPU quota from server/ (a static library:
+# only that object is linked), and --as-needed keeps the HTTP, TLS and Redis libraries out of it.
 add_executable(orthogait main.cpp commands.cpp)
 target_link_libraries(orthogait PRIVATE og_server)
+target_link_options(orthogait PRIVATE -Wl,--as-needed)
 target_compile_definitions(orthogait PRIVATE ORTHOGAIT_VERSION="${PROJECT_VERSION}")
+add_executable(orthogait-serve serve_main.cpp)
+target_link_libraries(orthogait-serve PRIVATE og_server)

@@ -1,5 +1,9 @@
 #include "commands.hpp"
 
+#include <unistd.h>
+
+#include <climits>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -12,7 +16,7 @@
 #include "api/sto_export.hpp"
 #include "api/summary.hpp"
 #include "api/validation.hpp"
-#include "server/service.hpp"
+#include "server/cpu_quota.hpp"
 
 namespace og::cli {
 namespace {
@@ -40,6 +44,14 @@ double flag_value(const std::string& text, const std::string& field, double lo, 
   return v;
 }
 
+// One analysis per process: its fit may use every CPU this process may run on (the fit's
+// intervals are independent and give the same result on any number of threads).
+api::AnalysisControl control() {
+  api::AnalysisControl c;
+  c.threads = server::default_compute_threads();
+  return c;
+}
+
 }  // namespace
 
 int analyze(const std::string& path) {
@@ -54,7 +66,7 @@ int analyze(const std::string& path) {
   const auto body = nlohmann::json::parse(text, nullptr, false);
   if (body.is_discarded()) return fail({"malformed_json", "", "the request is not valid JSON"});
   try {
-    std::cout << api::to_json(api::analyze(api::parse_request(body))).dump() << "\n";
+    std::cout << api::to_json(api::analyze(api::parse_request(body), control())).dump() << "\n";
   } catch (const api::RequestError& e) {
     return fail(e);
   }
@@ -129,7 +141,7 @@ int analyze_files(const std::vector<std::string>& args) {
   FileFlags flags;
   try {
     if (const auto e = read_file_flags(args, flags)) return fail(*e);
-    const api::AnalysisResult r = api::analyze(api::parse_request(flags.request));
+    const api::AnalysisResult r = api::analyze(api::parse_request(flags.request), control());
     if (flags.format == "sto")
       std::cout << api::inverse_dynamics_sto(r);
     else if (flags.format == "external_loads_sto")
@@ -175,7 +187,7 @@ int summary(const std::vector<std::string>& args) {
       else
         return fail({"invalid_flag", "", "unknown flag " + args[i]});
     }
-    std::cout << api::human_summary(api::analyze(req));
+    std::cout << api::human_summary(api::analyze(req, control()));
   } catch (const api::RequestError& e) {
     return fail(e);
   }
@@ -183,16 +195,19 @@ int summary(const std::vector<std::string>& args) {
 }
 
 int serve(const std::vector<std::string>& args) {
-  if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
-    std::cout << server::serve_usage();
-    return 0;
-  }
-  server::ServeOptions o;
-  if (const auto err = server::parse_serve_options(args, o)) {
-    std::cerr << *err << "\n" << server::serve_usage();
-    return 2;
-  }
-  return server::serve(o);
+  // The service is its own binary beside this one, so that a command-line analysis does not load
+  // (and relocate) the HTTP, TLS and Redis libraries only the service uses.
+  char self[PATH_MAX];
+  const ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
+  std::string path = len > 0 ? std::string(self, static_cast<std::size_t>(len)) : "";
+  path = path.substr(0, path.rfind('/') + 1) + "orthogait-serve";
+  std::vector<char*> argv{path.data()};
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(path.c_str(), argv.data());
+  std::cerr << "orthogait serve: cannot run " << path << ": " << std::strerror(errno) << "\n";
+  return 2;
 }
 
 }  // namespace og::cli

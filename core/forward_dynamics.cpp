@@ -12,12 +12,13 @@ namespace {
 class MassFactor {
  public:
   explicit MassFactor(const MatN& B) : n_(static_cast<int>(B.rows())) {
+    const int n = n_;
     double U[kMaxLinks][kMaxLinks];  // U[j][k] = L[j][k] D[k]
-    for (int j = 0; j < n_; ++j) {
+    for (int j = 0; j < n; ++j) {
       double d = B(j, j);
       for (int k = 0; k < j; ++k) d -= L_[j][k] * U[j][k];
       inv_d_[j] = 1.0 / d;
-      for (int i = j + 1; i < n_; ++i) {
+      for (int i = j + 1; i < n; ++i) {
         double v = B(i, j);
         for (int k = 0; k < j; ++k) v -= L_[i][k] * U[j][k];
         U[i][j] = v;
@@ -28,14 +29,15 @@ class MassFactor {
   // x <- B^-1 x
   template <class V>
   void solve_in_place(V& x) const {
-    for (int i = 0; i < n_; ++i) {
+    const int n = n_;
+    for (int i = 0; i < n; ++i) {
       double v = x[i];
       for (int k = 0; k < i; ++k) v -= L_[i][k] * x[k];
       x[i] = v;
     }
-    for (int i = n_ - 1; i >= 0; --i) {
+    for (int i = n - 1; i >= 0; --i) {
       double v = x[i] * inv_d_[i];
-      for (int k = i + 1; k < n_; ++k) v -= L_[k][i] * x[k];
+      for (int k = i + 1; k < n; ++k) v -= L_[k][i] * x[k];
       x[i] = v;
     }
   }
@@ -46,17 +48,9 @@ class MassFactor {
   double inv_d_[kMaxLinks]{};
 };
 
-}  // namespace
-
-void accelerations_from_kinematics(const Chain& chain, const VecN& qd, const VecN& M,
-                                   const Vec2& root_acc, const LinkOffsets* offsets,
-                                   bool constrained, const Vec2& end_target_acc, ChainState& s,
-                                   ForwardStep& out) {
-  const int n = chain.size();
-  mass_matrix(chain, s);
-  bias_forces(chain, qd, s, Vec2(0, -kGravity) - root_acc, offsets);
-  const MassFactor B(s.B);
-  out.qdd = s.c + generalised_from_moments(M);
+void solve_with(const MassFactor& B, const ChainState& s, bool constrained, const Vec2& root_acc,
+                const LinkOffsets* offsets, const Vec2& end_target_acc, ForwardStep& out) {
+  const int n = static_cast<int>(s.B.rows());
   B.solve_in_place(out.qdd);
   if (!constrained) {
     out.lambda_n.setZero();
@@ -67,8 +61,7 @@ void accelerations_from_kinematics(const Chain& chain, const VecN& qd, const Vec
   const Vec2 end_offset = offsets ? (*offsets)[n - 1] : Vec2(0, 0);
   // absolute end acceleration = target
   const Vec2 b = end_target_acc - s.Jdot_qd - root_acc - end_offset;
-  Mat2N Yt = s.J;  // rows: the columns of Y
-  VecN y0 = Yt.row(0).transpose(), y1 = Yt.row(1).transpose();
+  VecN y0 = s.J.row(0).transpose(), y1 = s.J.row(1).transpose();  // the columns of Y
   B.solve_in_place(y0);
   B.solve_in_place(y1);
   Eigen::Matrix2d S;
@@ -76,6 +69,18 @@ void accelerations_from_kinematics(const Chain& chain, const VecN& qd, const Vec
   const Vec2 r = b - s.J * out.qdd;
   out.lambda_n = S.inverse() * r;
   out.qdd += y0 * out.lambda_n.x() + y1 * out.lambda_n.y();
+}
+
+}  // namespace
+
+void accelerations_from_kinematics(const Chain& chain, const VecN& qd, const VecN& M,
+                                   const Vec2& root_acc, const LinkOffsets* offsets,
+                                   bool constrained, const Vec2& end_target_acc, ChainState& s,
+                                   ForwardStep& out) {
+  mass_matrix(chain, s);
+  bias_forces(chain, qd, s, Vec2(0, -kGravity) - root_acc, offsets);
+  out.qdd = s.c + generalised_from_moments(M);
+  solve_with(MassFactor(s.B), s, constrained, root_acc, offsets, end_target_acc, out);
 }
 
 void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, const VecN& M,
