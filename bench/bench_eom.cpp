@@ -3,34 +3,16 @@
 // the filtered kinematics at the 101 times (kinematics_cycle_us) and the dynamics from those
 // samples (inverse_dynamics_cycle_us); inverse_dynamics_with_sampling_cycle_us is both in one
 // call, as inverse_dynamics(model, kin, times, options) runs them.
-#include <algorithm>
-#include <chrono>
-#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
 
 #include "api/default_gait.hpp"
+#include "bench/timing.hpp"
 #include "core/forward_dynamics.hpp"
 #include "core/inverse_dynamics.hpp"
 
-namespace {
-
-// Median ns per call over `batches` batches of `calls` calls.
-double ns_per_call(int batches, int calls, const std::function<void()>& f) {
-  std::vector<double> ns;
-  for (int b = 0; b < batches; ++b) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < calls; ++i) f();
-    ns.push_back(
-        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
-        calls);
-  }
-  std::sort(ns.begin(), ns.end());
-  return ns[ns.size() / 2];
-}
-
-}  // namespace
+using og::bench::ns_per_call;
 
 int main() {
   using namespace og;
