@@ -4,9 +4,17 @@ set -euo pipefail
 report="${1:-bench/report.json}"
 jq -r '
   def r(n): . * n | round / n;
-  "| chain | EOM (ns) | forward, single support (ns) | forward, double support (ns) | inverse dynamics of 101 samples (µs) |",
-  "|---|---|---|---|---|",
-  (.eom.results | to_entries[] | "| \(.key) | \(.value.eom_ns | r(10)) | \(.value.forward_single_support_ns | r(10)) | \(.value.forward_double_support_ns | r(10)) | \(.value.inverse_dynamics_cycle_us | r(10)) |"),
+  "| chain | EOM (ns) | mass matrix (ns) | forward, single support (ns) | forward, double support (ns) | kinematics of 101 samples (µs) | inverse dynamics of 101 samples (µs) | both in one call (µs) |",
+  "|---|---|---|---|---|---|---|---|",
+  (.eom.results | to_entries[] | "| \(.key) | \(.value.eom_ns | r(10)) | \(.value.mass_matrix_ns | r(10)) | \(.value.forward_single_support_ns | r(10)) | \(.value.forward_double_support_ns | r(10)) | \(.value.kinematics_cycle_us | r(10)) | \(.value.inverse_dynamics_cycle_us | r(10)) | \(.value.inverse_dynamics_with_sampling_cycle_us | r(10)) |"),
+  "",
+  "| chain, ns per call | mass matrix: ours / Simbody (ratio) | inverse dynamics | forward, single support | forward, loop closed | largest relative difference |",
+  "|---|---|---|---|---|---|",
+  (.simbody.results | to_entries[] | .value as $v | "| \(.key) | " + ([$v.mass_matrix, $v.inverse_dynamics, $v.forward_single_support, $v.forward_double_support] | map("\(.orthogait_ns | r(1)) / \(.simbody_ns | r(1)) (\(.ratio | r(10))x)") | join(" | ")) + " | \([$v.relative_difference[]] | max) |"),
+  "",
+  "| command line (wall time, process start included) | median ms | min ms |", "|---|---|---|",
+  (.cli.results | [["any process (/bin/true)", .process_floor], ["start-up (orthogait --version)", .startup], ["default analysis (orthogait analyze, fit included)", .analyze_default]][] |
+   "| \(.[0]) | \(.[1].median_ms | r(10)) | \(.[1].min_ms | r(10)) |"),
   "",
   "| analysis step | median ms | p95 ms |", "|---|---|---|",
   (.analysis.results | to_entries[] | "| \(.key) | \(.value.median_ms | r(100)) | \(.value.p95_ms | r(100)) |"),
@@ -20,4 +28,4 @@ jq -r '
   (.http | [["1 compute thread", .one_thread], ["2 compute threads", .two_threads]][] |
    "| \(.[0]) | \(.[1].requests_per_s) | \(.[1].latency_p50) | \(.[1].latency_p90) | \(.[1].latency_p99) | \(.[1].non_2xx) | \(if .[1].socket_errors == "" then "none" else .[1].socket_errors end) |"),
   "",
-  "HTTP speed-up on 2 cores: \(.http.speed_up | r(100))x. Made with `\(.command)` (report: bench/report.json)."' "$report"
+  "HTTP speed-up on 2 cores: \(.http.speed_up | r(100))x. Made with `\(.command)` (report: bench/report.json), load average \(.machine.load_average_1min.before) before and \(.machine.load_average_1min.after) after."' "$report"

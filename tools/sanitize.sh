@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DORTHOGAIT_SANITIZE=ON -DORTHOGAIT_BENCH=OFF > /dev/null
-cmake --build build-asan -j"$(nproc)" --target unit_tests server_unit_tests orthogait
+cmake --build build-asan -j"$(nproc)" --target unit_tests server_unit_tests orthogait orthogait-serve
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E browser
