@@ -147,7 +147,8 @@ int main() {
     };
     const SimTK::Vector no_mobility_forces(n, 0.0);
     SimTK::Vector udot(n), residual;
-    for (int p = 0; p < n; ++p) udot[p] = relative(qdd)[p];
+    const VecN qdd_rel = relative(qdd);
+    for (int p = 0; p < n; ++p) udot[p] = qdd_rel[p];
     SimTK::Vector_<SimTK::SpatialVec> weight(sb.matter.getNumBodies());
     const auto theirs_id = [&] {
       sb.set(q, qd);

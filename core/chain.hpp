@@ -48,9 +48,10 @@ struct Chain {
   int size() const { return static_cast<int>(links.size()); }
   // The link a segment's angle drives, -1 where the segment is not a link (paper6's root foot).
   int link_of(SegmentId segment) const { return segment_link[segment]; }
-  // The link whose root-side joint is this one, -1 where the chain has none (paper6's root
-  // ankle, the pinned origin). Both hips sit at one point: the HAT link's root joint is the root
-  // leg's hip, the swing thigh's is the other's.
+  // The link whose root-side joint is this one (paper6's root ankle: the stance shank's, at the
+  // pinned origin), -1 where the chain has none (the ground pivot of the swing side, or of
+  // paper6). Both hips sit at one point: the HAT link's root joint is the root leg's hip, the
+  // swing thigh's is the other's.
   int link_of(JointKind joint, Side side) const {
     return joint_link[static_cast<int>(joint)][static_cast<int>(side)];
   }

@@ -20,7 +20,7 @@ SegmentId thigh_of(Side s) { return s == Side::kRight ? kThighR : kThighL; }
 
 Vec2 joint_position(const ChainEvaluation& e, JointKind kind, Side side) {
   const int i = e.chain->link_of(kind, side);
-  return i >= 0 ? e.s.joint_pos[i] : Vec2(0, 0);  // paper6: the root ankle is the origin
+  return i >= 0 ? e.s.joint_pos[i] : Vec2(0, 0);  // every chain has both legs' three joints
 }
 
 SegmentMotion motion_of(const Model& model, const ChainEvaluation& e, const KinematicSample& ks,

@@ -277,5 +277,38 @@ TEST(ChainEom, EndPointKinematics) {
   }
 }
 
+// The lookups build_chain derives agree with a search of the links, and the passes compute_eom
+// runs give its numbers when run one by one.
+TEST(ChainEom, LinkLookupsAndPassesAgreeWithTheLinks) {
+  for (const auto& k : kConfigs) {
+    const Chain c = make(k);
+    for (int seg = 0; seg < kSegmentCount; ++seg) {
+      int found = -1;
+      for (int i = 0; i < c.size(); ++i)
+        if (c.links[i].segment == seg) found = i;
+      EXPECT_EQ(c.link_of(static_cast<SegmentId>(seg)), found) << kSegmentNames[seg];
+    }
+    for (JointKind j : {JointKind::kGround, JointKind::kAnkle, JointKind::kKnee, JointKind::kHip})
+      for (Side side : {Side::kRight, Side::kLeft}) {
+        int found = -1;
+        for (int i = 0; i < c.size(); ++i)
+          if (c.links[i].joint == j && c.links[i].joint_side == side) found = i;
+        EXPECT_EQ(c.link_of(j, side), found);
+      }
+    EXPECT_EQ(c.link_of(JointKind::kAnkle, c.root), k.preset == Preset::kPaper6 ? 0 : 1);
+    EXPECT_EQ(c.link_of(JointKind::kGround, other(c.root)), -1);
+    const VecN q = pose(c), qd = rates(c);
+    ChainState all, passes;
+    const Vec2 g(0.3, -9.5);
+    compute_eom(c, q, qd, all, g);
+    forward_kinematics(c, q, qd, passes);
+    mass_matrix(c, passes);
+    bias_forces(c, qd, passes, g);
+    EXPECT_EQ(all.B, passes.B);
+    EXPECT_EQ(all.c, passes.c);
+    EXPECT_EQ(all.J, passes.J);
+  }
+}
+
 }  // namespace
 }  // namespace og

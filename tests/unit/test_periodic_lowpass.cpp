@@ -59,3 +59,31 @@ TEST(PeriodicLowpass, ResamplesNonUniformTimes) {
 }
 
 }  // namespace
+
+// The bank evaluates its signals together with the same operations as each signal alone: the
+// same numbers, to the last bit.
+TEST(PeriodicLowpass, BankGivesEachSignalsOwnValues) {
+  const double T = 0.986;
+  std::vector<og::PeriodicSignal> signals;
+  for (int j = 0; j < 5; ++j)
+    signals.emplace_back(sample(69, T,
+                                [&](double t) {
+                                  return std::sin(2 * kPi * (j + 1) * t / T + j) +
+                                         0.1 * std::cos(2 * kPi * 9 * t / T) + 0.01 * j * t;
+                                }),
+                         T, 6.0);
+  const og::PeriodicSignalBank bank(signals);
+  ASSERT_EQ(bank.size(), 5);
+  std::vector<og::SignalSample> out(5);
+  for (double t : {0.0, 0.0123, 0.4, 0.93, 1.5}) {
+    bank.at(t, out.data());
+    for (int j = 0; j < 5; ++j) {
+      const auto one = signals[j].at(t);
+      EXPECT_EQ(out[j].value, one.value);
+      EXPECT_EQ(out[j].rate, one.rate);
+      EXPECT_EQ(out[j].accel, one.accel);
+    }
+  }
+  signals.emplace_back(sample(40, T, [](double t) { return t; }), T, 6.0);
+  EXPECT_THROW(og::PeriodicSignalBank{signals}, std::invalid_argument);
+}
