@@ -388,9 +388,9 @@ std::optional<PlatesAsFeet> plates_as_feet(const AnalysisRequest& req, const Gai
 }
 
 // The angles at the output samples, and where the exports place each foot's CoP in the lab.
-void record_kinematics(const GaitKinematics& kin, const Body& table_body, AnalysisResult& r) {
-  for (double t : r.time_s) {
-    const KinematicSample ks = kin.at(t);
+void record_kinematics(const std::vector<KinematicSample>& samples, const Body& table_body,
+                       AnalysisResult& r) {
+  for (const KinematicSample& ks : samples) {
     for (int s = 0; s < kSegmentCount; ++s) r.reference_angle_rad[s].push_back(ks.q[s]);
     if (ks.has_hip)
       for (Side side : {Side::kRight, Side::kLeft}) {
@@ -491,7 +491,8 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   InverseDynamicsOptions opt;
   opt.split = req.options.double_support;
   opt.measured = measured_grf(measured_req, stride);
-  record_kinematics(g.kin, table_body, r);
+  const std::vector<KinematicSample> samples = g.kin.sample(r.time_s);
+  record_kinematics(samples, table_body, r);
   const GaitAtSamples gait{r.events, r.time_s, r.reference_angle_rad};
   r.warnings = plates ? check_plate_grf(measured_req, gait, g.body, opt.measured, r.plates)
                       : check_measured_grf(req, gait, g.body, opt.measured);
@@ -501,7 +502,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     r.warnings.insert(r.warnings.begin(), req.kinematics->warnings.begin(),
                       req.kinematics->warnings.end());
 
-  const auto id = inverse_dynamics(g.model, g.kin, r.time_s, opt);
+  const auto id = inverse_dynamics(g.model, g.kin, r.time_s, samples, opt);
   for (auto& w : check_predicted_cop(gait, g.body, id)) r.warnings.push_back(std::move(w));
   for (auto& w : check_moment_rates(id, g.body.mass_kg, stride)) r.warnings.push_back(std::move(w));
   record_inverse_dynamics(id, r);
