@@ -218,6 +218,7 @@ std::vector<LegResiduals> leg_residuals(Preset preset, const SupportPolicy& poli
                                         double cutoff_hz) {
   std::vector<LegResiduals> out;
   for (const auto& set : force_plate_sets()) {
+    if (set.moment_nm[0][0].empty() && set.moment_nm[1][0].empty()) continue;  // no lab moments
     if (policy.measured_grf && set.cop_rel_ankle_y_m[0].empty() && set.cop_rel_ankle_y_m[1].empty())
       continue;  // no centre of pressure: no bottom-up
     const SetRun r = run(set, preset, policy, cutoff_hz);
