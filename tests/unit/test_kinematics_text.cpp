@@ -345,7 +345,8 @@ TEST(KinematicsText, StrideIndexPicksTheStride) {
   for (const char* j : kJoints) EXPECT_LT(rms_difference(first, second, j), 1e-3) << j;
 }
 
-TEST(KinematicsText, ArraysWithoutEventsAreDetected) {
+// Winter's stride as segment-angle arrays without events, and his events as a response gives them.
+json winter_segment_angles() {
   const auto& g = winter();
   json kin = {{"format", "segment_angles"}, {"time_s", g.angles.time_s}};
   for (int s = 0; s < og::kSegmentCount; ++s) {
@@ -353,17 +354,27 @@ TEST(KinematicsText, ArraysWithoutEventsAreDetected) {
     for (double x : g.angles.angle_rad[s]) v.push_back(og::deg(x));
     kin["angles_deg"][og::kSegmentNames[s]] = v;
   }
+  return kin;
+}
+json winter_events() {
+  const auto& e = winter().events;
+  return {{"heel_strike_r_s", e.heel_strike_r_s},
+          {"toe_off_l_s", e.toe_off_l_s},
+          {"heel_strike_l_s", e.heel_strike_l_s},
+          {"toe_off_r_s", e.toe_off_r_s},
+          {"stride_time_s", e.stride_time_s}};
+}
+
+TEST(KinematicsText, ArraysWithoutEventsAreDetected) {
+  const auto& g = winter();
+  json kin = winter_segment_angles();
   const json detected = analyze(kin);
   EXPECT_EQ(detected["events"]["source"], "detected");
   EXPECT_EQ(detected["events"]["heel_strike_r_s"], 0.0);
   EXPECT_NEAR(detected["events"]["toe_off_l_s"].get<double>(), g.events.toe_off_l_s, 0.03);
   EXPECT_NEAR(detected["events"]["heel_strike_l_s"].get<double>(), g.events.heel_strike_l_s, 0.045);
   EXPECT_NEAR(detected["events"]["toe_off_r_s"].get<double>(), g.events.toe_off_r_s, 0.03);
-  kin["events"] = {{"heel_strike_r_s", g.events.heel_strike_r_s},
-                   {"toe_off_l_s", g.events.toe_off_l_s},
-                   {"heel_strike_l_s", g.events.heel_strike_l_s},
-                   {"toe_off_r_s", g.events.toe_off_r_s},
-                   {"stride_time_s", g.events.stride_time_s}};  // as a response gives them
+  kin["events"] = winter_events();  // as a response gives them
   const json given = analyze(kin);
   EXPECT_EQ(given["events"]["source"], "given");
   EXPECT_DOUBLE_EQ(given["events"]["toe_off_r_s"].get<double>(), g.events.toe_off_r_s);
@@ -484,27 +495,17 @@ TEST(KinematicsText, SamplesAreWhatTheScriptMakes) {
 // Winter's gait). The recommendation may move with them, but not outside what the moments'
 // uncertainty allows: each answer lies within the other's interval.
 TEST(KinematicsText, DetectedEventsGiveTheGivenEventsAnswerWithinItsUncertainty) {
-  const auto& g = winter();
-  json kin = {{"format", "segment_angles"}, {"time_s", g.angles.time_s}};
-  for (int s = 0; s < og::kSegmentCount; ++s) {
-    std::vector<double> v;
-    for (double x : g.angles.angle_rad[s]) v.push_back(og::deg(x));
-    kin["angles_deg"][og::kSegmentNames[s]] = v;
-  }
+  json kin = winter_segment_angles();
   const json detected = analyze(kin)["stiffness"];
-  kin["events"] = {{"heel_strike_r_s", g.events.heel_strike_r_s},
-                   {"toe_off_l_s", g.events.toe_off_l_s},
-                   {"heel_strike_l_s", g.events.heel_strike_l_s},
-                   {"toe_off_r_s", g.events.toe_off_r_s},
-                   {"stride_time_s", g.events.stride_time_s}};
+  kin["events"] = winter_events();
   const json given = analyze(kin)["stiffness"];
   const auto within = [](const json& k, const json& of) {
     const double x = k["recommended_k_nm_per_rad"].get<double>();
     return x >= of["interval_nm_per_rad"][0].get<double>() &&
            x <= of["interval_nm_per_rad"][1].get<double>();
   };
-  EXPECT_TRUE(within(detected, given)) << detected["recommended_k_nm_per_rad"] << " "
-                                       << given["interval_nm_per_rad"];
-  EXPECT_TRUE(within(given, detected)) << given["recommended_k_nm_per_rad"] << " "
-                                       << detected["interval_nm_per_rad"];
+  EXPECT_TRUE(within(detected, given))
+      << detected["recommended_k_nm_per_rad"] << " " << given["interval_nm_per_rad"];
+  EXPECT_TRUE(within(given, detected))
+      << given["recommended_k_nm_per_rad"] << " " << detected["interval_nm_per_rad"];
 }
