@@ -9,6 +9,9 @@
 
 #include "base64.hpp"
 #include "c3d_input.hpp"
+#include "core/anthropometry.hpp"
+#include "core/model.hpp"
+#include "core/moment_fit.hpp"
 #include "core/vec2.hpp"
 #include "grf_text.hpp"
 #include "kinematics_text.hpp"
@@ -553,6 +556,22 @@ void parse_stiffness(const json& j, AnalysisOptions& o) {
           : 0;
 }
 
+// A population the global optimiser cannot start from on the request's model is refused here, not
+// met as a failed fit halfway through the analysis.
+void require_usable_population(const AnalysisRequest& r) {
+  const FitOptions& fit = r.options.fit;
+  const bool global = fit.method == FitMethod::kGa || fit.method == FitMethod::kHybrid;
+  if (!global || fit.population == 0) return;
+  const Model model = make_model(
+      scale_body(r.subject.height_m, r.subject.mass_kg, r.subject.lengths), r.options.model);
+  const int minimum = minimum_population(model, fit.global);
+  if (fit.population < minimum)
+    fail("options.fit.population",
+         "'options.fit.population' must be 0 (the algorithm's default) "
+         "or at least " +
+             std::to_string(minimum) + " for " + global_name(fit.global) + " on this model");
+}
+
 AnalysisOptions parse_options(const json& j) {
   object_at(j, "options");
   only_keys(j, "options",
@@ -650,6 +669,7 @@ AnalysisRequest parse_request(const json& body) {
     }
   }
   if (body.contains("options")) r.options = parse_options(body["options"]);
+  require_usable_population(r);
   return r;
 }
 

@@ -480,4 +480,11 @@ FitResult fit_moments(const Model& model, const GaitEvents& events, const Kinema
   return r;
 }
 
+int minimum_population(const Model& model, GlobalAlgorithm algorithm) {
+  if (algorithm != GlobalAlgorithm::kCrs2Lm) return 1;
+  int links = 0;
+  for (const Chain& c : model.chains) links = std::max(links, c.size());
+  return 2 * links + 1;  // x holds an acceleration offset and its rate per link
+}
+
 }  // namespace og

@@ -93,4 +93,8 @@ struct FitCancelled : std::runtime_error {
 FitResult fit_moments(const Model& model, const GaitEvents& events, const KinematicSource& source,
                       const std::vector<double>& times_s, const FitOptions& options);
 
+// The smallest population the global algorithm accepts on this model's fit: CRS2 keeps a simplex
+// of n + 1 points in the n-dimensional search space of the largest chain; ESCH and ISRES take any.
+int minimum_population(const Model& model, GlobalAlgorithm algorithm);
+
 }  // namespace og

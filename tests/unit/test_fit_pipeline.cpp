@@ -59,6 +59,21 @@ TEST(FitPipeline, GaTracksWithinOneDegree) {
   EXPECT_LE(r["kinematics"]["tracking"]["rms_angle_deg"].get<double>(), 1.0);
 }
 
+// CRS2 needs a simplex of n + 1 points in its n-dimensional search; fewer is the request's fault.
+TEST(FitPipeline, APopulationCrs2CannotStartFromIsRefusedNamingTheField) {
+  const json fit = {{"method", "ga"}, {"ga_algorithm", "crs2_lm"}, {"max_evaluations", 20000}};
+  json small = fit, enough = fit;
+  small["population"] = 3;
+  try {
+    run(request(small));
+    ADD_FAILURE() << "population 3 was accepted";
+  } catch (const og::api::RequestError& e) {
+    EXPECT_EQ(e.field, "options.fit.population");
+  }
+  enough["population"] = 15;  // 2 x 7 links + 1 on foot7
+  EXPECT_TRUE(run(request(enough))["fit"]["evaluations"].get<long>() > 0);
+}
+
 TEST(FitPipeline, SameSeedSameJsonAndSeedsAgreeWithinTracking) {
   const json fit = {{"method", "ga"}, {"max_evaluations", 20000}, {"seed", 7}};
   const json a = run(request(fit));
