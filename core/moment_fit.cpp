@@ -191,16 +191,17 @@ double interval_cost(const Interval& iv, const TorqueRamp& M, double effort_w, d
 // would otherwise differ by three orders of magnitude). The rate lets the torque follow the
 // gait within the interval, so the value at the sample is not biased by its curvature.
 struct Objective {
-  const Interval* iv;
-  const TorqueRamp* base;
-  double effort_w, mass;
-  ChainState* s;
+  const Interval* iv = nullptr;
+  const TorqueRamp* base = nullptr;  // the torques at x = 0
+  double effort_w = 0, mass = 0;
+  ChainState* s = nullptr;
   long evaluations = 0;
-  bool early_termination = false;
+  bool early_termination = false;  // stop a candidate at abort_factor x best (global stages)
   double best = std::numeric_limits<double>::infinity();
-  double abort_factor;
-  const std::atomic<bool>* cancel;
-  std::chrono::steady_clock::time_point deadline;
+  std::vector<double> best_x;  // where best was reached
+  double abort_factor = 2;
+  const std::atomic<bool>* cancel = nullptr;
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 TorqueRamp ramp(const Interval& iv, const TorqueRamp& base, const std::vector<double>& x) {
@@ -229,7 +230,7 @@ double objective(const std::vector<double>& x, std::vector<double>& grad, void* 
       ++o.evaluations;
     }
   }
-  o.best = std::min(o.best, f);
+  if (f < o.best) o.best = f, o.best_x = x;
   return f;
 }
 
@@ -265,10 +266,18 @@ bool run_stage(nlopt::algorithm alg, Objective& o, std::vector<double>& x,
   o.early_termination = global;
   double f = 0;
   nlopt::result r = nlopt::FAILURE;
+  const std::vector<double> start = x;
   try {
     r = solver.optimize(x, f);
   } catch (const nlopt::roundoff_limited&) {
     r = nlopt::SUCCESS;  // reached the resolution of the cost
+  } catch (const nlopt::forced_stop&) {
+    throw;  // cancelled or past the deadline: the caller's to report
+  } catch (const std::runtime_error&) {
+    // NLopt's generic failure (SLSQP's iteration limit on a cost with kinks, from a jerky or
+    // hostile recording): the interval keeps the best point it evaluated and is not converged.
+    x = o.best_x.empty() ? start : o.best_x;
+    r = nlopt::FAILURE;
   }
   o.early_termination = false;
   return r != nlopt::MAXEVAL_REACHED && r != nlopt::MAXTIME_REACHED && r > 0;
@@ -285,17 +294,15 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
   const Chain& chain = *iv.fwd.setup.chain;
   const int n = chain.size();
   const double mass = model.body.mass_kg;
-  Objective o{&iv,
-              &iv.M0,
-              opt.effort_weight,
-              mass,
-              &s,
-              0,
-              false,
-              std::numeric_limits<double>::infinity(),
-              opt.abort_factor,
-              opt.cancel,
-              opt.deadline};
+  Objective o;
+  o.iv = &iv;
+  o.base = &iv.M0;
+  o.effort_w = opt.effort_weight;
+  o.mass = mass;
+  o.s = &s;
+  o.abort_factor = opt.abort_factor;
+  o.cancel = opt.cancel;
+  o.deadline = opt.deadline;
   std::vector<double> x(2 * n, 0.0), lo(2 * n), hi(2 * n);
   // Box half-widths: accelerations `half`, their rates `half` per half interval.
   const double rate_scale = 1.0 / (iv.fwd.setup.steps * std::abs(iv.fwd.setup.step_s));
