@@ -220,8 +220,9 @@ double published_minus_model_ankle(const KinematicSource& source, double stride_
 // The paper's way at a few K: refit the moments with the spring inside the forward simulation.
 // study_samples carry the study's angle zero; on the default gait the simulation's spring deflects
 // with the model's joint angle shifted to that zero frame by frame.
-void run_refits(const AnalysisRequest& req, const FitOptions& base, const Model& model,
-                const KinematicSource& source, const std::vector<InverseDynamicsSample>& id,
+void run_refits(const AnalysisRequest& req, const FitOptions& base, const RunControl& control,
+                const Model& model, const KinematicSource& source,
+                const std::vector<InverseDynamicsSample>& id,
                 const std::vector<InverseDynamicsSample>& study_samples, AnalysisResult& r) {
   if (req.options.refit_points <= 0) return;
   const StiffnessStudy& st = r.stiffness;
@@ -244,7 +245,7 @@ void run_refits(const AnalysisRequest& req, const FitOptions& base, const Model&
       fo.orthosis_zero_shift = [&](double t, Side side) {
         return published_minus_model_ankle(source, r.events.stride_time_s, t, side);
       };
-    const FitResult fr = fit_moments(model, r.events, source, r.time_s, fo);
+    const FitResult fr = fit_moments(model, r.events, source, r.time_s, fo, control);
     std::vector<std::array<double, kJointCount>> active;
     for (const auto& s : fr.samples) active.push_back(s.moment_nm);
     const auto per_joint = effort_per_joint(r.time_s, active);
@@ -442,17 +443,15 @@ void fit_and_refit(const AnalysisRequest& req, const AnalysisControl& control, c
     base_fit.max_evaluations = control.max_evaluations_cap;
     r.evaluation_cap_hit = true;
   }
-  base_fit.cancel = control.cancel;
-  base_fit.threads = control.threads;
-  base_fit.deadline = control.deadline;
+  RunControl refit_control = control;
+  refit_control.progress = nullptr;  // progress counts the one fit the response shows
   const auto source = [&kin](double t) { return kin.at(t); };
   try {
-    run_refits(req, base_fit, model, source, id, study_samples, r);
+    run_refits(req, base_fit, refit_control, model, source, id, study_samples, r);
     if (base_fit.method != FitMethod::kNone) {
       FitOptions fo = base_fit;
-      fo.progress = control.progress;
       fo.support = &id;  // the fit takes the analysis's support choice and split
-      r.fit = fit_moments(model, r.events, source, r.time_s, fo);
+      r.fit = fit_moments(model, r.events, source, r.time_s, fo, control);
     }
   } catch (const FitCancelled& e) {
     if (!e.deadline) throw;

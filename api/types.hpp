@@ -136,19 +136,16 @@ struct AnalysisOptions {
   bool cop_prior = true;  // core/cop_prior: the HAT's acceleration reconciled with the foot's CoP
   bool follow_marker_lengths = true;  // thighs and shanks stretch as their markers, when known
   int samples = 101;
-  FitOptions fit;  // progress, cancel and threads come from AnalysisControl
+  FitOptions fit;  // how it runs (threads, progress, cancel, deadline): AnalysisControl
   StiffnessOptions stiffness;
   int refit_points = 0;  // > 0: recompute J at this many K by refitting with the spring inside
 };
 
 // How a caller watches and stops a long analysis (the server's jobs).
-struct AnalysisControl {
-  std::function<void(double fraction_done, double best_cost)> progress;
-  const std::atomic<bool>* cancel = nullptr;
-  int threads = 1;
-  // The compute budget: a wall-clock deadline for the fit and refits (past it the analysis
-  // returns without them and says so) and a cap on the fit's evaluations.
-  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+// How an analysis runs (threads, progress, cancel, deadline: core's RunControl, for the fit and
+// the refits) and its compute budget: past the deadline the analysis returns without the fit and
+// refits and says so; the fit's evaluations are capped.
+struct AnalysisControl : RunControl {
   long max_evaluations_cap = 0;  // 0: no cap
 };
 

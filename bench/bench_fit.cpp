@@ -58,13 +58,13 @@ int main(int argc, char** argv) {
     const auto id = inverse_dynamics(model, kin, times, {});
     for (const auto& c : cases) {
       for (int threads : {1, 2}) {
-        FitOptions o = c.opt;
-        o.threads = threads;
+        RunControl control;
+        control.threads = threads;
         std::vector<double> ms;
         FitResult r;
         for (int i = 0; i < runs; ++i) {
           r = fit_moments(
-              model, g.events, [&](double t) { return kin.at(t); }, times, o);
+              model, g.events, [&](double t) { return kin.at(t); }, times, c.opt, control);
           ms.push_back(r.wall_time_ms);
         }
         std::sort(ms.begin(), ms.end());

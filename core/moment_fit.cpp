@@ -200,8 +200,7 @@ struct Objective {
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;  // where best was reached
   double abort_factor = 2;
-  const std::atomic<bool>* cancel = nullptr;
-  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  const RunControl* control = nullptr;
 };
 
 TorqueRamp ramp(const Interval& iv, const TorqueRamp& base, const std::vector<double>& x) {
@@ -214,8 +213,7 @@ TorqueRamp ramp(const Interval& iv, const TorqueRamp& base, const std::vector<do
 
 double objective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
   auto& o = *static_cast<Objective*>(data);
-  if ((o.cancel && o.cancel->load()) || std::chrono::steady_clock::now() > o.deadline)
-    throw nlopt::forced_stop();
+  if (o.control->stop_requested()) throw nlopt::forced_stop();
   const TorqueRamp M = ramp(*o.iv, *o.base, x);
   const double abort_at = o.early_termination ? o.abort_factor * o.best : 1e300;
   const double f = interval_cost(*o.iv, M, o.effort_w, o.mass, abort_at, *o.s);
@@ -290,7 +288,8 @@ struct IntervalResult {
 };
 
 IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_t k,
-                              const FitOptions& opt, long budget, ChainState& s) {
+                              const FitOptions& opt, const RunControl& control, long budget,
+                              ChainState& s) {
   const Chain& chain = *iv.fwd.setup.chain;
   const int n = chain.size();
   const double mass = model.body.mass_kg;
@@ -301,8 +300,7 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
   o.mass = mass;
   o.s = &s;
   o.abort_factor = opt.abort_factor;
-  o.cancel = opt.cancel;
-  o.deadline = opt.deadline;
+  o.control = &control;
   std::vector<double> x(2 * n, 0.0), lo(2 * n), hi(2 * n);
   // Box half-widths: accelerations `half`, their rates `half` per half interval.
   const double rate_scale = 1.0 / (iv.fwd.setup.steps * std::abs(iv.fwd.setup.step_s));
@@ -396,7 +394,8 @@ void forward_check(const Interval& prev, const TorqueRamp& M_prev, const Interva
 }  // namespace
 
 FitResult fit_moments(const Model& model, const GaitEvents& events, const KinematicSource& kin,
-                      const std::vector<double>& times, const FitOptions& opt) {
+                      const std::vector<double>& times, const FitOptions& opt,
+                      const RunControl& control) {
   const auto start = std::chrono::steady_clock::now();
   const auto ph = phases(events);
   const double stride = events.stride_time_s;
@@ -413,7 +412,7 @@ FitResult fit_moments(const Model& model, const GaitEvents& events, const Kinema
   const auto worker = [&]() {
     ChainState s;
     for (std::size_t k = next++; k <= count; k = next++) {
-      if ((opt.cancel && opt.cancel->load()) || std::chrono::steady_clock::now() > opt.deadline) {
+      if (control.stop_requested()) {
         stopped = true;
         return;
       }
@@ -426,25 +425,25 @@ FitResult fit_moments(const Model& model, const GaitEvents& events, const Kinema
         };
         const std::pair neighbours{k > 0 ? at(k - 1) : nullptr, at(k + 1)};
         intervals[k] = prepare(model, kin, ph, stride, tc, dt, opt, support, neighbours, s);
-        results[k] = solve_interval(model, intervals[k], k, opt, budget, s);
+        results[k] = solve_interval(model, intervals[k], k, opt, control, budget, s);
       } catch (const nlopt::forced_stop&) {
         stopped = true;
         return;
       }
       const std::size_t d = ++done;
-      if (opt.progress) {
+      if (control.progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
         best_sum += results[k].sample.cost;
-        opt.progress(static_cast<double>(d) / static_cast<double>(count + 1), best_sum);
+        control.progress(static_cast<double>(d) / static_cast<double>(count + 1), best_sum);
       }
     }
   };
-  const int threads = std::max(1, std::min<int>(opt.threads, static_cast<int>(count + 1)));
+  const int threads = std::max(1, std::min<int>(control.threads, static_cast<int>(count + 1)));
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
-  if (stopped) throw FitCancelled(!(opt.cancel && opt.cancel->load()));
+  if (stopped) throw FitCancelled(!control.cancelled());
 
   // Forward check from sample to sample (the first from the extra interval before it).
   FitResult r;

@@ -21,6 +21,7 @@
 #include "inverse_dynamics.hpp"
 #include "model.hpp"
 #include "passive_element.hpp"
+#include "run_control.hpp"
 
 namespace og {
 
@@ -44,7 +45,6 @@ struct FitOptions {
   double hybrid_box_rad_s2 = 5.0;
   double abort_factor = 2.0;  // a candidate stops once its running cost exceeds this x the best
   double baumgarte_per_s = 40.0;
-  int threads = 1;
   // An orthosis inside the simulation (none while its stiffness is 0): the fit finds the active
   // moments. Its angle is the model's joint angle plus orthosis_zero_shift (empty: none), the
   // angle zero its rest angle is given in (e.g. a published clinical angle) at time t.
@@ -55,9 +55,6 @@ struct FitOptions {
   // the loop's internal torques, which the tracking cannot see: the fitted moments then carry the
   // analysis's split criterion and measured forces instead of least effort.
   const std::vector<InverseDynamicsSample>* support = nullptr;
-  std::function<void(double fraction_done, double best_cost)> progress;
-  const std::atomic<bool>* cancel = nullptr;
-  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 struct FitSample {
@@ -82,16 +79,18 @@ struct FitResult {
 };
 
 struct FitCancelled : std::runtime_error {
-  bool deadline;  // stopped by FitOptions::deadline rather than by the cancel flag
+  bool deadline;  // stopped by RunControl::deadline rather than by the cancel flag
   explicit FitCancelled(bool by_deadline)
       : std::runtime_error(by_deadline ? "fit stopped at its deadline" : "fit cancelled"),
         deadline(by_deadline) {}
 };
 
 // times_s: the output samples, equally spaced (the gait cycle's, or any stretch of it); the source
-// must also cover one sample before the first (the forward check starts there).
+// must also cover one sample before the first (the forward check starts there). Throws
+// FitCancelled when the control stops it.
 FitResult fit_moments(const Model& model, const GaitEvents& events, const KinematicSource& source,
-                      const std::vector<double>& times_s, const FitOptions& options);
+                      const std::vector<double>& times_s, const FitOptions& options,
+                      const RunControl& control = {});
 
 // The smallest population the global algorithm accepts on this model's fit: CRS2 keeps a simplex
 // of n + 1 points in the n-dimensional search space of the largest chain; ESCH and ISRES take any.
