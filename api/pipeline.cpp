@@ -178,8 +178,7 @@ std::function<MeasuredGrf(double)> measured_grf(const AnalysisRequest& req, doub
       const double fy = interpolate(g->percent_gait_cycle, g->fy_n, pct);
       const double cx = interpolate(g->percent_gait_cycle, g->cop_rel_ankle_x_m, pct);
       const double cy = interpolate(g->percent_gait_cycle, g->cop_rel_ankle_y_m, pct);
-      if (std::isfinite(fx) && std::isfinite(fy) && std::isfinite(cx) && std::isfinite(cy))
-        m[side] = MeasuredContact{Vec2(fx, fy), Vec2(cx, cy)};
+      m[side] = plate_reading(Vec2(fx, fy), Vec2(cx, cy));
     }
     return m;
   };

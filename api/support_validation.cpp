@@ -57,10 +57,7 @@ MeasuredGrf measured_at(const ForcePlateSet& set, double t) {
     };
     const Vec2 force(at(set.fx_n[f]), at(set.fy_n[f]));
     const Vec2 cop(at(set.cop_rel_ankle_x_m[f]), at(set.cop_rel_ankle_y_m[f]));
-    if (force.allFinite() && cop.allFinite()) m[f] = MeasuredContact{force, cop};
-    // Off its plate the foot carries nothing: a measurement too, wherever its point is.
-    if (force.allFinite() && !cop.allFinite() && force.y() <= 0)
-      m[f] = MeasuredContact{Vec2(0, 0), Vec2(0, 0)};
+    m[f] = plate_reading(force, cop);
   }
   return m;
 }

@@ -69,6 +69,13 @@ std::optional<Eigen::Vector2d> minimise_on_polygon(const Eigen::Matrix2d& A,
 
 }  // namespace
 
+std::optional<MeasuredContact> plate_reading(Vec2 force_n, Vec2 cop_rel_ankle_m) {
+  if (!force_n.allFinite()) return std::nullopt;
+  if (cop_rel_ankle_m.allFinite()) return MeasuredContact{force_n, cop_rel_ankle_m};
+  if (force_n.y() <= 0) return MeasuredContact{Vec2(0, 0), Vec2(0, 0)};
+  return std::nullopt;
+}
+
 std::array<double, 2> contact_interval_rel_ankle_m(const Foot& foot, double foot_angle_rad) {
   const double heel = rotate(foot_angle_rad, foot.heel_m).x();
   const double toe = rotate(foot_angle_rad, foot.toe_m).x();

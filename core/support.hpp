@@ -32,6 +32,11 @@ struct MeasuredContact {
 };
 using MeasuredGrf = std::array<std::optional<MeasuredContact>, 2>;  // [right, left]
 
+// A force plate's reading at one instant as a measured contact: its force at its centre of
+// pressure; where it reads no load (fy <= 0), a measured zero load even though it has no centre of
+// pressure (labs write none there). A reading with any other missing value is a gap: nothing.
+std::optional<MeasuredContact> plate_reading(Vec2 force_n, Vec2 cop_rel_ankle_m);
+
 // The reference motion at any time of the cycle.
 using KinematicSource = std::function<KinematicSample(double t_s)>;
 

@@ -118,6 +118,26 @@ TEST(Pipeline, MeasuredGrfSwitchesThatLegToBottomUp) {
   EXPECT_EQ(r["moments"]["source"]["right_leg"][30], "measured_grf");
   EXPECT_EQ(r["moments"]["source"]["right_leg"][80], "kinematics_only");
   EXPECT_EQ(r["moments"]["source"]["left_leg"][30], "kinematics_only");
+
+  // A plate that reads no load writes no centre of pressure: a measured zero, not a gap. Here the
+  // right foot leaves its plate early in the second double support (57 % of the cycle), which the
+  // kinematics-only split would still load; in swing (80 %) it changes nothing.
+  for (std::size_t i = 0; i < pct.size(); ++i)
+    if ((pct[i] > 55 && pct[i] < 59) || (pct[i] > 78 && pct[i] < 82)) {
+      right["fx_n"][i] = 0.0;
+      right["fy_n"][i] = 0.0;
+      right["cop_rel_ankle_x_m"][i] = nullptr;
+      right["cop_rel_ankle_y_m"][i] = nullptr;
+    }
+  const json off = analyze({{"subject", subject()}, {"grf", {{"right", right}}}});
+  EXPECT_GT(r["grf"]["right"]["fy_n"][57].get<double>(), 50.0);  // the split's share
+  EXPECT_EQ(off["moments"]["source"]["right_leg"][57], "measured_grf");
+  EXPECT_NEAR(off["grf"]["right"]["fy_n"][57].get<double>(), 0.0, 1e-9);
+  EXPECT_EQ(off["moments"]["source"]["right_leg"][80], "measured_grf");
+  for (const char* j : {"ankle_r", "knee_r", "hip_r"})
+    EXPECT_NEAR(off["moments"]["inverse_dynamics"][j][80].get<double>(),
+                r["moments"]["inverse_dynamics"][j][80].get<double>(), 1e-9)
+        << j;
 }
 
 }  // namespace
