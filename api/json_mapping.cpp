@@ -500,7 +500,7 @@ FitOptions parse_fit(const json& j) {
                                        "crs2_lm, esch, isres");
   if (j.contains("local_algorithm"))
     f.local = choice<LocalAlgorithm>(j["local_algorithm"], at("local_algorithm"), parse_local,
-                                     "bobyqa, slsqp");
+                                     "bobyqa, slsqp, gauss_newton");
   return f;
 }
 

@@ -43,8 +43,10 @@ constexpr std::array<std::pair<GlobalAlgorithm, const char*>, 3> kGlobals{
     {{GlobalAlgorithm::kCrs2Lm, "crs2_lm"},
      {GlobalAlgorithm::kEsch, "esch"},
      {GlobalAlgorithm::kIsres, "isres"}}};
-constexpr std::array<std::pair<LocalAlgorithm, const char*>, 2> kLocals{
-    {{LocalAlgorithm::kBobyqa, "bobyqa"}, {LocalAlgorithm::kSlsqp, "slsqp"}}};
+constexpr std::array<std::pair<LocalAlgorithm, const char*>, 3> kLocals{
+    {{LocalAlgorithm::kBobyqa, "bobyqa"},
+     {LocalAlgorithm::kSlsqp, "slsqp"},
+     {LocalAlgorithm::kGaussNewton, "gauss_newton"}}};
 
 // The one-sided engagements by the motion they resist: at the ankle dorsiflexion and
 // plantarflexion, at the knee and hip flexion and extension.

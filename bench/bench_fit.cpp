@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
     cases.push_back({std::move(name), o});
   };
   add("local_slsqp", FitMethod::kLocal, [](FitOptions& o) { o.local = LocalAlgorithm::kSlsqp; });
+  add("local_gauss_newton", FitMethod::kLocal,
+      [](FitOptions& o) { o.local = LocalAlgorithm::kGaussNewton; });
   add("local_bobyqa", FitMethod::kLocal, [](FitOptions& o) { o.local = LocalAlgorithm::kBobyqa; });
   add("local_bobyqa_step5ms", FitMethod::kLocal, [](FitOptions& o) {
     o.local = LocalAlgorithm::kBobyqa;

@@ -1,6 +1,7 @@
 #include "moment_fit.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -163,25 +164,36 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
   return iv;
 }
 
-// One candidate: tracking cost (eq. 20) over both halves plus the effort term; stops once above
-// abort_at (hopeless candidates, as SCONE's MimicMeasure does).
+// One candidate's residuals, each passed to sink(value) -> keep going: the effort term's
+// sqrt(effort_w) M_j / mass per muscle joint, then per RK4 node of both halves and per link the
+// angle and rate errors (rad, rad/s). The tracking cost (eq. 20) is their sum of squares.
+template <class Sink>
+void visit_residuals(const Interval& iv, const TorqueRamp& M, double effort_w, double mass,
+                     ChainState& s, Sink&& sink) {
+  // The effort of the least-effort part only: the analysis's split is a given, not a choice.
+  const double root_w = std::sqrt(effort_w);
+  for (int j = 0; j < M.at0.size(); ++j)
+    if (iv.actuated[j] && !sink(root_w * (M.at0[j] - iv.split[j]) / mass)) return;
+  for (const Half* h : {&iv.fwd, &iv.bwd}) {
+    bool more = true;
+    integrate_interval(
+        h->setup, iv.q0, iv.qd0, M, s, [&](int j, const VecN& q, const VecN& qd, double) {
+          for (int i = 0; i < q.size() && more; ++i)
+            more = sink(q[i] - h->q_ref[j - 1][i]) && sink(qd[i] - h->qd_ref[j - 1][i]);
+          return more;
+        });
+    if (!more) return;
+  }
+}
+
+// The cost, stopping once above abort_at (hopeless candidates, as SCONE's MimicMeasure does).
 double interval_cost(const Interval& iv, const TorqueRamp& M, double effort_w, double mass,
                      double abort_at, ChainState& s) {
   double cost = 0;
-  // The effort of the least-effort part only: the analysis's split is a given, not a choice.
-  for (int j = 0; j < M.at0.size(); ++j)
-    if (iv.actuated[j]) {
-      const double m = (M.at0[j] - iv.split[j]) / mass;
-      cost += effort_w * m * m;
-    }
-  for (const Half* h : {&iv.fwd, &iv.bwd}) {
-    integrate_interval(
-        h->setup, iv.q0, iv.qd0, M, s, [&](int j, const VecN& q, const VecN& qd, double) {
-          cost += (q - h->q_ref[j - 1]).squaredNorm() + (qd - h->qd_ref[j - 1]).squaredNorm();
-          return std::isfinite(cost) && cost <= abort_at;
-        });
-    if (!(cost <= abort_at)) break;
-  }
+  visit_residuals(iv, M, effort_w, mass, s, [&](double r) {
+    cost += r * r;
+    return std::isfinite(cost) && cost <= abort_at;
+  });
   return std::isfinite(cost) ? cost : 1e30;
 }
 
@@ -281,6 +293,71 @@ bool run_stage(nlopt::algorithm alg, Objective& o, std::vector<double>& x,
   return r != nlopt::MAXEVAL_REACHED && r != nlopt::MAXTIME_REACHED && r > 0;
 }
 
+// The residuals at x, as the NLopt objective counts and stops them.
+Eigen::VectorXd residuals_at(Objective& o, const std::vector<double>& x) {
+  if (o.control->stop_requested()) throw nlopt::forced_stop();
+  std::vector<double> r;
+  visit_residuals(*o.iv, ramp(*o.iv, *o.base, x), o.effort_w, o.mass, *o.s, [&r](double v) {
+    r.push_back(v);
+    return true;
+  });
+  ++o.evaluations;
+  return Eigen::Map<const Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
+}
+
+// Gauss-Newton from x (updated in place) on the interval's residuals. They are all but linear in
+// x (x enters the integration as accelerations), so one Jacobian, by forward differences, serves
+// the following steps (a chord method); a step that does not lower the cost is retried with the
+// Jacobian at the current point, and if that fails too the cost is at its resolution. The
+// minimum-norm step leaves the double-support null space (directions the cost cannot see) alone.
+// Returns true if it stopped on the x tolerance, or at the resolution of the cost.
+bool gauss_newton_stage(Objective& o, std::vector<double>& x, const std::vector<double>& lo,
+                        const std::vector<double>& hi, long budget, double rate_scale) {
+  constexpr double kXtol = 1e-3;        // rad/s^2 (and rad/s^3), as the NLopt stages
+  constexpr double kDifference = 1e-4;  // forward-difference step, rad/s^2
+  const std::size_t p = x.size(), n = p / 2;
+  const long limit = o.evaluations + budget;
+  Eigen::VectorXd r = residuals_at(o, x);
+  double cost = r.squaredNorm();
+  if (!std::isfinite(cost)) return false;
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> jacobian;
+  jacobian.setThreshold(
+      1e-6);  // the loop's null space: rounding-level singular values (1e-9 lets them in)
+  const auto differentiate = [&]() {
+    Eigen::MatrixXd J(r.size(), static_cast<Eigen::Index>(p));
+    for (std::size_t i = 0; i < p; ++i) {
+      std::vector<double> xi = x;
+      const double h = kDifference * (i < n ? 1.0 : rate_scale);
+      xi[i] += h;
+      J.col(static_cast<Eigen::Index>(i)) = (residuals_at(o, xi) - r) / h;
+    }
+    jacobian.compute(J);
+  };
+  differentiate();
+  bool fresh = true;
+  while (o.evaluations < limit) {
+    const Eigen::VectorXd step = -jacobian.solve(r);
+    std::vector<double> next = x;
+    double largest = 0;
+    for (std::size_t i = 0; i < p; ++i) {
+      next[i] = std::clamp(x[i] + step[static_cast<Eigen::Index>(i)], lo[i], hi[i]);
+      largest = std::max(largest, std::abs(next[i] - x[i]));
+    }
+    if (largest <= kXtol) return true;
+    const Eigen::VectorXd r_next = residuals_at(o, next);
+    const double cost_next = r_next.squaredNorm();
+    if (cost_next < cost) {
+      x = next, r = r_next, cost = cost_next, fresh = false;
+      continue;
+    }
+    if (fresh) return true;  // the model's best step gains nothing: the cost's resolution
+    if (o.evaluations + static_cast<long>(p) >= limit) break;
+    differentiate();
+    fresh = true;
+  }
+  return false;
+}
+
 struct IntervalResult {
   FitSample sample;
   TorqueRamp M;  // chain order
@@ -312,15 +389,20 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
   };
   IntervalResult res;
   nlopt::srand(static_cast<unsigned long>(opt.seed) * 1000003UL + k);
-  const nlopt::algorithm local =
-      opt.local == LocalAlgorithm::kSlsqp ? nlopt::LD_SLSQP : nlopt::LN_BOBYQA;
+  const auto local_stage = [&](long stage_budget) {
+    if (opt.local == LocalAlgorithm::kGaussNewton)
+      return gauss_newton_stage(o, x, lo, hi, stage_budget, rate_scale);
+    const nlopt::algorithm local =
+        opt.local == LocalAlgorithm::kSlsqp ? nlopt::LD_SLSQP : nlopt::LN_BOBYQA;
+    return run_stage(local, o, x, lo, hi, stage_budget, opt, false);
+  };
   constexpr double kLocalBox = 100.0;  // rad/s^2 around the start
   switch (opt.method) {
     case FitMethod::kNone:
       break;
     case FitMethod::kLocal:
       box(kLocalBox);
-      res.converged = run_stage(local, o, x, lo, hi, budget, opt, false);
+      res.converged = local_stage(budget);
       break;
     case FitMethod::kGa:  // no inverse-dynamics information: search accelerations from rest
       o.base = &iv.M_comp;
@@ -331,7 +413,7 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
       box(opt.hybrid_box_rad_s2);
       run_stage(global_algorithm(opt.global), o, x, lo, hi, budget / 2, opt, true);
       box(kLocalBox);
-      res.converged = run_stage(local, o, x, lo, hi, budget - o.evaluations, opt, false);
+      res.converged = local_stage(budget - o.evaluations);
       break;
   }
   res.M = ramp(iv, *o.base, x);

@@ -3,11 +3,12 @@
 // simulation of the constrained EOM must track the reference segment angles and angular velocities.
 //
 // Parameterisation (per-interval shooting, well posed): the cycle is cut into one short interval
-// per output sample k, [t_k - dt/2, t_k + dt/2]; each starts from the reference state, holds the
-// chain's joint torques constant, and is integrated with fixed-step RK4. Its cost is
+// per output sample k, [t_k - dt/2, t_k + dt/2]; each starts from the reference state, lets the
+// chain's joint torques ramp linearly, and is integrated with fixed-step RK4. Its cost is
 //   F_k = sum over RK4 nodes and links of (q_s - q_ref)^2 + (q_s' - q_ref')^2      [rad, rad/s]
 //       + effort_weight * sum over the six joints of (M_j / body mass)^2            [(N m/kg)^2]
-// The effort term resolves the double-support null space (loop torques that move nothing).
+// The double-support null space (loop torques that move nothing) is projected out of every
+// candidate, so the effort term is optional (default 0: once converged it is a bias).
 // Intervals are independent, so they run on all threads with per-thread workspaces.
 #include <array>
 #include <atomic>
@@ -27,17 +28,18 @@ namespace og {
 
 enum class FitMethod { kNone, kLocal, kGa, kHybrid };
 enum class GlobalAlgorithm { kCrs2Lm, kEsch, kIsres };  // NLopt GN_CRS2_LM, GN_ESCH, GN_ISRES
-enum class LocalAlgorithm { kBobyqa, kSlsqp };          // NLopt LN_BOBYQA, LD_SLSQP (FD gradient)
+// NLopt LN_BOBYQA, LD_SLSQP (forward-difference gradient); Gauss-Newton on the residuals.
+enum class LocalAlgorithm { kBobyqa, kSlsqp, kGaussNewton };
 
 struct FitOptions {
-  FitMethod method = FitMethod::kLocal;             // the fastest at equal quality (bench/)
-  GlobalAlgorithm global = GlobalAlgorithm::kEsch;  // the best tracking of the three (bench/)
-  LocalAlgorithm local = LocalAlgorithm::kSlsqp;    // the fastest at equal quality (bench/)
+  FitMethod method = FitMethod::kLocal;                 // the fastest at equal quality (bench/)
+  GlobalAlgorithm global = GlobalAlgorithm::kEsch;      // the best tracking of the three (bench/)
+  LocalAlgorithm local = LocalAlgorithm::kGaussNewton;  // the fastest and best tracking (bench/)
   unsigned seed = 1;
   long max_evaluations = 100000;  // over the whole cycle, all intervals together
   int population = 0;             // 0: NLopt's default for the algorithm
   double step_s = 0.0025;         // RK4 step (rounded so an interval has an even number of steps)
-  double effort_weight = 1e-6;
+  double effort_weight = 0.0;  // (N m/kg)^-2; the projection below already resolves the null space
   // The search runs over generalised-acceleration offsets x (rad/s^2), M = base + S^-1 B x:
   // ga starts from gravity/Coriolis compensation (base) and searches |x| < global_bound;
   // hybrid searches |x| < hybrid_box around inverse dynamics, then polishes locally.

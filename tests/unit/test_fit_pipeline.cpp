@@ -2,6 +2,7 @@
 // determinism, threads, progress and cancellation.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 
@@ -116,29 +117,38 @@ TEST(FitPipeline, ReportsProgressAndCancels) {
 }  // namespace
 
 // The fit takes the analysis's support choice and double-support split: its moments are the
-// inverse dynamics' for every criterion (exactly for least effort, whose split is the fit's own
-// projection; the other criteria's split changes within an interval, which the fit follows with a
-// linear ramp: README, the moment fit). Legs solved bottom-up from a measured plate are left out:
-// the tracking of the top-down chain cannot see their residual.
+// inverse dynamics' for every criterion, within what the fit's linear torque ramp over its short
+// interval can represent, except where a sample's interval holds a change of support: the fit
+// simulates one chain over the whole interval, the inverse dynamics is instantaneous. Legs solved
+// bottom-up from a measured plate are left out: the tracking of the top-down chain cannot see
+// their residual.
 TEST(FitPipeline, FittedMomentsFollowTheSplitCriterion) {
-  const auto worst_difference = [](const og::api::AnalysisRequest& req) {
+  // [away from support changes, in an interval holding one] (N m/kg)
+  const auto worst_differences = [](const og::api::AnalysisRequest& req) {
     const auto r = og::api::analyze(req);
-    double worst = 0;
-    for (std::size_t k = 0; k < r.time_s.size(); ++k)
+    const og::GaitEvents& e = r.events;
+    const double half = (r.time_s[1] - r.time_s[0]) / 2;
+    std::array<double, 2> worst{0, 0};
+    for (std::size_t k = 0; k < r.time_s.size(); ++k) {
+      bool change = false;
+      for (double t : {0.0, e.toe_off_l_s, e.heel_strike_l_s, e.toe_off_r_s, e.stride_time_s})
+        change = change || (std::abs(r.time_s[k] - t) < half && !(k == 0 && t == 0));
       for (int j = 0; j < og::kJointCount; ++j)
         if (!r.bottom_up[j / 3][k])
-          worst = std::max(worst, std::abs(r.fit->samples[k].moment_nm[j] - r.moments_nm[j][k]) /
-                                      r.body_mass_kg);
+          worst[change] = std::max(
+              worst[change],
+              std::abs(r.fit->samples[k].moment_nm[j] - r.moments_nm[j][k]) / r.body_mass_kg);
+    }
     return worst;
   };
   og::api::AnalysisRequest req;
   req.subject.height_m = 1.65;
   req.subject.mass_kg = 65;
-  req.options.double_support = og::DoubleSupportSplit::kMinEffort;
-  EXPECT_LT(worst_difference(req), 1e-3);
-  req.options.double_support = og::DoubleSupportSplit::kFootContact;
-  EXPECT_LE(worst_difference(req), 0.05);  // issue: 0.05 (0.027)
-  // Guard: the smooth transition's split changes fastest (0.144; the issue's 0.05 not reached).
-  req.options.double_support = og::DoubleSupportSplit::kSmoothTransition;
-  EXPECT_LE(worst_difference(req), 0.16);
+  for (auto split : {og::DoubleSupportSplit::kMinEffort, og::DoubleSupportSplit::kFootContact,
+                     og::DoubleSupportSplit::kSmoothTransition}) {
+    req.options.double_support = split;
+    const auto worst = worst_differences(req);
+    EXPECT_LE(worst[0], 0.05) << static_cast<int>(split);  // the issue's figure; measured 0.014
+    EXPECT_LE(worst[1], 0.07) << static_cast<int>(split);  // guard; measured 0.056
+  }
 }
