@@ -305,14 +305,36 @@ Eigen::VectorXd residuals_at(Objective& o, const std::vector<double>& x) {
   return Eigen::Map<const Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
 }
 
+// Per residual (visit_residuals' order), its response to a rate variable over its response to the
+// acceleration variable of the same link. Over an interval this short the chain is an
+// acceleration-driven double integrator to first order: an offset a gives q a tau^2 / 2 and
+// q' a tau, a ramp a tau gives q a tau^3 / 6 and q' a tau^2 / 2 (tau from the centre, signed), so
+// the ratios are tau / 3 and tau / 2; the effort term sees no rate.
+Eigen::VectorXd rate_response_factors(const Interval& iv) {
+  std::vector<double> f;
+  for (bool actuated : iv.actuated)
+    if (actuated) f.push_back(0.0);
+  for (const Half* h : {&iv.fwd, &iv.bwd})
+    for (int j = 1; j <= h->setup.steps; ++j) {
+      const double tau = j * h->setup.step_s;
+      for (int i = 0; i < h->setup.chain->size(); ++i) {
+        f.push_back(tau / 3);
+        f.push_back(tau / 2);
+      }
+    }
+  return Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
+}
+
 // Gauss-Newton from x (updated in place) on the interval's residuals. They are all but linear in
-// x (x enters the integration as accelerations), so one Jacobian, by forward differences, serves
-// the following steps (a chord method); a step that does not lower the cost is retried with the
-// Jacobian at the current point, and if that fails too the cost is at its resolution. The
-// minimum-norm step leaves the double-support null space (directions the cost cannot see) alone.
-// Returns true if it stopped on the x tolerance, or at the resolution of the cost.
+// x (x enters the integration as accelerations), so one Jacobian serves the following steps (a
+// chord method): forward differences in the acceleration variables, and the rate variables'
+// columns from those (rate_response_factors), exact enough since the steps correct it; a step that
+// does not lower the cost is retried with the Jacobian at the current point, and if that fails too
+// the cost is at its resolution. The minimum-norm step leaves the double-support null space
+// (directions the cost cannot see) alone. Returns true if it stopped on the x tolerance, or at the
+// resolution of the cost.
 bool gauss_newton_stage(Objective& o, std::vector<double>& x, const std::vector<double>& lo,
-                        const std::vector<double>& hi, long budget, double rate_scale) {
+                        const std::vector<double>& hi, long budget) {
   constexpr double kXtol = 1e-3;        // rad/s^2 (and rad/s^3), as the NLopt stages
   constexpr double kDifference = 1e-4;  // forward-difference step, rad/s^2
   const std::size_t p = x.size(), n = p / 2;
@@ -321,15 +343,17 @@ bool gauss_newton_stage(Objective& o, std::vector<double>& x, const std::vector<
   double cost = r.squaredNorm();
   if (!std::isfinite(cost)) return false;
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> jacobian;
-  jacobian.setThreshold(
-      1e-6);  // the loop's null space: rounding-level singular values (1e-9 lets them in)
+  // The loop's null space has rounding-level singular values; a threshold of 1e-9 lets them in.
+  jacobian.setThreshold(1e-6);
+  const Eigen::VectorXd to_rate = rate_response_factors(*o.iv);
   const auto differentiate = [&]() {
     Eigen::MatrixXd J(r.size(), static_cast<Eigen::Index>(p));
-    for (std::size_t i = 0; i < p; ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       std::vector<double> xi = x;
-      const double h = kDifference * (i < n ? 1.0 : rate_scale);
-      xi[i] += h;
-      J.col(static_cast<Eigen::Index>(i)) = (residuals_at(o, xi) - r) / h;
+      xi[i] += kDifference;
+      const auto col = static_cast<Eigen::Index>(i);
+      J.col(col) = (residuals_at(o, xi) - r) / kDifference;
+      J.col(col + static_cast<Eigen::Index>(n)) = to_rate.cwiseProduct(J.col(col));
     }
     jacobian.compute(J);
   };
@@ -391,7 +415,7 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
   nlopt::srand(static_cast<unsigned long>(opt.seed) * 1000003UL + k);
   const auto local_stage = [&](long stage_budget) {
     if (opt.local == LocalAlgorithm::kGaussNewton)
-      return gauss_newton_stage(o, x, lo, hi, stage_budget, rate_scale);
+      return gauss_newton_stage(o, x, lo, hi, stage_budget);
     const nlopt::algorithm local =
         opt.local == LocalAlgorithm::kSlsqp ? nlopt::LD_SLSQP : nlopt::LN_BOBYQA;
     return run_stage(local, o, x, lo, hi, stage_budget, opt, false);
