@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "chain_evaluation.hpp"
+#include "joints.hpp"
 #include "newton_euler.hpp"
 #include "passive_element.hpp"
 
@@ -14,6 +15,9 @@ namespace og {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Below this vertical load a foot's centre of pressure is not reported: 2 % of body weight.
+double min_load_n(const Model& model) { return 0.02 * model.body.mass_kg * kGravity; }
 
 SegmentId shank_of(Side s) { return s == Side::kRight ? kShankR : kShankL; }
 SegmentId thigh_of(Side s) { return s == Side::kRight ? kThighR : kThighL; }
@@ -63,6 +67,65 @@ VecN end_generalised_force(const ChainEvaluation& e, const Vec2& f, const Vec2& 
   return g;
 }
 
+// The root foot's centre of pressure relative to its ankle from the root moment M_0 and the root
+// foot's load (docs/model.md §4); NaN below min_load_n.
+double root_cop_rel_ankle_m(const Model& model, const ChainEvaluation& e, const KinematicSample& ks,
+                            Side root, const Vec2& f_root, double root_moment_nm) {
+  if (!(f_root.y() > min_load_n(model))) return kNaN;
+  if (model.preset == Preset::kFoot7) return -e.s.joint_pos[1].x() + root_moment_nm / f_root.y();
+  // paper6, a massless foot about the pinned ankle: (cop - ankle) x F = M_1
+  const double th = ks.q[foot_of(root)];
+  const double floor_y =
+      std::min(rotate(th, model.body.foot.heel_m).y(), rotate(th, model.body.foot.toe_m).y());
+  return (root_moment_nm + floor_y * f_root.x()) / f_root.y();
+}
+
+// Top-down through the chosen chain: its joint torques Q = B q'' - c less the end foot's load,
+// as clinical moments; each foot's GRF, the root's CoP from the root moment, the end's where it
+// is given; where the split is free, how each moment moves with the end force.
+InverseDynamicsSample top_down(const Model& model, const ChainEvaluation& e,
+                               const KinematicSample& ks, const SupportChoice& support) {
+  const Chain& chain = *e.chain;
+  const Side root = support.root, end = other(root);
+  const bool ds = support.loop_closed;
+  VecN Q = e.s.B * e.qdd - e.s.c;
+  if (ds) Q -= end_generalised_force(e, support.end_force_n, support.end_point_m);
+  const VecN M = moments_from_generalised(Q);
+
+  InverseDynamicsSample r;
+  r.root = root;
+  r.pivot = chain.pivot;
+  r.loop_closed = ds;
+  clinical_moments(chain, M, [&](int j) -> double& { return r.moment_nm[j]; });
+  r.total_grf_n = e.total;
+  r.joint_angle_rad = clinical_joint_angles(ks.q);
+  if (support.split_free) {
+    r.split_free = true;
+    for (int k = 0; k < 2; ++k)
+      clinical_moments(chain, moments_from_generalised(-e.s.J.row(k).transpose()),
+                       [&](int j) -> double& { return r.split_sensitivity(j, k); });
+  }
+  r.grf_n[static_cast<int>(end)] = support.end_force_n;
+  r.grf_n[static_cast<int>(root)] = e.total - support.end_force_n;
+  r.cop_rel_ankle_x_m[static_cast<int>(root)] =
+      root_cop_rel_ankle_m(model, e, ks, root, r.grf_n[static_cast<int>(root)], M[0]);
+  r.cop_rel_ankle_x_m[static_cast<int>(end)] =
+      ds && support.end_force_n.y() > min_load_n(model) ? support.end_point_m.x() : kNaN;
+  return r;
+}
+
+// A leg with a measured ground reaction: its moments bottom-up from it, its GRF and CoP the
+// measured ones.
+void replace_by_bottom_up(const Model& model, const ChainEvaluation& e, const KinematicSample& ks,
+                          Side side, const MeasuredContact& m, InverseDynamicsSample& r) {
+  const auto leg = bottom_up_leg(model, e, ks, side, m);
+  const int base = joint_index(JointKind::kAnkle, side);
+  for (int k = 0; k < 3; ++k) r.moment_nm[base + k] = leg[k];
+  r.bottom_up[static_cast<int>(side)] = true;
+  r.grf_n[static_cast<int>(side)] = m.force_n;
+  r.cop_rel_ankle_x_m[static_cast<int>(side)] = m.cop_rel_ankle_m.x();
+}
+
 }  // namespace
 
 std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const GaitKinematics& kin,
@@ -78,7 +141,6 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
   if (samples.size() != times.size())
     throw std::invalid_argument("inverse dynamics: one kinematic sample per time");
   const auto ph = phases(kin.events());
-  const double min_load_n = 0.02 * model.body.mass_kg * kGravity;
   std::vector<InverseDynamicsSample> out;
   out.reserve(times.size());
   ChainEvaluation e;
@@ -90,72 +152,12 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
     const MeasuredGrf measured = opt.measured ? opt.measured(t) : MeasuredGrf{};
     const SupportChoice support =
         choose_support(model, ks, phase, t, opt.split, measured, source, e);
-    const Side root = support.root;
-    const bool ds = support.loop_closed;
-    const bool free_split = support.split_free;
-    const Vec2 end_force = support.end_force_n;
-    const Vec2 end_point = support.end_point_m;
-    const Chain& chain = *e.chain;
-    const int n = chain.size();
-    const Side end = other(root);
-    VecN Q = e.s.B * e.qdd - e.s.c;
-    if (ds) Q -= end_generalised_force(e, end_force, end_point);
-    const VecN M = moments_from_generalised(Q);
-
-    InverseDynamicsSample r;
+    InverseDynamicsSample r = top_down(model, e, ks, support);
     r.time_s = t;
     r.phase = phase.kind;
-    r.root = root;
-    r.pivot = chain.pivot;
-    r.loop_closed = ds;
-    for (int j = 0; j < n; ++j) {
-      const auto& L = chain.links[j];
-      if (L.joint != JointKind::kGround)
-        r.moment_nm[joint_index(L.joint, L.joint_side)] = L.clinical_sign * M[j];
-    }
-    r.total_grf_n = e.total;
-    r.joint_angle_rad = clinical_joint_angles(ks.q);
-    if (free_split) {
-      r.split_free = true;
-      for (int k = 0; k < 2; ++k) {
-        const VecN dM = moments_from_generalised(-e.s.J.row(k).transpose());
-        for (int j = 0; j < n; ++j) {
-          const auto& L = chain.links[j];
-          if (L.joint != JointKind::kGround)
-            r.split_sensitivity(joint_index(L.joint, L.joint_side), k) = L.clinical_sign * dM[j];
-        }
-      }
-    }
-    r.grf_n[static_cast<int>(end)] = end_force;
-    r.grf_n[static_cast<int>(root)] = e.total - end_force;
-
-    // Centre of pressure of the root foot from the root moment (docs/model.md §4).
-    const Vec2 f_root = r.grf_n[static_cast<int>(root)];
-    double cop_root = kNaN;
-    if (f_root.y() > min_load_n) {
-      if (model.preset == Preset::kFoot7) {
-        cop_root = -e.s.joint_pos[1].x() + M[0] / f_root.y();
-      } else {  // massless foot about the pinned ankle: (cop - ankle) x F = M_1
-        const double th = ks.q[foot_of(root)];
-        const double floor_y =
-            std::min(rotate(th, model.body.foot.heel_m).y(), rotate(th, model.body.foot.toe_m).y());
-        cop_root = (M[0] + floor_y * f_root.x()) / f_root.y();
-      }
-    }
-    r.cop_rel_ankle_x_m[static_cast<int>(root)] = cop_root;
-    r.cop_rel_ankle_x_m[static_cast<int>(end)] =
-        ds && end_force.y() > min_load_n ? end_point.x() : kNaN;
-
-    for (Side side : {Side::kRight, Side::kLeft}) {
-      const auto& m = measured[static_cast<int>(side)];
-      if (!m) continue;
-      const auto leg = bottom_up_leg(model, e, ks, side, *m);
-      const int base = joint_index(JointKind::kAnkle, side);
-      for (int k = 0; k < 3; ++k) r.moment_nm[base + k] = leg[k];
-      r.bottom_up[static_cast<int>(side)] = true;
-      r.grf_n[static_cast<int>(side)] = m->force_n;
-      r.cop_rel_ankle_x_m[static_cast<int>(side)] = m->cop_rel_ankle_m.x();
-    }
+    for (Side side : {Side::kRight, Side::kLeft})
+      if (const auto& m = measured[static_cast<int>(side)])
+        replace_by_bottom_up(model, e, ks, side, *m, r);
     out.push_back(r);
   }
   return out;

@@ -139,17 +139,8 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
   iv.split = VecN::Zero(n);
   iv.split_rate = VecN::Zero(n);
   if (constrained && support) {
-    const auto in_chain_order = [&](const InverseDynamicsSample& ref) {
-      VecN M = VecN::Zero(n);  // the analysis's active moments in chain order
-      for (int j = 0; j < n; ++j)
-        if (iv.actuated[j]) {
-          const Link& L = chain.links[j];
-          M[j] = L.clinical_sign * ref.moment_nm[joint_index(L.joint, L.joint_side)];
-        }
-      return M;
-    };
     const MatN null_space = MatN::Identity(n, n) - iv.Pi;
-    iv.split = null_space * (in_chain_order(*support) - spring);
+    iv.split = null_space * (chain_moments(chain, support->moment_nm) - spring);
     // The split changes within the interval as the analysis's does: its rate from the
     // neighbouring samples on the same support (one-sided next to a change of support).
     const auto same = [&](const InverseDynamicsSample* s) {
@@ -158,8 +149,9 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
     const InverseDynamicsSample* a = same(neighbours.first) ? neighbours.first : support;
     const InverseDynamicsSample* b = same(neighbours.second) ? neighbours.second : support;
     if (b->time_s > a->time_s)
-      iv.split_rate =
-          null_space * (in_chain_order(*b) - in_chain_order(*a)) / (b->time_s - a->time_s);
+      iv.split_rate = null_space *
+                      (chain_moments(chain, b->moment_nm) - chain_moments(chain, a->moment_nm)) /
+                      (b->time_s - a->time_s);
   }
   return iv;
 }
@@ -444,10 +436,7 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
   FitSample& out = res.sample;
   out.evaluations = o.evaluations;
   out.cost = interval_cost(iv, res.M, opt.effort_weight, mass, 1e300, s);
-  for (int j = 0; j < n; ++j)
-    if (chain.links[j].joint != JointKind::kGround)
-      out.moment_nm[joint_index(chain.links[j].joint, chain.links[j].joint_side)] =
-          chain.links[j].clinical_sign * res.M.at0[j];
+  clinical_moments(chain, res.M.at0, [&](int i) -> double& { return out.moment_nm[i]; });
   // Ground reaction of the fitted torques at the sample (the multipliers of eq. 14).
   ForwardStep f;
   forward_accelerations(chain, iv.q0, iv.qd0, res.M.at0 + spring_torques(iv.fwd.setup, iv.q0, 0),

@@ -51,7 +51,21 @@ struct PassiveElement {
 struct JointAngleSegments {
   SegmentId plus, minus;
 };
-JointAngleSegments joint_angle_segments(JointKind joint, Side side);
+constexpr JointAngleSegments joint_angle_segments(JointKind joint, Side side) {
+  const bool right = side == Side::kRight;
+  const SegmentId thigh = right ? kThighR : kThighL, shank = right ? kShankR : kShankL,
+                  foot = right ? kFootR : kFootL;
+  switch (joint) {
+    case JointKind::kKnee:
+      return {thigh, shank};
+    case JointKind::kHip:
+      return {thigh, kTrunk};
+    case JointKind::kAnkle:
+    case JointKind::kGround:
+      break;
+  }
+  return {foot, shank};
+}
 
 // The six clinical joint angles (kJointNames order) from the seven segment angles.
 std::array<double, 6> clinical_joint_angles(const std::array<double, kSegmentCount>& q);
