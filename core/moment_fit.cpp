@@ -486,20 +486,23 @@ void forward_check(const Interval& prev, const TorqueRamp& M_prev, const Interva
     out.q_sim[cc.links[i].segment] = q[i], out.qd_sim[cc.links[i].segment] = qd[i];
 }
 
-}  // namespace
-
-FitResult fit_moments(const Model& model, const GaitEvents& events, const KinematicSource& kin,
-                      const std::vector<double>& times, const FitOptions& opt,
-                      const RunControl& control) {
-  const auto start = std::chrono::steady_clock::now();
+// Every sample's interval prepared and solved, on the control's threads; one more interval, one
+// sample before the first, at [times.size()], where the forward check starts. Throws
+// FitCancelled when the control stops it.
+void solve_all_intervals(const Model& model, const GaitEvents& events, const KinematicSource& kin,
+                         const std::vector<double>& times, const FitOptions& opt,
+                         const RunControl& control, std::vector<Interval>& intervals,
+                         std::vector<IntervalResult>& results) {
   const auto ph = phases(events);
   const double stride = events.stride_time_s;
   const std::size_t count = times.size();
   const double dt = count > 1 ? times[1] - times[0] : stride;
   const long budget = std::max<long>(1, opt.max_evaluations / static_cast<long>(count));
-  // [count]: one more interval, one sample before the first, where the forward check starts.
-  std::vector<IntervalResult> results(count + 1);
-  std::vector<Interval> intervals(count + 1);
+  results.assign(count + 1, {});
+  intervals.assign(count + 1, {});
+  const auto support_at = [&](std::size_t i) {
+    return opt.support && i < count ? &(*opt.support)[i] : nullptr;
+  };
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> stopped{false};
   std::mutex progress_mutex;
@@ -513,13 +516,8 @@ FitResult fit_moments(const Model& model, const GaitEvents& events, const Kinema
       }
       try {
         const double tc = k < count ? times[k] : times[0] - dt;
-        const InverseDynamicsSample* support =
-            opt.support && k < count ? &(*opt.support)[k] : nullptr;
-        const auto at = [&](std::size_t i) {
-          return opt.support && i < count ? &(*opt.support)[i] : nullptr;
-        };
-        const std::pair neighbours{k > 0 ? at(k - 1) : nullptr, at(k + 1)};
-        intervals[k] = prepare(model, kin, ph, stride, tc, dt, opt, support, neighbours, s);
+        const std::pair neighbours{k > 0 ? support_at(k - 1) : nullptr, support_at(k + 1)};
+        intervals[k] = prepare(model, kin, ph, stride, tc, dt, opt, support_at(k), neighbours, s);
         results[k] = solve_interval(model, intervals[k], k, opt, control, budget, s);
       } catch (const nlopt::forced_stop&) {
         stopped = true;
@@ -539,31 +537,32 @@ FitResult fit_moments(const Model& model, const GaitEvents& events, const Kinema
   worker();
   for (auto& t : pool) t.join();
   if (stopped) throw FitCancelled(!control.cancelled());
+}
 
-  // Forward check from sample to sample (the first from the extra interval before it).
+// The result with its honest tracking figures: from each sample forward to the next with the
+// fitted torques (the first from the extra interval before it), RMS against the reference.
+FitResult check_tracking(const KinematicSource& kin, const std::vector<double>& times,
+                         const std::vector<Interval>& intervals,
+                         std::vector<IntervalResult>& results) {
+  const std::size_t count = times.size();
   FitResult r;
   ChainState s;
   std::array<double, kSegmentCount> sq_a{}, sq_v{};
   std::array<int, kSegmentCount> nodes{};
-  const auto ref_at = [&](std::size_t k) { return kin(times[k]); };
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t p = k == 0 ? count : k - 1;
-    const TorqueRamp& M_prev = results[p].M;
-    forward_check(intervals[p], M_prev, intervals[k], results[k].M, s, results[k].sample,
+    forward_check(intervals[p], results[p].M, intervals[k], results[k].M, s, results[k].sample,
                   r.max_constraint_drift_m);
-    const KinematicSample ref = ref_at(k);
+    const KinematicSample ref = kin(times[k]);
     for (int seg = 0; seg < kSegmentCount; ++seg) {
       if (!std::isfinite(results[k].sample.q_sim[seg])) continue;
       sq_a[seg] += std::pow(deg(results[k].sample.q_sim[seg] - ref.q[seg]), 2);
       sq_v[seg] += std::pow(deg(results[k].sample.qd_sim[seg] - ref.qd[seg]), 2);
       ++nodes[seg];
     }
-  }
-  for (std::size_t k = 0; k < count; ++k) {
-    const auto& ir = results[k];
-    r.samples.push_back(ir.sample);
-    r.evaluations += ir.sample.evaluations;
-    r.converged = r.converged && ir.converged;
+    r.samples.push_back(results[k].sample);
+    r.evaluations += results[k].sample.evaluations;
+    r.converged = r.converged && results[k].converged;
   }
   double all_a = 0, all_v = 0;
   int all_n = 0;
@@ -576,6 +575,19 @@ FitResult fit_moments(const Model& model, const GaitEvents& events, const Kinema
   }
   r.rms_angle_deg = all_n ? std::sqrt(all_a / all_n) : 0;
   r.rms_velocity_deg_s = all_n ? std::sqrt(all_v / all_n) : 0;
+  return r;
+}
+
+}  // namespace
+
+FitResult fit_moments(const Model& model, const GaitEvents& events, const KinematicSource& kin,
+                      const std::vector<double>& times, const FitOptions& opt,
+                      const RunControl& control) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Interval> intervals;
+  std::vector<IntervalResult> results;
+  solve_all_intervals(model, events, kin, times, opt, control, intervals, results);
+  FitResult r = check_tracking(kin, times, intervals, results);
   r.wall_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return r;
