@@ -35,21 +35,36 @@ double rms_over(const std::vector<double>& t, const Interval& in, const std::vec
 }
 
 // Right-leg moments (N m/kg) and right-foot GRF (BW) of one method against Winter's.
+// The right leg's moments and ground reaction at Winter's sample times.
+struct RightLeg {
+  std::array<std::vector<double>, 3> moment_nm;  // ankle, knee, hip
+  std::vector<double> fx_n, fy_n;
+};
+
+RightLeg right_leg(const Model& model, const GaitKinematics& kin, const std::vector<double>& t,
+                   const InverseDynamicsOptions& opt) {
+  RightLeg leg;
+  for (const auto& s : inverse_dynamics(model, kin, t, opt)) {
+    for (int j = 0; j < 3; ++j) leg.moment_nm[j].push_back(s.moment_nm[j]);
+    leg.fx_n.push_back(s.grf_n[0].x());
+    leg.fy_n.push_back(s.grf_n[0].y());
+  }
+  return leg;
+}
+
 void compare(std::vector<ValidationFigure>& out, const Setting& set, const std::string& interval,
-             const Interval& in, const std::vector<double>& t,
-             const std::array<std::vector<double>, 3>& moment_nm, const std::vector<double>& fx_n,
-             const std::vector<double>& fy_n, bool with_grf) {
+             const Interval& in, const std::vector<double>& t, const RightLeg& leg, bool with_grf) {
   const DefaultGait& g = default_gait();
   const double bw = g.mass_kg * kGravity;
   const char* names[3] = {"ankle_r", "knee_r", "hip_r"};
   for (int j = 0; j < 3; ++j) {
     ValidationFigure f{set.model, set.method, interval, names[j], 0, "N m/kg", 0};
-    f.rms = rms_over(t, in, moment_nm[j], g.ref_moment_nm[j], f.samples) / g.mass_kg;
+    f.rms = rms_over(t, in, leg.moment_nm[j], g.ref_moment_nm[j], f.samples) / g.mass_kg;
     out.push_back(f);
   }
   if (!with_grf) return;
-  const std::pair<const char*, const std::vector<double>*> grf[2] = {{"grf_r_fx", &fx_n},
-                                                                     {"grf_r_fy", &fy_n}};
+  const std::pair<const char*, const std::vector<double>*> grf[2] = {{"grf_r_fx", &leg.fx_n},
+                                                                     {"grf_r_fy", &leg.fy_n}};
   for (const auto& [name, series] : grf) {
     ValidationFigure f{set.model, set.method, interval, name, 0, "BW", 0};
     const auto& ref = std::string(name) == "grf_r_fx" ? g.ref_fx_n : g.ref_fy_n;
@@ -87,8 +102,7 @@ void data_baseline(std::vector<ValidationFigure>& out, const Body& body, const I
             thigh_r = load("thigh_r", &body.thigh, kThighR),
             shank_r = load("shank_r", &body.shank, kShankR),
             foot_r = load("foot_r", &body.foot.body, kFootR);
-  std::array<std::vector<double>, 3> m;
-  std::vector<double> fx, fy;
+  RightLeg leg;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const auto motion = [&](const Seg& s) {
       return SegmentMotion{s.body->mass_kg, s.body->inertia_kgm2, Vec2(s.x[i], s.y[i]),
@@ -115,14 +129,13 @@ void data_baseline(std::vector<ValidationFigure>& out, const Body& body, const I
         motion(shank_r), knee_r, {-on_thigh_r.force_n, -on_thigh_r.moment_nm}, ankle_r);
     const auto& fr = motion(foot_r);
     const Vec2 ground = fr.mass_kg * (fr.com_acc_m_s2 + Vec2(0, kGravity)) + on_shank_r.force_n;
-    m[0].push_back(on_shank_r.moment_nm);   // on the shank at the ankle: plantarflexor +
-    m[1].push_back(-on_thigh_r.moment_nm);  // on the shank at the knee: extensor +
-    m[2].push_back(on_hat.moment_nm);       // on the pelvis at the right hip: extensor +
-    fx.push_back(ground.x());
-    fy.push_back(ground.y());
+    leg.moment_nm[0].push_back(on_shank_r.moment_nm);  // on the shank at the ankle: plantarflexor +
+    leg.moment_nm[1].push_back(-on_thigh_r.moment_nm);  // on the shank at the knee: extensor +
+    leg.moment_nm[2].push_back(on_hat.moment_nm);  // on the pelvis at the right hip: extensor +
+    leg.fx_n.push_back(ground.x());
+    leg.fy_n.push_back(ground.y());
   }
-  compare(out, {"winter_a3_data", "top_down_a3"}, "right_single_support", in_ss, t, m, fx, fy,
-          true);
+  compare(out, {"winter_a3_data", "top_down_a3"}, "right_single_support", in_ss, t, leg, true);
 }
 
 // Winter's force plate under his right foot, as inverse dynamics takes it.
@@ -158,6 +171,90 @@ Model calibrated_model(const Body& body, Preset preset, const GaitKinematics& ki
                     preset);
 }
 
+// The kinematics of the ablation: what each idea buys, one added at a time to rigid segments: the
+// root pinned (no hip path), one hip path for everything (the right one), both hips with the HAT
+// on the right one, the HAT vertically on the pelvis centre; then the segments stretching as
+// their markers do (`full`, the default).
+struct Ablation {
+  GaitKinematics full, pinned, one_hip, rigid, hat_on_right;
+  Ablation(const DefaultGait& g, double cutoff_hz)
+      : full(g.angles, g.events, cutoff_hz),
+        pinned(without_hips(rigid_angles(g.angles), true), g.events, cutoff_hz),
+        one_hip(without_hips(rigid_angles(g.angles), false), g.events, cutoff_hz),
+        rigid(rigid_angles(g.angles), g.events, cutoff_hz),
+        hat_on_right(rigid_angles(g.angles), g.events, cutoff_hz, HatPath::kRightHip) {}
+
+  static SegmentAngles rigid_angles(SegmentAngles a) {
+    for (auto& len : a.marker_length_m) len.clear();
+    return a;
+  }
+  // Without the left hip's path, and with both_hips without the right one's as well.
+  static SegmentAngles without_hips(SegmentAngles a, bool both_hips) {
+    a.hip_l_x_m.clear();
+    a.hip_l_y_m.clear();
+    if (both_hips) a.hip_x_m.clear(), a.hip_y_m.clear();
+    return a;
+  }
+};
+
+// The windows of Winter's right leg the figures are taken over.
+struct Windows {
+  Interval stance, swing, single, dbl;
+  explicit Windows(const GaitEvents& e)
+      : stance([e](double x) { return x < e.toe_off_r_s; }),
+        swing([e](double x) { return x >= e.toe_off_r_s; }),
+        single([e](double x) { return x >= e.toe_off_l_s && x < e.heel_strike_l_s; }),
+        dbl([e](double x) {
+          return x < e.toe_off_l_s || (x >= e.heel_strike_l_s && x < e.toe_off_r_s);
+        }) {}
+};
+
+void validate_preset(Preset preset, const Body& body, const Ablation& kins, const Windows& w,
+                     std::vector<ValidationFigure>& out) {
+  const auto& t = default_gait().angles.time_s;
+  const Model table_model = make_model(body, preset);
+  const Model model = calibrated_model(body, preset, kins.full),
+              rigid_model = calibrated_model(body, preset, kins.rigid);
+  const std::string name = preset_name(preset);
+  const auto swing_and_single = [&](const Setting& set, const RightLeg& leg) {
+    compare(out, set, "right_swing", w.swing, t, leg, false);
+    compare(out, set, "right_single_support", w.single, t, leg, true);
+  };
+  InverseDynamicsOptions bottom_up;  // Winter's force plate supplied
+  bottom_up.measured = winter_force_plate;
+  compare(out, {name, "bottom_up_measured_grf"}, "right_stance", w.stance, t,
+          right_leg(model, kins.full, t, bottom_up), false);
+  struct Step {
+    const char* method;
+    const GaitKinematics* kin;
+    const Model* model;
+  };
+  const std::array<Step, 5> steps = {
+      {{"kinematics_only_pinned_root", &kins.pinned, &table_model},  // no hip path, as the paper
+       {"kinematics_only_one_hip_path", &kins.one_hip, &table_model},
+       {"kinematics_only_hat_on_right_hip", &kins.hat_on_right, &table_model},
+       {"kinematics_only_uncalibrated_hat", &kins.rigid, &table_model},
+       {"kinematics_only_rigid_segments", &kins.rigid, &rigid_model}}};
+  for (const auto& [method, k, with] : steps)
+    swing_and_single({name, method}, right_leg(*with, *k, t, {}));
+  for (DoubleSupportSplit split :
+       {DoubleSupportSplit::kMinEffort, DoubleSupportSplit::kSmoothTransition}) {
+    InverseDynamicsOptions opt;
+    opt.split = split;
+    const RightLeg leg = right_leg(model, kins.full, t, opt);
+    const Setting set{name, "kinematics_only_" + split_name(split)};
+    // The split does not act outside double support: those windows once.
+    if (split == DoubleSupportSplit::kMinEffort) swing_and_single(set, leg);
+    compare(out, set, "double_support", w.dbl, t, leg, true);
+  }
+  // The analysis's default: the foot-contact split on the CoP-prior kinematics.
+  const RightLeg leg =
+      right_leg(model, with_default_residual_reduction(model, kins.full), t, default_policy());
+  const Setting set{name, "kinematics_only_default"};
+  swing_and_single(set, leg);
+  compare(out, set, "double_support", w.dbl, t, leg, true);
+}
+
 }  // namespace
 
 MomentResiduals moment_residuals(Preset preset, double cutoff_hz) {
@@ -188,102 +285,12 @@ MomentResiduals moment_residuals(Preset preset, double cutoff_hz) {
 std::vector<ValidationFigure> validate(double cutoff_hz) {
   const DefaultGait& g = default_gait();
   const Body body = scale_body(g.height_m, g.mass_kg, g.lengths, g.geometry);
-  const GaitKinematics kin(g.angles, g.events, cutoff_hz);
-  // What each idea buys, one added at a time to rigid segments: the root pinned (no hip path), one
-  // hip path for everything (the right one), both hips with the HAT on the right one, the HAT
-  // vertically on the pelvis centre, the HAT calibration; then the segments stretching as their
-  // markers do (the default).
-  SegmentAngles rigid = g.angles;
-  for (auto& len : rigid.marker_length_m) len.clear();
-  SegmentAngles without_hip = rigid, one_hip = rigid;
-  for (auto* v : {&without_hip.hip_x_m, &without_hip.hip_y_m, &without_hip.hip_l_x_m,
-                  &without_hip.hip_l_y_m, &one_hip.hip_l_x_m, &one_hip.hip_l_y_m})
-    v->clear();
-  const GaitKinematics kin_pinned(without_hip, g.events, cutoff_hz);
-  const GaitKinematics kin_one_hip(one_hip, g.events, cutoff_hz);
-  const GaitKinematics kin_rigid(rigid, g.events, cutoff_hz);
-  const GaitKinematics kin_hat_on_right(rigid, g.events, cutoff_hz, HatPath::kRightHip);
-  const auto& t = g.angles.time_s;
-  const GaitEvents& e = g.events;
-  const Interval stance = [&](double x) { return x < e.toe_off_r_s; };
-  const Interval swing = [&](double x) { return x >= e.toe_off_r_s; };
-  const Interval single = [&](double x) { return x >= e.toe_off_l_s && x < e.heel_strike_l_s; };
-  const Interval dbl = [&](double x) {
-    return x < e.toe_off_l_s || (x >= e.heel_strike_l_s && x < e.toe_off_r_s);
-  };
-
+  const Ablation kins(g, cutoff_hz);
+  const Windows w(g.events);
   std::vector<ValidationFigure> out;
-  for (Preset preset : {Preset::kPaper6, Preset::kFoot7}) {
-    const Model table_model = make_model(body, preset);
-    const auto calibrated = [&](const GaitKinematics& k) {
-      return calibrated_model(body, preset, k);
-    };
-    const Model model = calibrated(kin), rigid_model = calibrated(kin_rigid);
-    const auto run = [&](const InverseDynamicsOptions& opt, std::array<std::vector<double>, 3>& m,
-                         std::vector<double>& fx, std::vector<double>& fy,
-                         const GaitKinematics* k = nullptr, const Model* with = nullptr) {
-      for (const auto& s : inverse_dynamics(with ? *with : model, k ? *k : kin, t, opt)) {
-        for (int j = 0; j < 3; ++j) m[j].push_back(s.moment_nm[j]);
-        fx.push_back(s.grf_n[0].x());
-        fy.push_back(s.grf_n[0].y());
-      }
-    };
-    const std::string name = preset_name(preset);
-    {  // Winter's force plate supplied: bottom-up.
-      InverseDynamicsOptions opt;
-      opt.measured = winter_force_plate;
-      std::array<std::vector<double>, 3> m;
-      std::vector<double> fx, fy;
-      run(opt, m, fx, fy);
-      compare(out, {name, "bottom_up_measured_grf"}, "right_stance", stance, t, m, fx, fy, false);
-    }
-    struct Step {
-      const char* method;
-      const GaitKinematics* kin;
-      const Model* model;
-    };
-    const std::array<Step, 5> steps = {
-        {{"kinematics_only_pinned_root", &kin_pinned, &table_model},  // no hip path, as the paper
-         {"kinematics_only_one_hip_path", &kin_one_hip, &table_model},
-         {"kinematics_only_hat_on_right_hip", &kin_hat_on_right, &table_model},
-         {"kinematics_only_uncalibrated_hat", &kin_rigid, &table_model},
-         {"kinematics_only_rigid_segments", &kin_rigid, &rigid_model}}};
-    for (const auto& [method, k, with] : steps) {
-      std::array<std::vector<double>, 3> m;
-      std::vector<double> fx, fy;
-      run({}, m, fx, fy, k, with);
-      const Setting set{name, method};
-      compare(out, set, "right_swing", swing, t, m, fx, fy, false);
-      compare(out, set, "right_single_support", single, t, m, fx, fy, true);
-    }
-    for (DoubleSupportSplit split :
-         {DoubleSupportSplit::kMinEffort, DoubleSupportSplit::kSmoothTransition}) {
-      InverseDynamicsOptions opt;
-      opt.split = split;
-      std::array<std::vector<double>, 3> m;
-      std::vector<double> fx, fy;
-      run(opt, m, fx, fy);
-      const Setting set{name, "kinematics_only_" + split_name(split)};
-      if (split ==
-          DoubleSupportSplit::kMinEffort) {  // the split does not act outside double support
-        compare(out, set, "right_swing", swing, t, m, fx, fy, false);
-        compare(out, set, "right_single_support", single, t, m, fx, fy, true);
-      }
-      compare(out, set, "double_support", dbl, t, m, fx, fy, true);
-    }
-    {  // The analysis's default: the foot-contact split on the CoP-prior kinematics.
-      const GaitKinematics k = with_default_residual_reduction(model, kin);
-      std::array<std::vector<double>, 3> m;
-      std::vector<double> fx, fy;
-      run(default_policy(), m, fx, fy, &k);
-      const Setting set{name, "kinematics_only_default"};
-      compare(out, set, "right_swing", swing, t, m, fx, fy, false);
-      compare(out, set, "right_single_support", single, t, m, fx, fy, true);
-      compare(out, set, "double_support", dbl, t, m, fx, fy, true);
-    }
-  }
-  const Interval single_ss = single;
-  data_baseline(out, body, single_ss);
+  for (Preset preset : {Preset::kPaper6, Preset::kFoot7})
+    validate_preset(preset, body, kins, w, out);
+  data_baseline(out, body, w.single);
   return out;
 }
 
