@@ -169,6 +169,115 @@ std::string coordinate_name(const std::string& label) {
   return before == std::string::npos ? label : label.substr(before + 1, last - before - 1);
 }
 
+// A .mot's label line read: the columns the conversion uses (each once), those it ignores, and
+// every label's coordinate name (the convention's evidence).
+struct MotColumns {
+  Table table;
+  std::map<std::string, std::size_t> column_of;
+  std::vector<std::string> ignored, coordinates;
+};
+
+MotColumns read_mot_labels(const Line& labels) {
+  const std::vector<std::string> required = {"time",         "pelvis_tilt",   "hip_flexion_r",
+                                             "knee_angle_r", "ankle_angle_r", "hip_flexion_l",
+                                             "knee_angle_l", "ankle_angle_l"};
+  const std::vector<std::string> optional = {"lumbar_extension", "pelvis_tx", "pelvis_ty",
+                                             "pelvis_rotation"};
+  MotColumns m;
+  for (const std::string& label : text::split_blanks(labels.text)) {
+    const std::size_t c = m.table.names.size();
+    m.table.names.push_back(label);
+    const std::string name = coordinate_name(label);
+    m.coordinates.push_back(name);
+    if (!contains(required, name) && !contains(optional, name)) {
+      m.ignored.push_back(label);
+      continue;
+    }
+    if (name == "pelvis_rotation") m.ignored.push_back(label);  // only checked
+    if (const auto it = m.column_of.find(name); it != m.column_of.end())
+      fail(at_cell(labels.number, c, label),
+           "'" + name + "' appears twice (also column " + std::to_string(it->second + 1) + ")");
+    m.column_of[name] = c;
+  }
+  for (const auto& n : required)
+    if (!m.column_of.contains(n))
+      fail(at_line(labels.number), "missing column '" + n + "'", "missing_column");
+  if (m.column_of.contains("pelvis_tx") != m.column_of.contains("pelvis_ty"))
+    fail(at_line(labels.number),
+         std::string("missing column '") +
+             (m.column_of.contains("pelvis_tx") ? "pelvis_ty" : "pelvis_tx") +
+             "': the pelvis path needs both",
+         "missing_column");
+  return m;
+}
+
+// A rotation column in degrees (translations stay in m), each value within one turn either way.
+struct MotDegrees {
+  const MotColumns& m;
+  double to_deg;
+  std::vector<double> operator()(const std::string& name) const {
+    const std::size_t c = m.column_of.at(name);
+    std::vector<double> v = m.table.columns[c];
+    for (double& x : v) x *= to_deg;
+    for (std::size_t r = 0; r < v.size(); ++r)
+      if (std::abs(v[r]) > kMaxAngleDeg)
+        fail(at_cell(m.table.row_lines[r], c, m.table.names[c]),
+             num(v[r]) + " deg is outside -360 to 360");
+    return v;
+  }
+};
+
+// pelvis_tilt is about the ground's z axis: its sign flips for a subject who walks towards -x.
+void require_forward_walking(const std::vector<double>& pelvis_rotation_deg, int label_line) {
+  double mean = 0;
+  for (double v : pelvis_rotation_deg) mean += v / static_cast<double>(pelvis_rotation_deg.size());
+  if (std::abs(mean) > 90)
+    fail(at_line(label_line) + " (pelvis_rotation)",
+         "the pelvis faces backwards (mean pelvis_rotation " + num(std::round(mean)) +
+             " deg): the conversion needs walking along +x of the OpenSim ground",
+         "invalid_value");
+}
+
+// OpenSim rotations are all about +z, counter-clockwise + in our sagittal view, as our angles:
+// trunk = pelvis_tilt + lumbar_extension, thigh = pelvis_tilt + hip_flexion, shank = thigh -
+// knee flexion, foot = shank + ankle_angle (+ = dorsiflexion). flexion_sign: the knee's flexion
+// sign in the file's model family.
+KinematicsInput sagittal_segment_angles(const MotColumns& m, const MotDegrees& deg_column,
+                                        double flexion_sign) {
+  const auto pelvis = deg_column("pelvis_tilt");
+  const auto lumbar = m.column_of.contains("lumbar_extension")
+                          ? deg_column("lumbar_extension")
+                          : std::vector<double>(pelvis.size(), 0.0);
+  KinematicsInput k;
+  k.format = AngleFormat::kSegmentAngles;
+  k.recording = true;
+  k.time_s = m.table.columns[m.column_of.at("time")];
+  auto& trunk = k.angles_deg["trunk"];
+  for (std::size_t r = 0; r < pelvis.size(); ++r) trunk.push_back(pelvis[r] + lumbar[r]);
+  for (const char* side : {"_r", "_l"}) {
+    const auto hip = deg_column(std::string("hip_flexion") + side);
+    const auto knee = deg_column(std::string("knee_angle") + side);
+    const auto ankle = deg_column(std::string("ankle_angle") + side);
+    auto& thigh = k.angles_deg[std::string("thigh") + side];
+    auto& shank = k.angles_deg[std::string("shank") + side];
+    auto& foot = k.angles_deg[std::string("foot") + side];
+    for (std::size_t r = 0; r < hip.size(); ++r) {
+      thigh.push_back(pelvis[r] + hip[r]);
+      shank.push_back(thigh.back() - flexion_sign * knee[r]);
+      foot.push_back(shank.back() + ankle[r]);
+    }
+  }
+  // The pelvis origin stands in for the hip joint centre, which it is not (gait2392: the centre is
+  // about 7 cm behind and below it). The offset turns with pelvis tilt, so the path's
+  // acceleration, which the model uses, is off by the offset times the tilt's angular
+  // acceleration: a few tenths of a m/s^2 in normal walking.
+  if (m.column_of.contains("pelvis_tx")) {
+    k.hip_x_m = m.table.columns[m.column_of.at("pelvis_tx")];
+    k.hip_y_m = m.table.columns[m.column_of.at("pelvis_ty")];
+  }
+  return k;
+}
+
 }  // namespace
 
 KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double> stride_time_s) {
@@ -239,117 +348,27 @@ KinematicsInput parse_kinematics_mot(std::string_view text,
                                      std::optional<OpenSimConvention> convention) {
   const auto lines = text::lines_of(text);
   const text::OpenSimHeader header = read_mot_header(lines);
-  std::size_t i = header.label_index;
-  const int label_line = lines[i].number;
-
-  // The labels.
-  Table t;
-  std::map<std::string, std::size_t> column_of;
-  std::vector<std::string> ignored, coordinates;
-  const std::vector<std::string> required = {"time",         "pelvis_tilt",   "hip_flexion_r",
-                                             "knee_angle_r", "ankle_angle_r", "hip_flexion_l",
-                                             "knee_angle_l", "ankle_angle_l"};
-  const std::vector<std::string> optional = {"lumbar_extension", "pelvis_tx", "pelvis_ty",
-                                             "pelvis_rotation"};
-  for (const std::string& label : text::split_blanks(lines[i].text)) {
-    const std::size_t c = t.names.size();
-    t.names.push_back(label);
-    const std::string name = coordinate_name(label);
-    coordinates.push_back(name);
-    if (!contains(required, name) && !contains(optional, name)) {
-      ignored.push_back(label);
-      continue;
-    }
-    if (name == "pelvis_rotation") ignored.push_back(label);  // only checked, below
-    if (const auto it = column_of.find(name); it != column_of.end())
-      fail(at_cell(label_line, c, label),
-           "'" + name + "' appears twice (also column " + std::to_string(it->second + 1) + ")");
-    column_of[name] = c;
-  }
-  for (const auto& n : required)
-    if (!column_of.contains(n))
-      fail(at_line(label_line), "missing column '" + n + "'", "missing_column");
-  if (column_of.contains("pelvis_tx") != column_of.contains("pelvis_ty"))
-    fail(at_line(label_line),
-         std::string("missing column '") +
-             (column_of.contains("pelvis_tx") ? "pelvis_ty" : "pelvis_tx") +
-             "': the pelvis path needs both",
-         "missing_column");
-
-  // The rows.
-  text::read_opensim_rows(kField, lines, header, t, column_of["time"], kMinRows);
-
-  // Rotations to degrees (translations stay in m), and the sagittal conversion.
-  const double to_deg = *header.in_degrees ? 1.0 : 180.0 / kPi;
-  const auto deg_column = [&](const std::string& n) {
-    std::vector<double> v = t.columns[column_of[n]];
-    for (double& x : v) x *= to_deg;
-    for (std::size_t r = 0; r < v.size(); ++r)
-      if (std::abs(v[r]) > kMaxAngleDeg)
-        fail(at_cell(t.row_lines[r], column_of[n], t.names[column_of[n]]),
-             num(v[r]) + " deg is outside -360 to 360");
-    return v;
-  };
-  if (column_of.contains("pelvis_rotation")) {
-    // pelvis_tilt is about the ground's z axis: its sign flips for a subject who walks towards -x.
-    const auto rot = deg_column("pelvis_rotation");
-    double mean = 0;
-    for (double v : rot) mean += v / static_cast<double>(rot.size());
-    if (std::abs(mean) > 90)
-      fail(at_line(label_line) + " (pelvis_rotation)",
-           "the pelvis faces backwards (mean pelvis_rotation " + num(std::round(mean)) +
-               " deg): the conversion needs walking along +x of the OpenSim ground",
-           "invalid_value");
-  }
-  const auto zeros = std::vector<double>(t.row_lines.size(), 0.0);
-  const auto pelvis = deg_column("pelvis_tilt");
-  const auto lumbar =
-      column_of.contains("lumbar_extension") ? deg_column("lumbar_extension") : zeros;
+  const int label_line = lines[header.label_index].number;
+  MotColumns m = read_mot_labels(lines[header.label_index]);
+  text::read_opensim_rows(kField, lines, header, m.table, m.column_of["time"], kMinRows);
+  const MotDegrees deg_column{m, *header.in_degrees ? 1.0 : 180.0 / kPi};
+  if (m.column_of.contains("pelvis_rotation"))
+    require_forward_walking(deg_column("pelvis_rotation"), label_line);
 
   // The knees tell gait2392 (flexion negative) from Rajagopal (flexion positive) files apart.
   std::vector<KneeColumn> knees;
   for (const char* name : {"knee_angle_r", "knee_angle_l"})
-    knees.push_back(
-        {t.names[column_of[name]], static_cast<int>(column_of[name]) + 1, deg_column(name)});
+    knees.push_back({m.table.names[m.column_of[name]], static_cast<int>(m.column_of[name]) + 1,
+                     deg_column(name)});
   const ConventionChoice choice =
-      decide_convention(convention, header.lines, coordinates, knees, kField);
-  const double flexion_sign = knee_flexion_sign(choice.convention);
+      decide_convention(convention, header.lines, m.coordinates, knees, kField);
 
-  // OpenSim rotations are all about +z, counter-clockwise + in our sagittal view, as our angles:
-  // trunk = pelvis_tilt + lumbar_extension, thigh = pelvis_tilt + hip_flexion, shank = thigh -
-  // knee flexion, foot = shank + ankle_angle (+ = dorsiflexion).
-  KinematicsInput k;
+  KinematicsInput k = sagittal_segment_angles(m, deg_column, knee_flexion_sign(choice.convention));
   k.convention_used = convention_name(choice.convention);
   k.convention_decided_by = convention_source_name(choice.source);
   k.convention_evidence = choice.evidence;
   k.warnings = choice.warnings;
-  k.format = AngleFormat::kSegmentAngles;
-  k.recording = true;
-  k.time_s = t.columns[column_of["time"]];
-  auto& trunk = k.angles_deg["trunk"];
-  for (std::size_t r = 0; r < pelvis.size(); ++r) trunk.push_back(pelvis[r] + lumbar[r]);
-  for (const char* side : {"_r", "_l"}) {
-    const auto hip = deg_column(std::string("hip_flexion") + side);
-    const auto knee = deg_column(std::string("knee_angle") + side);
-    const auto ankle = deg_column(std::string("ankle_angle") + side);
-    auto& thigh = k.angles_deg[std::string("thigh") + side];
-    auto& shank = k.angles_deg[std::string("shank") + side];
-    auto& foot = k.angles_deg[std::string("foot") + side];
-    for (std::size_t r = 0; r < hip.size(); ++r) {
-      thigh.push_back(pelvis[r] + hip[r]);
-      shank.push_back(thigh.back() - flexion_sign * knee[r]);
-      foot.push_back(shank.back() + ankle[r]);
-    }
-  }
-  // The pelvis origin stands in for the hip joint centre, which it is not (gait2392: the centre is
-  // about 7 cm behind and below it). The offset turns with pelvis tilt, so the path's
-  // acceleration, which the model uses, is off by the offset times the tilt's angular
-  // acceleration: a few tenths of a m/s^2 in normal walking.
-  if (column_of.contains("pelvis_tx")) {
-    k.hip_x_m = t.columns[column_of["pelvis_tx"]];
-    k.hip_y_m = t.columns[column_of["pelvis_ty"]];
-  }
-  k.ignored_columns = std::move(ignored);
+  k.ignored_columns = std::move(m.ignored);
   return k;
 }
 
