@@ -1,5 +1,6 @@
 #include "json_mapping.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <initializer_list>
@@ -199,11 +200,9 @@ GaitEvents recording_events(GaitEvents e, const KinematicsInput& k) {
 }
 
 // The array forms: time_s or percent_gait_cycle, angles_deg, hip_position_m (one stride).
-KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format) {
-  if (j.contains("text"))
-    fail("kinematics.text", "'kinematics.text' goes with format csv or mot, not " + format);
-  KinematicsInput k;
-  k.format = format == "segment_angles" ? AngleFormat::kSegmentAngles : AngleFormat::kJointAngles;
+// The samples' times: time_s as given, or percent_gait_cycle of stride_time_s.
+std::vector<double> parse_sample_times(const json& j) {
+  std::vector<double> time_s;
   if (j.contains("time_s") == j.contains("percent_gait_cycle"))
     fail("kinematics.time_s",
          "give exactly one of 'kinematics.time_s' or 'kinematics.percent_gait_cycle'",
@@ -212,8 +211,8 @@ KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format
     if (j.contains("stride_time_s"))
       fail("kinematics.stride_time_s",
            "'stride_time_s' goes with 'percent_gait_cycle', not 'time_s'");
-    k.time_s = numbers(j["time_s"], "kinematics.time_s", -1e6, 1e6);
-    increasing(k.time_s, "kinematics.time_s");
+    time_s = numbers(j["time_s"], "kinematics.time_s", -1e6, 1e6);
+    increasing(time_s, "kinematics.time_s");
   } else {
     const auto pct = numbers(j["percent_gait_cycle"], "kinematics.percent_gait_cycle", 0, 100);
     increasing(pct, "kinematics.percent_gait_cycle");
@@ -224,27 +223,23 @@ KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format
     if (pct.empty() || pct.front() != 0 || pct.back() != 100)
       fail("kinematics.percent_gait_cycle",
            "'kinematics.percent_gait_cycle' must run from 0 to 100");
-    for (double p : pct) k.time_s.push_back(p / 100 * stride);
+    for (double p : pct) time_s.push_back(p / 100 * stride);
   }
-  check_one_stride(k, "kinematics.time_s");
+  return time_s;
+}
+
+// angles_deg: every series of the format (angle_names), one value per time sample.
+void parse_angle_series(const json& j, const std::string& format, KinematicsInput& k) {
   if (!j.contains("angles_deg"))
     fail("kinematics.angles_deg", "'kinematics.angles_deg' is required", "missing_field");
   const json& a = object_at(j["angles_deg"], "kinematics.angles_deg");
-  const std::vector<const char*> names =
-      k.format == AngleFormat::kSegmentAngles
-          ? std::vector<const char*>{"trunk",   "thigh_r", "shank_r", "foot_r",
-                                     "thigh_l", "shank_l", "foot_l"}
-          : std::vector<const char*>{"trunk", "hip_r",  "knee_r", "ankle_r",
-                                     "hip_l", "knee_l", "ankle_l"};
-  for (const auto& [key, value] : a.items()) {
-    bool known = false;
-    for (const char* n : names) known = known || key == n;
-    if (!known)
+  const std::vector<std::string>& names = angle_names(k.format);
+  for (const auto& [key, value] : a.items())
+    if (std::find(names.begin(), names.end(), key) == names.end())
       fail("kinematics.angles_deg." + key, "unknown angle '" + key + "' for format " + format,
            "unknown_field");
-  }
-  for (const char* n : names) {
-    const std::string field = std::string("kinematics.angles_deg.") + n;
+  for (const std::string& n : names) {
+    const std::string field = "kinematics.angles_deg." + n;
     if (!a.contains(n)) fail(field, "'" + field + "' is required", "missing_field");
     auto v = numbers(a[n], field, -360, 360);
     if (v.size() != k.time_s.size())
@@ -252,7 +247,10 @@ KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format
                       std::to_string(k.time_s.size()));
     k.angles_deg[n] = std::move(v);
   }
-  // The right hip (with the trunk angle's markers) and, optionally, the left one.
+}
+
+// The right hip's path (with the trunk angle's markers) and, optionally, the left one's.
+void parse_hip_paths(const json& j, KinematicsInput& k) {
   const std::pair<const char*, std::array<std::vector<double>*, 2>> paths[2] = {
       {"hip_position_m", {&k.hip_x_m, &k.hip_y_m}},
       {"left_hip_position_m", {&k.hip_l_x_m, &k.hip_l_y_m}}};
@@ -275,6 +273,10 @@ KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format
     fail("kinematics.hip_position_m",
          "'kinematics.left_hip_position_m' needs 'kinematics.hip_position_m' (the right hip)",
          "missing_field");
+}
+
+// marker_lengths_m: the thighs' and shanks' marker distances, one value per time sample.
+void parse_marker_lengths(const json& j, KinematicsInput& k) {
   if (j.contains("marker_lengths_m")) {
     const std::string path = "kinematics.marker_lengths_m";
     const json& m = object_at(j["marker_lengths_m"], path);
@@ -287,6 +289,18 @@ KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format
       k.marker_lengths_m[key] = std::move(v);
     }
   }
+}
+
+KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format) {
+  if (j.contains("text"))
+    fail("kinematics.text", "'kinematics.text' goes with format csv or mot, not " + format);
+  KinematicsInput k;
+  k.format = format == "segment_angles" ? AngleFormat::kSegmentAngles : AngleFormat::kJointAngles;
+  k.time_s = parse_sample_times(j);
+  check_one_stride(k, "kinematics.time_s");
+  parse_angle_series(j, format, k);
+  parse_hip_paths(j, k);
+  parse_marker_lengths(j, k);
   return k;
 }
 

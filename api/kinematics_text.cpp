@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/vec2.hpp"
+#include "names.hpp"
 #include "opensim_convention.hpp"
 #include "text_table.hpp"
 
@@ -18,10 +19,8 @@ constexpr std::size_t kMinRows = 20;
 constexpr double kMaxAngleDeg = 360;  // as the array forms
 constexpr double kMaxPositionM = 1e4;
 
-const std::vector<std::string> kSegmentSet = {"trunk",   "thigh_r", "shank_r", "foot_r",
-                                              "thigh_l", "shank_l", "foot_l"};
-const std::vector<std::string> kJointSet = {"trunk", "hip_r",  "knee_r", "ankle_r",
-                                            "hip_l", "knee_l", "ankle_l"};
+const std::vector<std::string>& kSegmentSet = angle_names(AngleFormat::kSegmentAngles);
+const std::vector<std::string>& kJointSet = angle_names(AngleFormat::kJointAngles);
 
 using text::at_cell;
 using text::at_line;

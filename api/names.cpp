@@ -88,4 +88,11 @@ std::optional<GlobalAlgorithm> parse_global(const std::string& s) { return looku
 std::string local_name(LocalAlgorithm l) { return name_of(kLocals, l); }
 std::optional<LocalAlgorithm> parse_local(const std::string& s) { return lookup(kLocals, s); }
 
+const std::vector<std::string>& angle_names(AngleFormat format) {
+  static const std::vector<std::string> segments(kSegmentNames.begin(), kSegmentNames.end());
+  static const std::vector<std::string> joints = {"trunk", "hip_r",  "knee_r", "ankle_r",
+                                                  "hip_l", "knee_l", "ankle_l"};
+  return format == AngleFormat::kSegmentAngles ? segments : joints;
+}
+
 }  // namespace og::api

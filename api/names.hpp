@@ -3,11 +3,13 @@
 // reports).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/chain.hpp"
 #include "core/inverse_dynamics.hpp"
 #include "core/moment_fit.hpp"
 #include "core/stiffness.hpp"
+#include "types.hpp"
 
 namespace og::api {
 
@@ -29,5 +31,8 @@ std::string orthosis_joint_name(JointKind j);
 std::optional<JointKind> parse_orthosis_joint(const std::string& s);
 std::string spring_side_name(SpringSide s);
 std::optional<SpringSide> parse_spring_side(const std::string& s);
+// The angle series a kinematics input names, in segment order: the seven segment angles, or the
+// trunk with the six joint angles that define the other segments.
+const std::vector<std::string>& angle_names(AngleFormat format);
 
 }  // namespace og::api
