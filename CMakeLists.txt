@@ -58,7 +58,7 @@ target_include_directories(og_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR
 target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads)
 
 add_library(og_api STATIC
-  api/default_gait.cpp api/json_mapping.cpp api/kinematics_text.cpp api/names.cpp
+  api/default_gait.cpp api/sampled_series.cpp api/json_mapping.cpp api/kinematics_text.cpp api/names.cpp
   api/pipeline.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp
   api/force_plate_sets.cpp api/support_validation.cpp
   api/opensim_convention.cpp api/text_table.cpp api/grf_text.cpp api/plate_grf.cpp api/sto_export.cpp

@@ -6,6 +6,7 @@
 #include "core/csv_table.hpp"
 #include "core/embedded_data.hpp"
 #include "core/vec2.hpp"
+#include "sampled_series.hpp"
 
 namespace og::api {
 namespace {
@@ -67,19 +68,6 @@ SegmentAngles default_angles_for(double height_m) {
   for (auto* v : {&a.hip_x_m, &a.hip_y_m, &a.hip_l_x_m, &a.hip_l_y_m})
     for (double& x : *v) x *= height_m / g.height_m;
   return a;
-}
-
-double interpolate(const std::vector<double>& t, const std::vector<double>& x, double q) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  if (t.empty() || q < t.front() - 1e-9 || q > t.back() + 1e-9) return kNaN;
-  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-    if (q > t[i + 1] + 1e-12) continue;
-    const double u = t[i + 1] > t[i] ? (q - t[i]) / (t[i + 1] - t[i]) : 0.0;
-    if (u <= 1e-9) return x[i];
-    if (u >= 1 - 1e-9) return x[i + 1];
-    return x[i] + u * (x[i + 1] - x[i]);  // NaN propagates
-  }
-  return x.back();
 }
 
 }  // namespace og::api

@@ -31,7 +31,4 @@ const DefaultGait& default_gait();
 // time: accelerations scale with length too).
 SegmentAngles default_angles_for(double height_m);
 
-// Linear interpolation of (t, x) at time q; NaN outside [t.front(), t.back()] or next to a NaN.
-double interpolate(const std::vector<double>& t, const std::vector<double>& x, double q);
-
 }  // namespace og::api

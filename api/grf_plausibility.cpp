@@ -7,6 +7,7 @@
 #include "core/chain_evaluation.hpp"
 #include "force_plate_sets.hpp"
 #include "moment_uncertainty.hpp"
+#include "sampled_series.hpp"
 
 namespace og::api {
 namespace {
@@ -137,14 +138,9 @@ const std::array<double, 3>& lab_moment_rate_limit_nm_per_kg_s() {
     std::array<double, 3> r{};
     for (const auto& set : force_plate_sets())
       for (int f = 0; f < 2; ++f)
-        for (int j = 0; j < 3; ++j) {
-          const auto& m = set.moment_nm[f][j];
-          const auto& t = set.angles.time_s;
-          for (std::size_t i = 1; i < m.size(); ++i)
-            if (std::isfinite(m[i]) && std::isfinite(m[i - 1]))
-              r[j] =
-                  std::max(r[j], std::abs(m[i] - m[i - 1]) / (t[i] - t[i - 1]) / set.body.mass_kg);
-        }
+        for (int j = 0; j < 3; ++j)
+          r[j] = std::max(
+              r[j], max_rate_per_s(set.angles.time_s, set.moment_nm[f][j]) / set.body.mass_kg);
     return r;
   }();
   return limit;

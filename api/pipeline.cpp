@@ -11,6 +11,7 @@
 #include "grf_plausibility.hpp"
 #include "moment_uncertainty.hpp"
 #include "plate_grf.hpp"
+#include "sampled_series.hpp"
 
 namespace og::api {
 namespace {

@@ -10,6 +10,7 @@
 #include "default_gait.hpp"
 #include "force_plate_sets.hpp"
 #include "names.hpp"
+#include "sampled_series.hpp"
 
 namespace og::api {
 namespace {
@@ -26,15 +27,6 @@ struct Rms {
   }
   double value() const { return n ? std::sqrt(sum / n) : std::nan(""); }
 };
-
-// The largest change between neighbouring samples, per unit time.
-double max_rate(const std::vector<double>& t, const std::vector<double>& x) {
-  double r = 0;
-  for (std::size_t i = 1; i < x.size(); ++i)
-    if (std::isfinite(x[i]) && std::isfinite(x[i - 1]))
-      r = std::max(r, std::abs(x[i] - x[i - 1]) / (t[i] - t[i - 1]));
-  return r;
-}
 
 using Add = std::function<void(const std::string& interval, const std::string& quantity,
                                double value, const char* unit, int samples)>;
@@ -177,11 +169,11 @@ void add_rate_rows(const Add& add, const ForcePlateSet& set, const SetRun& r) {
     for (int f = 0; f < 2; ++f) {
       std::vector<double> m;
       for (const auto& s : r.id) m.push_back(s.moment_nm[3 * f + j] / mass);
-      model_rate = std::max(model_rate, max_rate(r.time_s, m));
+      model_rate = std::max(model_rate, max_rate_per_s(r.time_s, m));
       if (set.moment_nm[f][j].empty()) continue;
       std::vector<double> ref(set.moment_nm[f][j].begin(), set.moment_nm[f][j].end() - 1);
       for (double& x : ref) x /= mass;
-      measured_rate = std::max(measured_rate, max_rate(r.time_s, ref));
+      measured_rate = std::max(measured_rate, max_rate_per_s(r.time_s, ref));
     }
     add("cycle", std::string("max_rate_") + kJoints[j], model_rate, "N m/kg/s", n);
     if (measured_rate > 0)

@@ -11,6 +11,7 @@
 #include "core/newton_euler.hpp"
 #include "default_gait.hpp"
 #include "names.hpp"
+#include "sampled_series.hpp"
 #include "types.hpp"
 
 namespace og::api {
