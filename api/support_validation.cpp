@@ -73,8 +73,7 @@ SetRun run(const ForcePlateSet& set, Preset preset, const SupportPolicy& policy,
 
 // Each leg's own phase at each sample: double support, its single support, its swing.
 const char* leg_interval(const ForcePlateSet& set, Side side, double t) {
-  const auto ph = phases(set.events);  // phase_at returns a reference into it
-  const Phase p = phase_at(ph, t);
+  const Phase p = phase_at(phases(set.events), t);
   if (p.kind == PhaseKind::kDoubleSupport) return "double_support";
   return p.root == side ? "single_support" : "swing";
 }

@@ -68,7 +68,7 @@ HatCorrection estimate_hat_correction(const Model& model, const GaitKinematics& 
   double shift2 = 0, acc2 = 0;
   for (double t : times_s) {
     if (t < 0 || t >= T * (1 - 1e-9)) continue;  // one period: the stride's end is its start
-    const Phase& p = phase_at(ph, t);
+    const Phase p = phase_at(ph, t);
     if (p.kind != PhaseKind::kSingleSupport) continue;
     const FlatWindow& w = p.root == Side::kRight ? right : left;
     const double tu = p.root == Side::kLeft && t < ev.heel_strike_l_s ? t + T : t;

@@ -21,7 +21,7 @@ std::array<Phase, 4> phases(const GaitEvents& e) {
            {PhaseKind::kSingleSupport, Side::kLeft, e.toe_off_r_s, e.stride_time_s}}};
 }
 
-const Phase& phase_at(const std::array<Phase, 4>& ph, double t) {
+Phase phase_at(const std::array<Phase, 4>& ph, double t) {
   for (const auto& p : ph)
     if (t < p.end_s) return p;
   return ph.back();

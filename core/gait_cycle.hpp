@@ -35,6 +35,6 @@ struct Phase {
 
 // The four phases of the cycle in time order.
 std::array<Phase, 4> phases(const GaitEvents& e);
-const Phase& phase_at(const std::array<Phase, 4>& ph, double t_s);
+Phase phase_at(const std::array<Phase, 4>& ph, double t_s);  // a copy: safe on a temporary
 
 }  // namespace og

@@ -147,7 +147,7 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
   const KinematicSource source = [&kin](double t_s) { return kin.at(t_s); };
   for (std::size_t i = 0; i < times.size(); ++i) {
     const double t = times[i];
-    const Phase& phase = phase_at(ph, t);
+    const Phase phase = phase_at(ph, t);
     const KinematicSample& ks = samples[i];
     const MeasuredGrf measured = opt.measured ? opt.measured(t) : MeasuredGrf{};
     const SupportChoice support =

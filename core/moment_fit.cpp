@@ -93,7 +93,7 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
                  const InverseDynamicsSample* support,
                  std::pair<const InverseDynamicsSample*, const InverseDynamicsSample*> neighbours,
                  ChainState& scratch) {
-  const Phase& phase = phase_at(ph, tc < 0 ? tc + stride : tc);
+  const Phase phase = phase_at(ph, tc < 0 ? tc + stride : tc);
   const KinematicSample centre_ks = kin(tc);
   ChainEvaluation centre;
   bool constrained = false;

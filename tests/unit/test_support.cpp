@@ -56,7 +56,7 @@ TEST(FootContactSplit, IsTheLeastEffortForceTheFeetCanTransmit) {
   int checked = 0;
   for (const double pct : {2.0, 5.0, 51.0, 53.0, 56.0}) {
     const double t = pct / 100 * g.events.stride_time_s;
-    const Phase& phase = phase_at(ph, t);
+    const Phase phase = phase_at(ph, t);
     ASSERT_EQ(phase.kind, PhaseKind::kDoubleSupport) << pct;
     const KinematicSample ks = winter().kin.at(t);
     ChainEvaluation e;
