@@ -22,12 +22,18 @@ PeriodicSignal::PeriodicSignal(const std::vector<double>& x, double period_s, do
   mean_ = 0;
   for (double v : y) mean_ += v;
   mean_ /= n;
+  // The DFT's angles 2 pi h k / n are the n-th roots of unity: one table of n, indexed h k mod n.
+  std::vector<double> cos_root(n), sin_root(n);
+  for (int m = 0; m < n; ++m) {
+    cos_root[m] = std::cos(2 * kPi * m / n);
+    sin_root[m] = std::sin(2 * kPi * m / n);
+  }
   for (int h = 1; h <= harmonics; ++h) {
     double a = 0, b = 0;
     for (int k = 0; k < n; ++k) {
-      const double w = 2 * kPi * h * k / n;
-      a += y[k] * std::cos(w);
-      b += y[k] * std::sin(w);
+      const int m = static_cast<int>((static_cast<long>(h) * k) % n);
+      a += y[k] * cos_root[m];
+      b += y[k] * sin_root[m];
     }
     const double f_hz = h / period_s;
     const double gain = 1.0 / std::sqrt(1.0 + std::pow(f_hz / cutoff_hz, 8));
