@@ -55,6 +55,30 @@ TEST(FitPipeline, DefaultMethodTracksTheGaitAndAgreesWithInverseDynamics) {
   }
 }
 
+// The default local stage converges: on every split criterion its summed tracking cost is below
+// SLSQP's (which stops on its x tolerance near its start; 10-140x higher when measured), in
+// fewer simulations.
+TEST(FitPipeline, GaussNewtonReachesALowerCostThanSlsqpInFewerSimulations) {
+  for (auto split : {og::DoubleSupportSplit::kMinEffort, og::DoubleSupportSplit::kFootContact,
+                     og::DoubleSupportSplit::kSmoothTransition}) {
+    og::api::AnalysisRequest req;
+    req.subject.height_m = 1.65;
+    req.subject.mass_kg = 65;
+    req.options.double_support = split;
+    const auto summed = [&](og::LocalAlgorithm local) {
+      req.options.fit.local = local;
+      const auto r = og::api::analyze(req);
+      double cost = 0;
+      for (const auto& s : r.fit->samples) cost += s.cost;
+      return std::pair{cost, r.fit->evaluations};
+    };
+    const auto [gn_cost, gn_evaluations] = summed(og::LocalAlgorithm::kGaussNewton);
+    const auto [slsqp_cost, slsqp_evaluations] = summed(og::LocalAlgorithm::kSlsqp);
+    EXPECT_LT(gn_cost, slsqp_cost) << static_cast<int>(split);
+    EXPECT_LT(gn_evaluations, slsqp_evaluations) << static_cast<int>(split);
+  }
+}
+
 TEST(FitPipeline, GaTracksWithinOneDegree) {
   const json r = run(request({{"method", "ga"}, {"max_evaluations", 30000}}));
   EXPECT_LE(r["kinematics"]["tracking"]["rms_angle_deg"].get<double>(), 1.0);
