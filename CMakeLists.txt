@@ -59,7 +59,7 @@ target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads
 
 add_library(og_api STATIC
   api/default_gait.cpp api/sampled_series.cpp api/json_mapping.cpp api/kinematics_text.cpp api/names.cpp
-  api/pipeline.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp
+  api/pipeline.cpp api/fit_agreement.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp
   api/force_plate_sets.cpp api/support_validation.cpp
   api/opensim_convention.cpp api/text_table.cpp api/grf_text.cpp api/plate_grf.cpp api/sto_export.cpp
   api/csv_export.cpp api/marker_set.cpp api/trc_text.cpp api/marker_kinematics.cpp

@@ -8,6 +8,7 @@
 #include "core/gait_kinematics.hpp"
 #include "core/model.hpp"
 #include "default_gait.hpp"
+#include "fit_agreement.hpp"
 #include "grf_plausibility.hpp"
 #include "moment_uncertainty.hpp"
 #include "plate_grf.hpp"
@@ -511,6 +512,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   const auto study_samples = in_study_angles(id, r.default_gait);
   study_orthosis(req, study_samples, r);
   fit_and_refit(req, control, g.model, g.kin, id, study_samples, r);
+  for (auto& w : check_fit_agreement(r)) r.warnings.push_back(std::move(w));
   require_finite(r);
   return r;
 }

@@ -79,9 +79,20 @@ TEST(FitPipeline, GaussNewtonReachesALowerCostThanSlsqpInFewerSimulations) {
   }
 }
 
-TEST(FitPipeline, GaTracksWithinOneDegree) {
+bool warns(const json& r, const std::string& code) {
+  for (const auto& w : r["warnings"])
+    if (w["code"] == code) return true;
+  return false;
+}
+
+// ga tracks the gait but with moments far from inverse dynamics (2.4 N m/kg RMS in single
+// support): the response says the fit has not identified them; the local fit's moments are within
+// their uncertainty of inverse dynamics, and it does not.
+TEST(FitPipeline, GaTracksWithinOneDegreeButSaysItsMomentsAreNotIdentified) {
   const json r = run(request({{"method", "ga"}, {"max_evaluations", 30000}}));
   EXPECT_LE(r["kinematics"]["tracking"]["rms_angle_deg"].get<double>(), 1.0);
+  EXPECT_TRUE(warns(r, "fitted_moments_not_identified"));
+  EXPECT_FALSE(warns(run(request(json::object())), "fitted_moments_not_identified"));
 }
 
 // CRS2 needs a simplex of n + 1 points in its n-dimensional search; fewer is the request's fault.
