@@ -24,7 +24,8 @@ std::vector<double> series(const KinematicsInput& k, const std::string& name) {
   return out;
 }
 
-// Segment angles from the request (validated already: every series present, time increasing).
+// The request's kinematics as SI segment angles on the recording's own clock (validated already:
+// every series present, time increasing). The analysis sees only these from here on.
 SegmentAngles segment_angles(const KinematicsInput& k) {
   SegmentAngles a;
   a.hip_x_m = k.hip_x_m;
@@ -34,8 +35,7 @@ SegmentAngles segment_angles(const KinematicsInput& k) {
   for (int s = 0; s < kSegmentCount; ++s)
     if (const auto it = k.marker_lengths_m.find(kSegmentNames[s]); it != k.marker_lengths_m.end())
       a.marker_length_m[s] = it->second;
-  const double t0 = k.time_s.front();
-  for (double t : k.time_s) a.time_s.push_back(t - t0);
+  a.time_s = k.time_s;
   if (k.format == AngleFormat::kSegmentAngles) {
     for (int s = 0; s < kSegmentCount; ++s) a.angle_rad[s] = series(k, kSegmentNames[s]);
     return a;
@@ -62,29 +62,38 @@ SegmentAngles segment_angles(const KinematicsInput& k) {
 
 // The series from t0 to t1: the samples strictly between, and both ends interpolated (event
 // times are rarely sample times).
-KinematicsInput cut(const KinematicsInput& k, double t0, double t1) {
-  KinematicsInput out;
-  out.format = k.format;
+SegmentAngles cut(const SegmentAngles& a, double t0, double t1) {
+  SegmentAngles out;
   out.time_s.push_back(t0);
-  for (double t : k.time_s)
+  for (double t : a.time_s)
     if (t > t0 + 1e-9 && t < t1 - 1e-9) out.time_s.push_back(t);
   out.time_s.push_back(t1);
   const auto at = [&](const std::vector<double>& x) {
     std::vector<double> v;
-    for (double t : out.time_s) v.push_back(interpolate(k.time_s, x, t));
+    if (x.empty()) return v;
+    for (double t : out.time_s) v.push_back(interpolate(a.time_s, x, t));
     return v;
   };
-  for (const auto& [name, series] : k.angles_deg) out.angles_deg[name] = at(series);
-  if (!k.hip_x_m.empty()) out.hip_x_m = at(k.hip_x_m), out.hip_y_m = at(k.hip_y_m);
-  if (!k.hip_l_x_m.empty()) out.hip_l_x_m = at(k.hip_l_x_m), out.hip_l_y_m = at(k.hip_l_y_m);
-  for (const auto& [name, series] : k.marker_lengths_m) out.marker_lengths_m[name] = at(series);
+  for (int s = 0; s < kSegmentCount; ++s) {
+    out.angle_rad[s] = at(a.angle_rad[s]);
+    out.marker_length_m[s] = at(a.marker_length_m[s]);
+  }
+  out.hip_x_m = at(a.hip_x_m), out.hip_y_m = at(a.hip_y_m);
+  out.hip_l_x_m = at(a.hip_l_x_m), out.hip_l_y_m = at(a.hip_l_y_m);
   return out;
+}
+
+// The same series on a clock that starts at their first sample.
+SegmentAngles from_zero(SegmentAngles a) {
+  const double t0 = a.time_s.front();
+  for (double& t : a.time_s) t -= t0;
+  return a;
 }
 
 // One stride of the request's kinematics (from a right heel strike to the next), its events
 // relative to that heel strike, and where they came from.
 struct ChosenStride {
-  KinematicsInput k;
+  SegmentAngles angles;  // its clock starts at the stride's heel strike
   GaitEvents events;
   StrideOrigin origin;
 };
@@ -92,6 +101,7 @@ struct ChosenStride {
 // Given events are used as they are; otherwise they are detected (core/gait_events) with the
 // subject's own leg geometry. A recording is cut to the chosen stride.
 ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
+  const SegmentAngles recorded = segment_angles(k);
   ChosenStride c;
   c.origin.events = k.events ? EventsSource::kGiven : EventsSource::kDetected;
   c.origin.ignored_columns = k.ignored_columns;
@@ -101,7 +111,7 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
   c.origin.lab_axes = k.lab_axes;
   if (!k.recording) {  // one stride by definition: it starts and ends at right heel strikes
     const double t0 = k.time_s.front();
-    c.k = k;
+    c.angles = from_zero(recorded);
     c.origin.start_s = t0;
     if (k.events) {
       const GaitEvents& e = *k.events;  // the first sample is its heel strike (json_mapping)
@@ -109,7 +119,7 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
                   k.time_s.back() - t0};
       return c;
     }
-    const auto e = detect_cycle_events(segment_angles(k), body);
+    const auto e = detect_cycle_events(c.angles, body);
     if (!e)
       throw RequestError("events_not_detected", "kinematics",
                          "the left toe-off, left heel strike and right toe-off could not be "
@@ -124,8 +134,8 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
     s = {e.heel_strike_r_s, e.toe_off_l_s, e.heel_strike_l_s, e.toe_off_r_s,
          e.heel_strike_r_s + e.stride_time_s};
   } else {
-    const double t_first = k.time_s.front();  // segment_angles starts the clock at 0
-    const BothFeetEvents ev = detect_gait_events(segment_angles(k), body);
+    const double t_first = k.time_s.front();  // detection's clock starts at 0
+    const BothFeetEvents ev = detect_gait_events(from_zero(recorded), body);
     const auto strides = complete_strides(ev);
     const int index = k.stride_index.value_or(0);
     if (strides.empty())
@@ -151,15 +161,16 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
     c.origin.index = index;
     c.origin.complete_strides = static_cast<int>(strides.size());
   }
-  c.k = cut(k, s.heel_strike_r_s, std::min(s.next_heel_strike_r_s, k.time_s.back()));
+  c.angles = from_zero(
+      cut(recorded, s.heel_strike_r_s, std::min(s.next_heel_strike_r_s, k.time_s.back())));
   c.events = cycle_events(s);
-  c.events.stride_time_s = c.k.time_s.back() - c.k.time_s.front();
+  c.events.stride_time_s = c.angles.time_s.back();
   c.origin.start_s = s.heel_strike_r_s;
-  if (c.k.time_s.size() < 20)
-    throw RequestError(
-        "too_few_samples", "kinematics",
-        "the stride has " + std::to_string(c.k.time_s.size()) + " samples; at least 20 are needed",
-        ErrorKind::kUnprocessable);
+  if (c.angles.time_s.size() < 20)
+    throw RequestError("too_few_samples", "kinematics",
+                       "the stride has " + std::to_string(c.angles.time_s.size()) +
+                           " samples; at least 20 are needed",
+                       ErrorKind::kUnprocessable);
   if (c.events.stride_time_s < 0.3 || c.events.stride_time_s > 5.0)
     throw RequestError("invalid_events", "kinematics",
                        "the stride lasts " + std::to_string(c.events.stride_time_s) +
@@ -326,8 +337,8 @@ namespace {
 SegmentAngles stride_angles(const AnalysisRequest& req, const Body& table_body, AnalysisResult& r) {
   SegmentAngles angles;
   if (req.kinematics) {
-    const ChosenStride stride = choose_stride(*req.kinematics, table_body);
-    angles = segment_angles(stride.k);
+    ChosenStride stride = choose_stride(*req.kinematics, table_body);
+    angles = std::move(stride.angles);
     r.events = stride.events;
     r.stride = stride.origin;
   } else {

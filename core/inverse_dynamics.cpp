@@ -96,7 +96,8 @@ InverseDynamicsSample top_down(const Model& model, const ChainEvaluation& e,
   r.root = root;
   r.pivot = chain.pivot;
   r.loop_closed = ds;
-  clinical_moments(chain, M, [&](int j) -> double& { return r.moment_nm[j]; });
+  clinical_moments(chain, M, [&](int j) -> double& { return r.chain_moment_nm[j]; });
+  r.moment_nm = r.chain_moment_nm;
   r.total_grf_n = e.total;
   r.joint_angle_rad = clinical_joint_angles(ks.q);
   if (support.split_free) {

@@ -23,7 +23,10 @@ struct InverseDynamicsSample {
   Side root = Side::kRight;
   Pivot pivot = Pivot::kAnkle;
   bool loop_closed = false;  // double support with both feet loaded (the chain's end held)
-  std::array<double, kJointCount> moment_nm{};        // clinical: plantarflexor +, extensor +
+  std::array<double, kJointCount> moment_nm{};  // clinical: plantarflexor +, extensor +
+  // The chain's own top-down moments, before a measured leg's are replaced by its bottom-up ones
+  // (equal to moment_nm without measured GRF): what the chain's dynamics and its split are.
+  std::array<double, kJointCount> chain_moment_nm{};
   std::array<Vec2, 2> grf_n{Vec2(0, 0), Vec2(0, 0)};  // [right, left], ground on foot
   Vec2 total_grf_n{0, 0};
   std::array<double, 2> cop_rel_ankle_x_m{};  // NaN where the foot bears (almost) nothing

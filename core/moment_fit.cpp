@@ -140,7 +140,9 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
   iv.split_rate = VecN::Zero(n);
   if (constrained && support) {
     const MatN null_space = MatN::Identity(n, n) - iv.Pi;
-    iv.split = null_space * (chain_moments(chain, support->moment_nm) - spring);
+    // From the chain's own moments: a measured leg's bottom-up ones carry the plate's residual,
+    // which this chain's split cannot represent.
+    iv.split = null_space * (chain_moments(chain, support->chain_moment_nm) - spring);
     // The split changes within the interval as the analysis's does: its rate from the
     // neighbouring samples on the same support (one-sided next to a change of support).
     const auto same = [&](const InverseDynamicsSample* s) {
@@ -149,9 +151,10 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
     const InverseDynamicsSample* a = same(neighbours.first) ? neighbours.first : support;
     const InverseDynamicsSample* b = same(neighbours.second) ? neighbours.second : support;
     if (b->time_s > a->time_s)
-      iv.split_rate = null_space *
-                      (chain_moments(chain, b->moment_nm) - chain_moments(chain, a->moment_nm)) /
-                      (b->time_s - a->time_s);
+      iv.split_rate =
+          null_space *
+          (chain_moments(chain, b->chain_moment_nm) - chain_moments(chain, a->chain_moment_nm)) /
+          (b->time_s - a->time_s);
   }
   return iv;
 }

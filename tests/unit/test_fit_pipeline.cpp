@@ -8,6 +8,7 @@
 
 #include "api/json_mapping.hpp"
 #include "api/pipeline.hpp"
+#include "request_helpers.hpp"
 
 namespace {
 
@@ -179,11 +180,21 @@ TEST(FitPipeline, FittedMomentsFollowTheSplitCriterion) {
   og::api::AnalysisRequest req;
   req.subject.height_m = 1.65;
   req.subject.mass_kg = 65;
+  // With measured GRF: Winter's recording with both plates (data/samples), the right foot on its
+  // plate from the third sample; the left leg, kinematics-only, shares double support with it.
+  const json with_plates = {
+      {"subject", {{"height_m", 1.62}, {"mass_kg", 56.7}}},
+      {"kinematics", {{"format", "mot"}, {"text", og::test::sample("winter_gait.mot")}}},
+      {"grf", {{"format", "mot"}, {"text", og::test::sample("winter_gait_grf.mot")}}}};
+  og::api::AnalysisRequest measured = og::api::parse_request(with_plates);
   for (auto split : {og::DoubleSupportSplit::kMinEffort, og::DoubleSupportSplit::kFootContact,
-                     og::DoubleSupportSplit::kSmoothTransition}) {
-    req.options.double_support = split;
-    const auto worst = worst_differences(req);
-    EXPECT_LE(worst[0], 0.05) << static_cast<int>(split);  // the figure; measured 0.014
-    EXPECT_LE(worst[1], 0.07) << static_cast<int>(split);  // guard; measured 0.056
-  }
+                     og::DoubleSupportSplit::kSmoothTransition})
+    for (auto* r : {&req, &measured}) {
+      r->options.double_support = split;
+      const auto worst = worst_differences(*r);
+      // The figure; measured 0.014 without plates, 0.037 with them.
+      EXPECT_LE(worst[0], 0.05) << static_cast<int>(split) << (r == &measured ? " plates" : "");
+      // Guard; measured 0.056.
+      EXPECT_LE(worst[1], 0.07) << static_cast<int>(split) << (r == &measured ? " plates" : "");
+    }
 }
