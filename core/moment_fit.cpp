@@ -356,6 +356,7 @@ bool gauss_newton_stage(Objective& o, std::vector<double>& x, const std::vector<
   bool fresh = true;
   while (o.evaluations < limit) {
     const Eigen::VectorXd step = -jacobian.solve(r);
+    if (!step.allFinite()) return false;  // a simulation blew up: the start stands, unconverged
     std::vector<double> next = x;
     double largest = 0;
     for (std::size_t i = 0; i < p; ++i) {
