@@ -199,7 +199,6 @@ GaitEvents recording_events(GaitEvents e, const KinematicsInput& k) {
   return e;
 }
 
-// The array forms: time_s or percent_gait_cycle, angles_deg, hip_position_m (one stride).
 // The samples' times: time_s as given, or percent_gait_cycle of stride_time_s.
 std::vector<double> parse_sample_times(const json& j) {
   std::vector<double> time_s;
@@ -291,6 +290,7 @@ void parse_marker_lengths(const json& j, KinematicsInput& k) {
   }
 }
 
+// The array forms: time_s or percent_gait_cycle, angles_deg, hip_position_m (one stride).
 KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format) {
   if (j.contains("text"))
     fail("kinematics.text", "'kinematics.text' goes with format csv or mot, not " + format);
