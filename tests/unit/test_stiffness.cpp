@@ -297,7 +297,8 @@ TEST(Stiffness, RefitWithTheSpringInsideAgreesWithTheFastPath) {
     const auto st = stiffness_of({{"joint", joint}, {"refit", true}, {"refit_points", 3}}, "local");
     ASSERT_EQ(st["refit"]["points"].size(), 4u);  // three on the curve's range, and K*
     for (const auto& p : st["refit"]["points"]) {
-      EXPECT_LE(std::abs(p["difference_pct"].get<double>()), 3.0) << joint << p.dump();
+      // Measured 0.06 % since the fit converges (2.8 % with SLSQP, which stopped near its start).
+      EXPECT_LE(std::abs(p["difference_pct"].get<double>()), 0.5) << joint << p.dump();
       double sum = 0;
       for (const auto& [name, v] : p["j_refit_per_joint_nm_s"].items()) sum += v.get<double>();
       EXPECT_NEAR(sum, p["j_refit_nm_s"].get<double>(), 1e-9);
