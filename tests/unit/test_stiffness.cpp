@@ -290,8 +290,7 @@ TEST(Stiffness, FindingsOnWinterGait) {
 }
 
 // The fast path keeps the analysis's double-support split at every K where least effort did not
-// choose it freely; the refit tracks with the spring inside. They agree within 3 % (2.8 % at the
-// stiff end of the ankle's range, 188 N m/rad, with the foot-contact split).
+// choose it freely; the refit tracks with the spring inside. They agree within 0.5 %.
 TEST(Stiffness, RefitWithTheSpringInsideAgreesWithTheFastPath) {
   for (const char* joint : {"ankle", "knee"}) {
     const auto st = stiffness_of({{"joint", joint}, {"refit", true}, {"refit_points", 3}}, "local");
