@@ -44,9 +44,10 @@ std::vector<Warning> check_fit_agreement(const AnalysisResult& r) {
                " joint-samples (at most " + fixed(worst_difference, "%.2f") + " N m/kg at " +
                kJointNames[worst_joint] + ", " + fixed(worst_pct, "%.0f") +
                " % of the cycle, against " + fixed(worst_sigma, "%.2f") +
-               "), although they track the gait: over each short interval the tracking hardly "
-               "depends on the moments, so this fit method does not identify them. "
-               "moments.inverse_dynamics is the answer; the local method identifies them",
+               "), although they track the gait. With a global fit method the tracking over each "
+               "short interval hardly depends on the moments, so it does not identify them; with "
+               "the local one, look for an interval that holds a change of support or of a "
+               "plate's load. moments.inverse_dynamics is the answer there",
            "moments.fitted"}};
 }
 
