@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "api/base64.hpp"
 #include "api/default_gait.hpp"
 #include "api/json_mapping.hpp"
 #include "api/pipeline.hpp"
@@ -47,19 +48,6 @@ inline std::string sample(const char* name) {
 }
 
 // A binary file as base64 text (a C3D's kinematics.data_base64).
-inline std::string base64(const std::string& bytes) {
-  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
-    out += digits[v >> 18 & 63];
-    out += digits[v >> 12 & 63];
-    out += i + 1 < bytes.size() ? digits[v >> 6 & 63] : '=';
-    out += i + 2 < bytes.size() ? digits[v & 63] : '=';
-  }
-  return out;
-}
+inline std::string base64(const std::string& bytes) { return og::api::encode_base64(bytes); }
 
 }  // namespace og::test
