@@ -192,24 +192,23 @@ std::vector<double> per_channel(const C3dFile& f, const std::string& key, std::s
   return {p->numbers.begin(), p->numbers.begin() + static_cast<std::ptrdiff_t>(channels)};
 }
 
-}  // namespace
+struct ParameterSection {
+  std::size_t first_block = 0, blocks = 0;
+};
 
-const C3dParameter* C3dFile::parameter(const std::string& group_colon_name) const {
-  const auto it = parameters.find(group_colon_name);
-  return it == parameters.end() ? nullptr : &it->second;
-}
-
-C3dFile read_c3d(std::string_view bytes, const std::string& field) {
-  Bytes b(bytes, field);
+// Header byte 1 locates the parameter section; its fourth byte names the processor, which sets
+// how every later number is read.
+ParameterSection parameter_section(Bytes& b) {
   b.need(0, kBlock, "the header block");
-  const std::size_t parameter_block = b.u8(0);
+  ParameterSection s;
+  s.first_block = b.u8(0);
   if (b.u8(1) != 0x50)
     b.fail("byte 2 is " + std::to_string(b.u8(1)) +
            ", where a C3D file has 80 (0x50): not a C3D file");
-  if (parameter_block < 2)
-    b.fail("byte 1 puts the parameter section in block " + std::to_string(parameter_block) +
+  if (s.first_block < 2)
+    b.fail("byte 1 puts the parameter section in block " + std::to_string(s.first_block) +
            "; block 1 is the header");
-  const std::size_t pstart = (parameter_block - 1) * kBlock;
+  const std::size_t pstart = (s.first_block - 1) * kBlock;
   b.need(pstart, 4, "the parameter section's first 4 bytes");
   const int processor = b.u8(pstart + 3);
   if (processor < 84 || processor > 86)
@@ -218,33 +217,44 @@ C3dFile read_c3d(std::string_view bytes, const std::string& field) {
   b.set_processor(processor == 84   ? Processor::kIntel
                   : processor == 85 ? Processor::kDec
                                     : Processor::kMips);
-  const std::size_t pblocks = b.u8(pstart + 2);
-  if (pblocks == 0) b.fail(at(pstart + 2) + ": the parameter section has 0 blocks");
-  b.need(pstart, pblocks * kBlock,
-         "the parameter section (" + std::to_string(pblocks) + " blocks from " + at(pstart) + ")");
+  s.blocks = b.u8(pstart + 2);
+  if (s.blocks == 0) b.fail(at(pstart + 2) + ": the parameter section has 0 blocks");
+  b.need(pstart, s.blocks * kBlock,
+         "the parameter section (" + std::to_string(s.blocks) + " blocks from " + at(pstart) + ")");
+  return s;
+}
 
-  C3dFile f;
-  read_parameters(b, pstart + 4, pstart + pblocks * kBlock, f);
+// Where the frames are and how each is laid out.
+struct DataLayout {
+  std::size_t points = 0, analog_total = 0, channels = 0;  // analog_total: values per frame
+  double scale = 1;  // POINT:SCALE; negative: the data are floats
+  std::size_t start = 0;
+  std::uint64_t frame_bytes = 0;
+  bool floats() const { return scale < 0; }
+  std::size_t width() const { return floats() ? 4 : 2; }
+};
 
-  // Header words 2-12; the parameters take precedence where both say a thing.
+// Header words 2-12 and the parameters that repeat them (the parameters take precedence where
+// both say a thing): counts, rates and frames into `f`, and the data section's layout.
+DataLayout data_layout(const Bytes& b, const ParameterSection& section, C3dFile& f) {
   const std::size_t header_points = static_cast<std::size_t>(b.u16(2));
-  const std::size_t analog_total = static_cast<std::size_t>(b.u16(4));
   const int first = b.u16(6), last = b.u16(8);
   const double header_scale = b.f32(12);
   const std::size_t header_data_block = static_cast<std::size_t>(b.u16(16));
   const double header_rate = b.f32(20);
+  DataLayout d;
+  d.analog_total = static_cast<std::size_t>(b.u16(4));
 
-  const std::size_t points = f.parameter("POINT:USED")
-                                 ? as_count(*scalar(f, "POINT:USED", b), "POINT:USED", b)
-                                 : header_points;
-  if (points != header_points)
-    b.fail("parameter POINT:USED is " + std::to_string(points) +
+  d.points = f.parameter("POINT:USED") ? as_count(*scalar(f, "POINT:USED", b), "POINT:USED", b)
+                                       : header_points;
+  if (d.points != header_points)
+    b.fail("parameter POINT:USED is " + std::to_string(d.points) +
            " but the header (bytes 3-4) "
            "counts " +
            std::to_string(header_points) + " points");
-  const double scale = scalar(f, "POINT:SCALE", b).value_or(header_scale);
-  if (!std::isfinite(scale) || scale == 0)
-    b.fail("the point scale (POINT:SCALE, header bytes 13-16) is " + std::to_string(scale) +
+  d.scale = scalar(f, "POINT:SCALE", b).value_or(header_scale);
+  if (!std::isfinite(d.scale) || d.scale == 0)
+    b.fail("the point scale (POINT:SCALE, header bytes 13-16) is " + std::to_string(d.scale) +
            ": not a finite, non-zero number");
   f.point_rate_hz = scalar(f, "POINT:RATE", b).value_or(header_rate);
   if (!(f.point_rate_hz > 0 && f.point_rate_hz <= 1e5))
@@ -256,63 +266,81 @@ C3dFile read_c3d(std::string_view bytes, const std::string& field) {
   f.first_frame = first;
   f.frames = static_cast<std::size_t>(last - first + 1);
 
-  const std::size_t channels =
+  d.channels =
       f.parameter("ANALOG:USED") ? as_count(*scalar(f, "ANALOG:USED", b), "ANALOG:USED", b) : 0;
-  if (channels == 0 && analog_total != 0)
-    b.fail("the header (bytes 5-6) has " + std::to_string(analog_total) +
+  if (d.channels == 0 && d.analog_total != 0)
+    b.fail("the header (bytes 5-6) has " + std::to_string(d.analog_total) +
            " analog values per frame but ANALOG:USED is 0 or absent");
-  if (channels > 0 && analog_total % channels != 0)
-    b.fail("the header's " + std::to_string(analog_total) +
+  if (d.channels > 0 && d.analog_total % d.channels != 0)
+    b.fail("the header's " + std::to_string(d.analog_total) +
            " analog values per frame (bytes 5-6) are not a whole number of samples of the " +
-           std::to_string(channels) + " channels of ANALOG:USED");
-  f.analog_per_frame = channels ? analog_total / channels : 0;
+           std::to_string(d.channels) + " channels of ANALOG:USED");
+  f.analog_per_frame = d.channels ? d.analog_total / d.channels : 0;
   f.analog_rate_hz = f.point_rate_hz * static_cast<double>(f.analog_per_frame);
 
   const std::size_t data_block =
       f.parameter("POINT:DATA_START")
           ? as_count(*scalar(f, "POINT:DATA_START", b), "POINT:DATA_START", b)
           : header_data_block;
-  if (data_block < parameter_block + pblocks)
+  const std::size_t after_parameters = section.first_block + section.blocks;
+  if (data_block < after_parameters)
     b.fail("the data section starts in block " + std::to_string(data_block) +
            " (POINT:DATA_START, header bytes 17-18), inside the header or the parameters "
            "(blocks 1 to " +
-           std::to_string(parameter_block + pblocks - 1) + ")");
-  const bool floats = scale < 0;
-  const std::size_t width = floats ? 4 : 2;
-  const std::uint64_t frame_bytes = (std::uint64_t{points} * 4 + analog_total) * width;
-  const std::size_t dstart = (data_block - 1) * kBlock;
-  b.need(dstart, frame_bytes * f.frames,
-         "the data section: " + std::to_string(f.frames) + " frames of " + std::to_string(points) +
-             " points and " + std::to_string(analog_total) + " analog values");
+           std::to_string(after_parameters - 1) + ")");
+  d.frame_bytes = (std::uint64_t{d.points} * 4 + d.analog_total) * d.width();
+  d.start = (data_block - 1) * kBlock;
+  b.need(d.start, d.frame_bytes * f.frames,
+         "the data section: " + std::to_string(f.frames) + " frames of " +
+             std::to_string(d.points) + " points and " + std::to_string(d.analog_total) +
+             " analog values");
+  return d;
+}
 
+void read_labels(const DataLayout& d, C3dFile& f) {
   f.point_labels = labels(f, "POINT", "LABELS");
-  f.point_labels.resize(points);
+  f.point_labels.resize(d.points);
   if (const C3dParameter* u = f.parameter("POINT:UNITS"); u && !u->strings.empty())
     f.point_units = u->strings[0];
   f.analog_labels = labels(f, "ANALOG", "LABELS");
-  f.analog_labels.resize(channels);
+  f.analog_labels.resize(d.channels);
   f.analog_units = labels(f, "ANALOG", "UNITS");
-  f.analog_units.resize(channels);
-  const auto analog_scale = per_channel(f, "ANALOG:SCALE", channels, 1.0, b);
-  auto offsets = per_channel(f, "ANALOG:OFFSET", channels, 0.0, b);
-  const double gen_scale = scalar(f, "ANALOG:GEN_SCALE", b).value_or(1.0);
-  if (!std::isfinite(gen_scale)) b.fail("parameter ANALOG:GEN_SCALE is not a finite number");
-  bool unsigned_analog = false;
-  if (const C3dParameter* fmt = f.parameter("ANALOG:FORMAT"); fmt && !fmt->strings.empty())
-    unsigned_analog = upper(fmt->strings[0]) == "UNSIGNED";
-  if (unsigned_analog)
-    for (double& o : offsets) o = o < 0 ? o + 65536 : o;
+  f.analog_units.resize(d.channels);
+}
 
+// How raw analog values become the channels' units.
+struct AnalogScaling {
+  std::vector<double> scale, offset;
+  double gen_scale = 1;
+  bool is_unsigned = false;
+};
+
+AnalogScaling analog_scaling(const Bytes& b, const DataLayout& d, const C3dFile& f) {
+  AnalogScaling a;
+  a.scale = per_channel(f, "ANALOG:SCALE", d.channels, 1.0, b);
+  a.offset = per_channel(f, "ANALOG:OFFSET", d.channels, 0.0, b);
+  a.gen_scale = scalar(f, "ANALOG:GEN_SCALE", b).value_or(1.0);
+  if (!std::isfinite(a.gen_scale)) b.fail("parameter ANALOG:GEN_SCALE is not a finite number");
+  if (const C3dParameter* fmt = f.parameter("ANALOG:FORMAT"); fmt && !fmt->strings.empty())
+    a.is_unsigned = upper(fmt->strings[0]) == "UNSIGNED";
+  if (a.is_unsigned)
+    for (double& o : a.offset) o = o < 0 ? o + 65536 : o;
+  return a;
+}
+
+void read_frames(const Bytes& b, const DataLayout& d, const AnalogScaling& analog, C3dFile& f) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  f.points.reserve(points * f.frames);
-  f.analogs.reserve(analog_total * f.frames);
+  const bool floats = d.floats();
+  const std::size_t width = d.width();
+  f.points.reserve(d.points * f.frames);
+  f.analogs.reserve(d.analog_total * f.frames);
   const auto value = [&](std::size_t pos) { return floats ? b.f32(pos) : b.i16(pos); };
   for (std::size_t frame = 0; frame < f.frames; ++frame) {
-    std::size_t pos = dstart + frame * frame_bytes;
-    for (std::size_t p = 0; p < points; ++p, pos += 4 * width) {
+    std::size_t pos = d.start + frame * d.frame_bytes;
+    for (std::size_t p = 0; p < d.points; ++p, pos += 4 * width) {
       const double residual = value(pos + 3 * width);
       std::array<double, 3> xyz{};
-      for (int k = 0; k < 3; ++k) xyz[k] = value(pos + k * width) * (floats ? 1.0 : scale);
+      for (int k = 0; k < 3; ++k) xyz[k] = value(pos + k * width) * (floats ? 1.0 : d.scale);
       const bool finite = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
       // Invalid: a negative residual (the C3D convention) or all zeros (what several writers put
       // in a gap); a real marker exactly on the lab's origin is not a case to keep.
@@ -320,12 +348,29 @@ C3dFile read_c3d(std::string_view bytes, const std::string& field) {
         xyz = {nan, nan, nan};
       f.points.push_back(xyz);
     }
-    for (std::size_t s = 0; s < analog_total; ++s, pos += width) {
-      const std::size_t c = s % channels;
-      const double raw = floats ? b.f32(pos) : unsigned_analog ? b.u16(pos) : b.i16(pos);
-      f.analogs.push_back((raw - offsets[c]) * analog_scale[c] * gen_scale);
+    for (std::size_t s = 0; s < d.analog_total; ++s, pos += width) {
+      const std::size_t c = s % d.channels;
+      const double raw = floats ? b.f32(pos) : analog.is_unsigned ? b.u16(pos) : b.i16(pos);
+      f.analogs.push_back((raw - analog.offset[c]) * analog.scale[c] * analog.gen_scale);
     }
   }
+}
+}  // namespace
+
+const C3dParameter* C3dFile::parameter(const std::string& group_colon_name) const {
+  const auto it = parameters.find(group_colon_name);
+  return it == parameters.end() ? nullptr : &it->second;
+}
+
+C3dFile read_c3d(std::string_view bytes, const std::string& field) {
+  Bytes b(bytes, field);
+  const ParameterSection section = parameter_section(b);
+  C3dFile f;
+  const std::size_t pstart = (section.first_block - 1) * kBlock;
+  read_parameters(b, pstart + 4, pstart + section.blocks * kBlock, f);
+  const DataLayout layout = data_layout(b, section, f);
+  read_labels(layout, f);
+  read_frames(b, layout, analog_scaling(b, layout, f), f);
   return f;
 }
 

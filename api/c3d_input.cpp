@@ -79,6 +79,193 @@ LabAxes find_axes(const C3dFile& f, const std::map<Landmark, std::size_t>& right
   return axes;
 }
 
+const C3dParameter& plate_parameter(const C3dFile& f, const std::string& name,
+                                    const std::string& field) {
+  const C3dParameter* p = f.parameter("FORCE_PLATFORM:" + name);
+  if (!p)
+    fail(field, "no FORCE_PLATFORM:" + name + ": the force plates cannot be read",
+         "missing_column");
+  return *p;
+}
+
+// FORCE_PLATFORM:`name`'s values, checked finite and enough for `plates` plates.
+const std::vector<double>& plate_values(const C3dFile& f, const std::string& name,
+                                        std::size_t per_plate, std::size_t plates,
+                                        const std::string& field) {
+  const auto& p = plate_parameter(f, name, field);
+  if (p.numbers.size() < per_plate * plates)
+    fail(field, "FORCE_PLATFORM:" + name + " has " + std::to_string(p.numbers.size()) +
+                    " values; " + std::to_string(plates) + " plates (FORCE_PLATFORM:USED) need " +
+                    std::to_string(per_plate * plates));
+  for (std::size_t i = 0; i < per_plate * plates; ++i)
+    if (!std::isfinite(p.numbers[i]))
+      fail(field, "FORCE_PLATFORM:" + name + " value " + std::to_string(i + 1) +
+                      " is not a finite number");
+  return p.numbers;
+}
+
+// FORCE_PLATFORM's parameters every plate type has.
+struct PlateParameters {
+  std::size_t count = 0, channels_per_plate = 0;
+  std::vector<double> type, corners, origins, channel;
+};
+
+PlateParameters plate_parameters(const C3dFile& f, const std::string& field) {
+  const auto& used = plate_parameter(f, "USED", field);
+  const double count = used.numbers.empty() ? 0 : used.numbers[0];
+  if (!(count >= 1 && count <= 255))
+    fail(field,
+         "FORCE_PLATFORM:USED is " + text::num(count) + ": the file has no force plates to read",
+         "missing_column");
+  PlateParameters pp;
+  pp.count = static_cast<std::size_t>(count);
+  pp.type = plate_values(f, "TYPE", 1, pp.count, field);
+  pp.corners = plate_values(f, "CORNERS", 12, pp.count, field);
+  pp.origins = plate_values(f, "ORIGIN", 3, pp.count, field);
+  const auto& channel = plate_parameter(f, "CHANNEL", field);
+  pp.channels_per_plate = channel.dims.empty() ? channel.numbers.size() : channel.dims[0];
+  if (pp.channels_per_plate < 6)
+    fail(field, "FORCE_PLATFORM:CHANNEL lists " + std::to_string(pp.channels_per_plate) +
+                    " channels per plate; types 2 and 4 have 6");
+  pp.channel = plate_values(f, "CHANNEL", pp.channels_per_plate, pp.count, field);
+  return pp;
+}
+
+// One plate's reading of the analog data: its six channels, their scaling to N and N·m, and the
+// plate's placement in the lab (point units converted to m).
+struct PlateReader {
+  std::string name, of;  // "plate_1"; " of plate_1 (FORCE_PLATFORM entry 1)" for messages
+  std::size_t channel[6] = {};
+  Eigen::Matrix<double, 6, 6> calibration = Eigen::Matrix<double, 6, 6>::Identity();
+  double moment_to_nm = 1;
+  Eigen::Matrix3d rotation;  // plate axes -> lab axes
+  Eigen::Vector3d centre, origin;
+};
+
+// Forces in N; moments in N·m (ANALOG:UNITS; unstated: N times the point unit).
+void read_channels(const C3dFile& f, const PlateParameters& pp, std::size_t k, double to_m,
+                   const std::string& field, PlateReader& r) {
+  const std::size_t channels = f.analog_labels.size();
+  for (int c = 0; c < 6; ++c) {
+    const double v = pp.channel[pp.channels_per_plate * k + c];
+    if (v < 1 || v > static_cast<double>(channels) || v != std::floor(v))
+      fail(field, "FORCE_PLATFORM:CHANNEL" + r.of + " names analog channel " + text::num(v) +
+                      "; the file has channels 1 to " + std::to_string(channels));
+    r.channel[c] = static_cast<std::size_t>(v) - 1;
+  }
+  r.moment_to_nm = to_m;
+  for (int c = 0; c < 6; ++c) {
+    const std::string u = f.analog_units[r.channel[c]];
+    const std::string label = "analog channel " + std::to_string(r.channel[c] + 1) + " ('" +
+                              f.analog_labels[r.channel[c]] + "')" + r.of;
+    if (c < 3 && !u.empty() && u != "N")
+      fail(field, label + " is in '" + u + "'; a force channel in N is read");
+    if (c >= 3 && !u.empty()) {
+      if (u == "Nmm" || u == "N.mm" || u == "N*mm")
+        r.moment_to_nm = 1e-3;
+      else if (u == "Nm" || u == "N.m" || u == "N*m")
+        r.moment_to_nm = 1.0;
+      else
+        fail(field, label + " is in '" + u + "'; a moment channel in Nmm or Nm is read");
+    }
+  }
+}
+
+// The plate's axes from its corners (numbered +x+y, -x+y, -x-y, +x-y in its own frame).
+void read_placement(const PlateParameters& pp, std::size_t k, double to_m, const std::string& field,
+                    PlateReader& r) {
+  Eigen::Vector3d c[4];
+  for (int i = 0; i < 4; ++i)
+    c[i] = Eigen::Vector3d(pp.corners[12 * k + 3 * i], pp.corners[12 * k + 3 * i + 1],
+                           pp.corners[12 * k + 3 * i + 2]) *
+           to_m;
+  Eigen::Vector3d x = c[0] - c[1], y = c[0] - c[3];
+  Eigen::Vector3d z = x.cross(y);
+  if (!(x.norm() > 1e-3 && y.norm() > 1e-3 && z.norm() > 1e-6))
+    fail(field, "FORCE_PLATFORM:CORNERS" + r.of + " do not span a plate");
+  z.normalize();
+  x.normalize();
+  y = z.cross(x);
+  r.rotation << x, y, z;
+  r.centre = (c[0] + c[1] + c[2] + c[3]) / 4;
+  r.origin = Eigen::Vector3d(pp.origins[3 * k], pp.origins[3 * k + 1], pp.origins[3 * k + 2]);
+  r.origin *= to_m;
+  if (r.origin.z() > 0) r.origin = -r.origin;
+}
+
+PlateReader plate_reader(const C3dFile& f, const PlateParameters& pp, std::size_t k,
+                         const std::string& field) {
+  PlateReader r;
+  r.name = "plate_" + std::to_string(k + 1);
+  r.of = " of " + r.name + " (FORCE_PLATFORM entry " + std::to_string(k + 1) + ")";
+  const double type = pp.type[k];
+  if (type != 2 && type != 4)
+    fail(field, "FORCE_PLATFORM:TYPE" + r.of + " is " + text::num(type) +
+                    "; types 2 and 4 (Fx, Fy, Fz, Mx, My, Mz) are read");
+  if (type == 4) {
+    const auto& m = plate_values(f, "CAL_MATRIX", 36, pp.count, field);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) r.calibration(i, j) = m[36 * k + 6 * j + i];
+  }
+  const double to_m = metres_per_unit(f.point_units, field);
+  read_channels(f, pp, k, to_m, field, r);
+  read_placement(pp, k, to_m, field, r);
+  return r;
+}
+
+// The plate's force on the body and its CoP, projected on the sagittal axes, at every analog
+// sample; a plate pulling down throughout its loaded samples is reversed, with a warning.
+PlateSeries plate_series(const C3dFile& f, const PlateReader& r, const LabAxes& axes,
+                         const std::string& field, std::vector<Warning>& warnings) {
+  const Eigen::Vector3d fwd = axes.forward_sign * Eigen::Vector3d::Unit(axes.forward);
+  const Eigen::Vector3d up = axes.up_sign * Eigen::Vector3d::Unit(axes.up);
+  const std::size_t channels = f.analog_labels.size();
+  const std::size_t samples = f.frames * f.analog_per_frame;
+  PlateSeries p{r.name, {}, {}, {}, {}};
+  double vertical_sum = 0;
+  for (std::size_t s = 0; s < samples; ++s) {
+    Eigen::Matrix<double, 6, 1> raw;
+    for (int i = 0; i < 6; ++i) {
+      raw[i] = f.analogs[s * channels + r.channel[i]];
+      if (!std::isfinite(raw[i]))
+        fail(field, "analog channel " + std::to_string(r.channel[i] + 1) + " ('" +
+                        f.analog_labels[r.channel[i]] + "')" + r.of +
+                        " is not a number at sample " + std::to_string(s + 1));
+    }
+    raw = r.calibration * raw;
+    const Eigen::Vector3d force = raw.head<3>();
+    const Eigen::Vector3d moment = raw.tail<3>() * r.moment_to_nm + force.cross(r.origin);
+    if (force.cwiseAbs().maxCoeff() > kMaxForceN)
+      fail(field, "analog sample " + std::to_string(s + 1) + r.of + ": a force of " +
+                      text::num(force.cwiseAbs().maxCoeff()) +
+                      " N (beyond 100 kN): check ANALOG:SCALE and ANALOG:OFFSET");
+    // Unloaded, the CoP is undefined; the plate's centre stands in (its weight there is ~0).
+    const Eigen::Vector3d cop_plate =
+        std::abs(force.z()) > 1.0
+            ? Eigen::Vector3d(-moment.y() / force.z(), moment.x() / force.z(), 0)
+            : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d on_body = -(r.rotation * force);
+    const Eigen::Vector3d cop = r.rotation * cop_plate + r.centre;
+    p.fx_n.push_back(on_body.dot(fwd));
+    p.fy_n.push_back(on_body.dot(up));
+    const bool far = cop.cwiseAbs().maxCoeff() > kMaxPositionM;
+    p.cop_x_m.push_back(far ? r.centre.dot(fwd) : cop.dot(fwd));
+    p.cop_y_m.push_back(far ? r.centre.dot(up) : cop.dot(up));
+    if (on_body.norm() > kLoadedN) vertical_sum += p.fy_n.back();
+  }
+  if (vertical_sum < 0) {
+    for (auto* v : {&p.fx_n, &p.fy_n})
+      for (double& x : *v) x = -x;
+    warnings.push_back(
+        {"plate_force_reversed",
+         r.name + "'s channels give a downward force on the body while loaded: taken as the "
+                  "ground's force already (the sign reversed); the centre of pressure does not "
+                  "depend on it",
+         field});
+  }
+  return p;
+}
+
 }  // namespace
 
 std::string LabAxes::text() const {
@@ -139,162 +326,25 @@ C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field) {
 }
 
 PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::string& field) {
-  const auto param = [&](const std::string& name) -> const C3dParameter& {
-    const C3dParameter* p = f.parameter("FORCE_PLATFORM:" + name);
-    if (!p)
-      fail(field, "no FORCE_PLATFORM:" + name + ": the force plates cannot be read",
-           "missing_column");
-    return *p;
-  };
-  const auto& used = param("USED");
-  const double count = used.numbers.empty() ? 0 : used.numbers[0];
-  if (!(count >= 1 && count <= 255))
-    fail(field,
-         "FORCE_PLATFORM:USED is " + text::num(count) + ": the file has no force plates to read",
-         "missing_column");
-  const std::size_t n = static_cast<std::size_t>(count);
-  const auto values = [&](const std::string& name, std::size_t per_plate) {
-    const auto& p = param(name);
-    if (p.numbers.size() < per_plate * n)
-      fail(field, "FORCE_PLATFORM:" + name + " has " + std::to_string(p.numbers.size()) +
-                      " values; " + std::to_string(n) + " plates (FORCE_PLATFORM:USED) need " +
-                      std::to_string(per_plate * n));
-    for (std::size_t i = 0; i < per_plate * n; ++i)
-      if (!std::isfinite(p.numbers[i]))
-        fail(field, "FORCE_PLATFORM:" + name + " value " + std::to_string(i + 1) +
-                        " is not a finite number");
-    return p.numbers;
-  };
-  const auto& type = values("TYPE", 1);
-  const auto& corners = values("CORNERS", 12);
-  const auto& origins = values("ORIGIN", 3);
-  const auto& channel_param = param("CHANNEL");
-  const std::size_t per_plate =
-      channel_param.dims.empty() ? channel_param.numbers.size() : channel_param.dims[0];
-  if (per_plate < 6)
-    fail(field, "FORCE_PLATFORM:CHANNEL lists " + std::to_string(per_plate) +
-                    " channels per plate; types 2 and 4 have 6");
-  const auto& channel = values("CHANNEL", per_plate);
-  const double to_m = metres_per_unit(f.point_units, field);
-  const std::size_t channels = f.analog_labels.size();
+  const PlateParameters pp = plate_parameters(f, field);
   const std::size_t samples = f.frames * f.analog_per_frame;
   if (samples < kMinFrames)
     fail(field,
          std::to_string(samples) + " analog samples; the force plates need at least " +
              std::to_string(kMinFrames),
          "too_few_samples");
-  const Eigen::Vector3d fwd = axes.forward_sign * Eigen::Vector3d::Unit(axes.forward);
-  const Eigen::Vector3d up = axes.up_sign * Eigen::Vector3d::Unit(axes.up);
-
   PlateGrfInput g;
   g.field = field;
   for (std::size_t s = 0; s < samples; ++s)
     g.time_s.push_back((f.first_frame - 1) / f.point_rate_hz +
                        static_cast<double>(s) / f.analog_rate_hz);
-  std::vector<bool> used_channel(channels, false);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::string plate = "plate_" + std::to_string(k + 1);
-    const std::string of = " of " + plate + " (FORCE_PLATFORM entry " + std::to_string(k + 1) + ")";
-    const int t = type[k] == 2 ? 2 : type[k] == 4 ? 4 : 0;
-    if (t == 0)
-      fail(field, "FORCE_PLATFORM:TYPE" + of + " is " + text::num(type[k]) +
-                      "; types 2 and 4 (Fx, Fy, Fz, Mx, My, Mz) are read");
-    Eigen::Matrix<double, 6, 6> cal = Eigen::Matrix<double, 6, 6>::Identity();
-    if (t == 4) {
-      const auto& m = values("CAL_MATRIX", 36);
-      for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 6; ++j) cal(i, j) = m[36 * k + 6 * j + i];
-    }
-    std::size_t ch[6];
-    for (int c = 0; c < 6; ++c) {
-      const double v = channel[per_plate * k + c];
-      if (v < 1 || v > static_cast<double>(channels) || v != std::floor(v))
-        fail(field, "FORCE_PLATFORM:CHANNEL" + of + " names analog channel " + text::num(v) +
-                        "; the file has channels 1 to " + std::to_string(channels));
-      ch[c] = static_cast<std::size_t>(v) - 1;
-      used_channel[ch[c]] = true;
-    }
-    // Forces in N; moments in N·m (ANALOG:UNITS; unstated: N times the point unit).
-    double moment_to_nm = to_m;
-    for (int c = 0; c < 6; ++c) {
-      const std::string u = f.analog_units[ch[c]];
-      const std::string label = "analog channel " + std::to_string(ch[c] + 1) + " ('" +
-                                f.analog_labels[ch[c]] + "')" + of;
-      if (c < 3 && !u.empty() && u != "N")
-        fail(field, label + " is in '" + u + "'; a force channel in N is read");
-      if (c >= 3 && !u.empty()) {
-        if (u == "Nmm" || u == "N.mm" || u == "N*mm")
-          moment_to_nm = 1e-3;
-        else if (u == "Nm" || u == "N.m" || u == "N*m")
-          moment_to_nm = 1.0;
-        else
-          fail(field, label + " is in '" + u + "'; a moment channel in Nmm or Nm is read");
-      }
-    }
-    // The plate's axes from its corners (numbered +x+y, -x+y, -x-y, +x-y in its own frame).
-    Eigen::Vector3d c[4];
-    for (int i = 0; i < 4; ++i)
-      c[i] = Eigen::Vector3d(corners[12 * k + 3 * i], corners[12 * k + 3 * i + 1],
-                             corners[12 * k + 3 * i + 2]) *
-             to_m;
-    Eigen::Vector3d x = c[0] - c[1], y = c[0] - c[3];
-    Eigen::Vector3d z = x.cross(y);
-    if (!(x.norm() > 1e-3 && y.norm() > 1e-3 && z.norm() > 1e-6))
-      fail(field, "FORCE_PLATFORM:CORNERS" + of + " do not span a plate");
-    z.normalize();
-    x.normalize();
-    y = z.cross(x);
-    Eigen::Matrix3d rotation;
-    rotation << x, y, z;
-    const Eigen::Vector3d centre = (c[0] + c[1] + c[2] + c[3]) / 4;
-    Eigen::Vector3d origin(origins[3 * k], origins[3 * k + 1], origins[3 * k + 2]);
-    origin *= to_m;
-    if (origin.z() > 0) origin = -origin;
-    PlateSeries p{plate, {}, {}, {}, {}};
-    double vertical_sum = 0;
-    for (std::size_t s = 0; s < samples; ++s) {
-      Eigen::Matrix<double, 6, 1> raw;
-      for (int i = 0; i < 6; ++i) {
-        raw[i] = f.analogs[s * channels + ch[i]];
-        if (!std::isfinite(raw[i]))
-          fail(field, "analog channel " + std::to_string(ch[i] + 1) + " ('" +
-                          f.analog_labels[ch[i]] + "')" + of + " is not a number at sample " +
-                          std::to_string(s + 1));
-      }
-      raw = cal * raw;
-      const Eigen::Vector3d force = raw.head<3>();
-      const Eigen::Vector3d moment = raw.tail<3>() * moment_to_nm + force.cross(origin);
-      if (force.cwiseAbs().maxCoeff() > kMaxForceN)
-        fail(field, "analog sample " + std::to_string(s + 1) + of + ": a force of " +
-                        text::num(force.cwiseAbs().maxCoeff()) +
-                        " N (beyond 100 kN): check ANALOG:SCALE and ANALOG:OFFSET");
-      // Unloaded, the CoP is undefined; the plate's centre stands in (its weight there is ~0).
-      const Eigen::Vector3d cop_plate =
-          std::abs(force.z()) > 1.0
-              ? Eigen::Vector3d(-moment.y() / force.z(), moment.x() / force.z(), 0)
-              : Eigen::Vector3d::Zero();
-      const Eigen::Vector3d on_body = -(rotation * force);
-      const Eigen::Vector3d cop = rotation * cop_plate + centre;
-      p.fx_n.push_back(on_body.dot(fwd));
-      p.fy_n.push_back(on_body.dot(up));
-      const bool far = cop.cwiseAbs().maxCoeff() > kMaxPositionM;
-      p.cop_x_m.push_back(far ? centre.dot(fwd) : cop.dot(fwd));
-      p.cop_y_m.push_back(far ? centre.dot(up) : cop.dot(up));
-      if (on_body.norm() > kLoadedN) vertical_sum += p.fy_n.back();
-    }
-    if (vertical_sum < 0) {
-      for (auto* v : {&p.fx_n, &p.fy_n})
-        for (double& x : *v) x = -x;
-      g.warnings.push_back(
-          {"plate_force_reversed",
-           plate + "'s channels give a downward force on the body while loaded: taken as the "
-                   "ground's force already (the sign reversed); the centre of pressure does not "
-                   "depend on it",
-           field});
-    }
-    g.plates.push_back(std::move(p));
+  std::vector<bool> used_channel(f.analog_labels.size(), false);
+  for (std::size_t k = 0; k < pp.count; ++k) {
+    const PlateReader reader = plate_reader(f, pp, k, field);
+    for (std::size_t c : reader.channel) used_channel[c] = true;
+    g.plates.push_back(plate_series(f, reader, axes, field, g.warnings));
   }
-  for (std::size_t c = 0; c < channels; ++c)
+  for (std::size_t c = 0; c < used_channel.size(); ++c)
     if (!used_channel[c]) g.ignored_columns.push_back(f.analog_labels[c]);
   return g;
 }
