@@ -5,9 +5,9 @@
 #include <cstdio>
 
 #include "core/chain_evaluation.hpp"
-#include "force_plate_sets.hpp"
 #include "moment_uncertainty.hpp"
 #include "sampled_series.hpp"
+#include "validated_tables.hpp"
 
 namespace og::api {
 namespace {
@@ -134,16 +134,7 @@ std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& 
 }
 
 const std::array<double, 3>& lab_moment_rate_limit_nm_per_kg_s() {
-  static const std::array<double, 3> limit = [] {
-    std::array<double, 3> r{};
-    for (const auto& set : force_plate_sets())
-      for (int f = 0; f < 2; ++f)
-        for (int j = 0; j < 3; ++j)
-          r[j] = std::max(
-              r[j], max_rate_per_s(set.angles.time_s, set.moment_nm[f][j]) / set.body.mass_kg);
-    return r;
-  }();
-  return limit;
+  return validated_tables().lab_moment_rate_limit_nm_per_kg_s;
 }
 
 std::vector<Warning> check_moment_rates(const std::vector<InverseDynamicsSample>& id,

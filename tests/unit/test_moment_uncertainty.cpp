@@ -7,6 +7,7 @@
 
 #include "api/default_gait.hpp"
 #include "api/moment_uncertainty.hpp"
+#include "api/validated_tables.hpp"
 #include "api/validation.hpp"
 
 namespace {
@@ -69,3 +70,37 @@ TEST(MomentUncertainty, TheUnshiftedPatternIsWintersResidualAtTheTablesSize) {
 }
 
 }  // namespace
+
+// The build writes the validation's tables once (tools/write_validated_tables.cpp); what a process
+// reads must be exactly what the validation gives now, value for value.
+TEST(ValidatedTables, TheCompiledInTablesEqualAFreshDerivation) {
+  const ValidatedTables& built = validated_tables();
+  const ValidatedTables derived = derive_validated_tables();
+  for (int preset = 0; preset < 2; ++preset) {
+    const ResidualPatterns& b = built.patterns[preset];
+    const ResidualPatterns& d = derived.patterns[preset];
+    ASSERT_FALSE(d.time_s.empty());
+    EXPECT_EQ(b.time_s, d.time_s);
+    EXPECT_EQ(b.events.toe_off_l_s, d.events.toe_off_l_s);
+    EXPECT_EQ(b.events.heel_strike_l_s, d.events.heel_strike_l_s);
+    EXPECT_EQ(b.events.toe_off_r_s, d.events.toe_off_r_s);
+    EXPECT_EQ(b.events.stride_time_s, d.events.stride_time_s);
+    for (int source = 0; source < 2; ++source)
+      for (int j = 0; j < 3; ++j) {
+        const auto& bs = b.residual_nm_per_kg[source][j];
+        const auto& ds = d.residual_nm_per_kg[source][j];
+        ASSERT_EQ(bs.size(), ds.size());
+        for (std::size_t i = 0; i < ds.size(); ++i)
+          if (std::isnan(ds[i]))
+            EXPECT_TRUE(std::isnan(bs[i]));
+          else
+            EXPECT_EQ(bs[i], ds[i]);
+        for (int phase = 0; phase < 3; ++phase) {
+          EXPECT_EQ(b.own_rms_nm_per_kg[source][phase][j], d.own_rms_nm_per_kg[source][phase][j]);
+          EXPECT_EQ(b.table[source][phase][j], d.table[source][phase][j]);
+        }
+      }
+  }
+  EXPECT_EQ(built.lab_moment_rate_limit_nm_per_kg_s, derived.lab_moment_rate_limit_nm_per_kg_s);
+  for (double r : derived.lab_moment_rate_limit_nm_per_kg_s) EXPECT_GT(r, 1.0);
+}

@@ -1,0 +1,11 @@
+// validated_tables() for the program that writes the build's tables: it has no tables yet.
+#include "validated_tables.hpp"
+
+namespace og::api {
+
+const ValidatedTables& validated_tables() {
+  static const ValidatedTables tables = derive_validated_tables();
+  return tables;
+}
+
+}  // namespace og::api
