@@ -24,6 +24,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 
 # data/ compiled into the binary.
 set(EMBED_FILES
@@ -53,9 +55,12 @@ add_library(og_core STATIC
   core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/support.cpp core/cop_prior.cpp core/model.cpp
   core/foot_positions.cpp
   core/newton_euler.cpp core/passive_element.cpp core/periodic_lowpass.cpp core/quasi_stiffness.cpp
+  core/sin_cos.cpp core/sin_cos_avx.cpp
   ${EMBED_OUT})
+# The one file with AVX code; core/sin_cos.cpp calls it only on a CPU that has AVX.
+set_source_files_properties(core/sin_cos_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
 target_include_directories(og_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core)
-target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads)
+target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads PkgConfig::SLEEF)
 
 # api/ compiled once, as objects: into og_api with the validation's tables compiled in, and into
 # write_validated_tables, which derives those tables (api/validated_tables.hpp).
@@ -88,7 +93,6 @@ add_custom_command(OUTPUT ${OPENAPI_OUT}
   DEPENDS ${CMAKE_SOURCE_DIR}/server/openapi.json ${CMAKE_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding server/openapi.json")
 
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
 add_library(og_server STATIC

@@ -22,8 +22,8 @@ std::string fmt(double v, const char* spec = "%.2f") {
 
 // How far a point (x relative to the ankle) lies outside the foot's heel-toe outline on the floor.
 double off_foot_m(const Body& body, double foot_angle_rad, double x_rel_ankle_m) {
-  const double heel = rotate(foot_angle_rad, body.foot.heel_m).x();
-  const double toe = rotate(foot_angle_rad, body.foot.toe_m).x();
+  const FootContacts p = body.foot.contacts_at(foot_angle_rad);
+  const double heel = p.heel_m.x(), toe = p.toe_m.x();
   const double lo = std::min(heel, toe), hi = std::max(heel, toe);
   return std::max({0.0, lo - x_rel_ankle_m, x_rel_ankle_m - hi});
 }

@@ -1,5 +1,7 @@
 #pragma once
 // Winter's segment table scaled to a subject (docs/model.md §2): the rigid bodies of the model.
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <optional>
 #include <string_view>
 
@@ -18,10 +20,21 @@ struct Segment {
   double length_m = 0;      // shank/thigh: distal to proximal joint; HAT: hip to shoulder
 };
 
+// The foot's floor contacts relative to its ankle, in the world's axes, with the foot at an angle.
+struct FootContacts {
+  Vec2 heel_m, toe_m;
+  double lowest_y_m() const { return std::min(heel_m.y(), toe_m.y()); }
+};
+
 struct Foot {
   Segment body;
   Vec2 heel_m{0, 0};  // floor contact under the heel, foot frame
   Vec2 toe_m{0, 0};   // floor contact under the toe, foot frame
+
+  FootContacts contacts_at(double foot_angle_rad) const {
+    const Eigen::Matrix2d r = Eigen::Rotation2Dd(foot_angle_rad).toRotationMatrix();
+    return {r * heel_m, r * toe_m};
+  }
 };
 
 struct Body {

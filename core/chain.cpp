@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "sin_cos.hpp"
+
 namespace og {
 namespace {
 
@@ -59,9 +61,11 @@ void forward_kinematics(const Chain& chain, const VecN& q, const VecN& qd, Chain
   s.joint_pos[0] = Vec2(0, 0);
   s.J.resize(2, n);
   s.Jdot_qd.setZero();
+  double sin_q[kMaxSinCos], cos_q[kMaxSinCos];
+  sin_cos(q.data(), n, sin_q, cos_q);
   for (int p = 0; p < n; ++p) {
     const Link& L = chain.links[p];
-    const double cs = std::cos(q[p]), sn = std::sin(q[p]);  // one pair per link, for both vectors
+    const double cs = cos_q[p], sn = sin_q[p];  // one pair per link, for both vectors
     s.W[p] = Vec2(cs * L.next_m.x() - sn * L.next_m.y(), sn * L.next_m.x() + cs * L.next_m.y());
     s.C[p] = Vec2(cs * L.com_m.x() - sn * L.com_m.y(), sn * L.com_m.x() + cs * L.com_m.y());
     s.com_pos[p] = s.joint_pos[p] + s.C[p];

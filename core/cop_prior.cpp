@@ -19,7 +19,7 @@ double kinematic_cop_rel_ankle_m(const Model& model, const KinematicSample& ks, 
   if (model.preset == Preset::kFoot7) return -e.s.joint_pos[1].x() + M[0] / F.y();
   const double th = ks.q[foot_of(root)];
   const Foot& foot = model.body.foot;
-  const double floor_y = std::min(rotate(th, foot.heel_m).y(), rotate(th, foot.toe_m).y());
+  const double floor_y = foot.contacts_at(th).lowest_y_m();
   return (M[0] + floor_y * F.x()) / F.y();
 }
 
@@ -49,9 +49,8 @@ FlatWindow flat_window(const GaitKinematics& kin, Side side, double start, doubl
 }  // namespace
 
 double cop_prior_rel_ankle_m(const Foot& foot, double foot_angle_rad, double flat_fraction) {
-  const double heel = rotate(foot_angle_rad, foot.heel_m).x();
-  const double toe = rotate(foot_angle_rad, foot.toe_m).x();
-  return heel + (toe - heel) * std::clamp(flat_fraction, 0.0, 1.0);
+  const FootContacts p = foot.contacts_at(foot_angle_rad);
+  return p.heel_m.x() + (p.toe_m.x() - p.heel_m.x()) * std::clamp(flat_fraction, 0.0, 1.0);
 }
 
 HatCorrection estimate_hat_correction(const Model& model, const GaitKinematics& kin,

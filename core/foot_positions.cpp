@@ -13,8 +13,9 @@ FootPositions foot_positions(const Body& body, const KinematicSample& ks, Side s
   FootPositions p;
   p.knee_m = ks.hip_pos_m[static_cast<int>(side)] - segment(thigh, body.thigh.length_m);
   p.ankle_m = p.knee_m - segment(shank, body.shank.length_m);
-  p.heel_m = p.ankle_m + rotate(ks.q[foot], body.foot.heel_m);
-  p.toe_m = p.ankle_m + rotate(ks.q[foot], body.foot.toe_m);
+  const FootContacts contacts = body.foot.contacts_at(ks.q[foot]);
+  p.heel_m = p.ankle_m + contacts.heel_m;
+  p.toe_m = p.ankle_m + contacts.toe_m;
   return p;
 }
 

@@ -75,8 +75,7 @@ double root_cop_rel_ankle_m(const Model& model, const ChainEvaluation& e, const 
   if (model.preset == Preset::kFoot7) return -e.s.joint_pos[1].x() + root_moment_nm / f_root.y();
   // paper6, a massless foot about the pinned ankle: (cop - ankle) x F = M_1
   const double th = ks.q[foot_of(root)];
-  const double floor_y =
-      std::min(rotate(th, model.body.foot.heel_m).y(), rotate(th, model.body.foot.toe_m).y());
+  const double floor_y = model.body.foot.contacts_at(th).lowest_y_m();
   return (root_moment_nm + floor_y * f_root.x()) / f_root.y();
 }
 

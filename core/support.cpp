@@ -77,8 +77,8 @@ std::optional<MeasuredContact> plate_reading(Vec2 force_n, Vec2 cop_rel_ankle_m)
 }
 
 std::array<double, 2> contact_interval_rel_ankle_m(const Foot& foot, double foot_angle_rad) {
-  const double heel = rotate(foot_angle_rad, foot.heel_m).x();
-  const double toe = rotate(foot_angle_rad, foot.toe_m).x();
+  const FootContacts p = foot.contacts_at(foot_angle_rad);
+  const double heel = p.heel_m.x(), toe = p.toe_m.x();
   const double s = std::clamp(foot_angle_rad / kFlatFootToleranceRad, -1.0, 1.0);
   if (s >= 0) return {heel, heel + (toe - heel) * (1 - s)};  // rolling onto the heel
   return {heel + (toe - heel) * (-s), toe};                  // rolling onto the toe
@@ -122,7 +122,7 @@ Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const 
   if (model.preset == Preset::kFoot7) {
     p = e.s.joint_pos[1].x();  // ankle relative to the pivot
   } else {
-    h = std::min(rotate(th, foot.heel_m).y(), rotate(th, foot.toe_m).y());
+    h = foot.contacts_at(th).lowest_y_m();
   }
   const double n0 = l.M0[0] + h * F.x() - p * F.y();
   const Eigen::Vector2d nvec = l.G.row(0).transpose() + Eigen::Vector2d(h, -p);
@@ -154,7 +154,7 @@ SupportChoice choose_support(const Model& model, const KinematicSample& ks, cons
   const int n = e.chain->size();
   const Side end = other(c.root);
   c.loop_closed = true;
-  c.end_point_m = rotate(e.q[n - 1], e.chain->links[n - 1].next_m);  // toe, from the end ankle
+  c.end_point_m = e.s.W[n - 1];  // the end foot's link vector: toe, from the end ankle
   const auto& on_end = measured[static_cast<int>(end)];
   const auto& on_root = measured[static_cast<int>(c.root)];
   if (on_end) {

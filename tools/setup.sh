@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libnlopt-cxx-dev nlohmann-json3-dev
-          libcpp-httplib-dev libhiredis-dev libssl-dev libgtest-dev libsimbody-dev python3 jq curl openssl
+          libcpp-httplib-dev libhiredis-dev libssl-dev libsleef-dev libgtest-dev libsimbody-dev python3 jq curl openssl
           ca-certificates)
 missing=()
 for p in "${packages[@]}"; do
