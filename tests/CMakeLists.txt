@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(unit_tests
-  unit/test_chain_eom.cpp
+  unit/test_chain_eom.cpp unit/test_sin_cos.cpp
   unit/test_support.cpp unit/test_support_validation.cpp
   unit/test_periodic_lowpass.cpp
   unit/test_winter_validation.cpp
