@@ -24,6 +24,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 struct Half {
   IntervalSetup setup;
   std::vector<VecN> q_ref, qd_ref;  // at nodes 1..steps
+  // The nodes the fit compares, 1..fit_nodes: those before a gait event (a change of support),
+  // where the chain and its loop would no longer be the sample's; the torque ramp cannot follow
+  // the moments' kink there either.
+  int fit_nodes = 0;
 };
 
 struct Interval {
@@ -45,14 +49,30 @@ struct Interval {
   Vec2 end_frame_vel_start{0, 0};
 };
 
+// From tc to the nearest gait event ahead (sign +1) or behind (-1, an event at tc included: a
+// sample belongs to the phase that starts there), over the periodic cycle.
+double time_to_event_s(const std::array<Phase, 4>& ph, double stride, double tc, double sign) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Phase& p : ph)
+    for (double shift : {-stride, 0.0, stride}) {
+      const double d = sign * (p.start_s + shift - tc);
+      if (d > 0 || (d == 0 && sign < 0)) nearest = std::min(nearest, d);
+    }
+  return nearest;
+}
+
 Half make_half(const KinematicSource& kin, const Chain& chain, bool constrained, double tc,
-               double dt, double sign, const FitOptions& opt, ChainState& scratch) {
+               double dt, double sign, double to_event_s, const FitOptions& opt,
+               ChainState& scratch) {
   Half h;
   IntervalSetup& s = h.setup;
   s.chain = &chain;
   s.constrained = constrained;
   s.steps = std::max(1, static_cast<int>(std::ceil(dt / 2 / opt.step_s - 1e-9)));
   s.step_s = sign * dt / 2 / s.steps;
+  constexpr double kOnEventS = 1e-9;  // a node this close to the event is still before it
+  while (h.fit_nodes < s.steps && (h.fit_nodes + 1) * std::abs(s.step_s) <= to_event_s + kOnEventS)
+    ++h.fit_nodes;
   s.baumgarte_per_s = opt.baumgarte_per_s;
   s.element = opt.orthosis;
   for (Side side : {Side::kRight, Side::kLeft}) {
@@ -107,8 +127,9 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
   }
   const Chain& chain = *centre.chain;
   Interval iv;
-  iv.fwd = make_half(kin, chain, constrained, tc, dt, +1, opt, scratch);
-  iv.bwd = make_half(kin, chain, constrained, tc, dt, -1, opt, scratch);
+  for (double sign : {+1.0, -1.0})
+    (sign > 0 ? iv.fwd : iv.bwd) = make_half(kin, chain, constrained, tc, dt, sign,
+                                             time_to_event_s(ph, stride, tc, sign), opt, scratch);
   iv.q0 = centre.q;
   iv.qd0 = centre.qd;
   const KinematicSample start = kin(tc - dt / 2);
@@ -160,7 +181,8 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
 }
 
 // One candidate's residuals, each passed to sink(value) -> keep going: the effort term's
-// sqrt(effort_w) M_j / mass per muscle joint, then per RK4 node of both halves and per link the
+// sqrt(effort_w) M_j / mass per muscle joint, then per compared node of both halves
+// (Half::fit_nodes) and per link the
 // angle and rate errors (rad, rad/s). The tracking cost (eq. 20) is their sum of squares.
 template <class Sink>
 void visit_residuals(const Interval& iv, const TorqueRamp& M, double effort_w, double mass,
@@ -170,12 +192,13 @@ void visit_residuals(const Interval& iv, const TorqueRamp& M, double effort_w, d
   for (int j = 0; j < M.at0.size(); ++j)
     if (iv.actuated[j] && !sink(root_w * (M.at0[j] - iv.split[j]) / mass)) return;
   for (const Half* h : {&iv.fwd, &iv.bwd}) {
+    if (h->fit_nodes == 0) continue;
     bool more = true;
     integrate_interval(
         h->setup, iv.q0, iv.qd0, M, s, [&](int j, const VecN& q, const VecN& qd, double) {
           for (int i = 0; i < q.size() && more; ++i)
             more = sink(q[i] - h->q_ref[j - 1][i]) && sink(qd[i] - h->qd_ref[j - 1][i]);
-          return more;
+          return more && j < h->fit_nodes;
         });
     if (!more) return;
   }
@@ -310,7 +333,7 @@ Eigen::VectorXd rate_response_factors(const Interval& iv) {
   for (bool actuated : iv.actuated)
     if (actuated) f.push_back(0.0);
   for (const Half* h : {&iv.fwd, &iv.bwd})
-    for (int j = 1; j <= h->setup.steps; ++j) {
+    for (int j = 1; j <= h->fit_nodes; ++j) {
       const double tau = j * h->setup.step_s;
       for (int i = 0; i < h->setup.chain->size(); ++i) {
         f.push_back(tau / 3);

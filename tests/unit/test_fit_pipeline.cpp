@@ -192,9 +192,9 @@ TEST(FitPipeline, FittedMomentsFollowTheSplitCriterion) {
     for (auto* r : {&req, &measured}) {
       r->options.double_support = split;
       const auto worst = worst_differences(*r);
-      // The figure; measured 0.014 without plates, 0.037 with them.
+      // Measured 0.014 without plates, 0.037 with them; at support changes 0.004 and 0.019
+      // (0.056 without plates before the fit stopped comparing nodes past a gait event).
       EXPECT_LE(worst[0], 0.05) << static_cast<int>(split) << (r == &measured ? " plates" : "");
-      // Guard; measured 0.056.
-      EXPECT_LE(worst[1], 0.07) << static_cast<int>(split) << (r == &measured ? " plates" : "");
+      EXPECT_LE(worst[1], 0.05) << static_cast<int>(split) << (r == &measured ? " plates" : "");
     }
 }
