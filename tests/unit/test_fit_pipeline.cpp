@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "api/force_plate_sets.hpp"
 #include "api/json_mapping.hpp"
 #include "api/pipeline.hpp"
 #include "request_helpers.hpp"
@@ -197,4 +198,35 @@ TEST(FitPipeline, FittedMomentsFollowTheSplitCriterion) {
       EXPECT_LE(worst[0], 0.05) << static_cast<int>(split) << (r == &measured ? " plates" : "");
       EXPECT_LE(worst[1], 0.05) << static_cast<int>(split) << (r == &measured ? " plates" : "");
     }
+}
+
+// Every recording with force plates, analysed from its kinematics alone (its own lengths, hip
+// paths and events): the fit reproduces the inverse dynamics on each, the child's too.
+TEST(FitPipeline, FittedMomentsFollowInverseDynamicsOnEveryRecording) {
+  for (const auto& set : og::api::force_plate_sets()) {
+    og::api::AnalysisRequest req;
+    req.subject.height_m = set.body.height_m;
+    req.subject.mass_kg = set.body.mass_kg;
+    req.subject.lengths.thigh_m = set.body.thigh.length_m;
+    req.subject.lengths.shank_m = set.body.shank.length_m;
+    og::api::KinematicsInput k;
+    k.time_s = set.angles.time_s;
+    for (int s = 0; s < og::kSegmentCount; ++s)
+      for (double v : set.angles.angle_rad[s])
+        k.angles_deg[og::kSegmentNames[s]].push_back(og::deg(v));
+    k.hip_x_m = set.angles.hip_x_m, k.hip_y_m = set.angles.hip_y_m;
+    k.hip_l_x_m = set.angles.hip_l_x_m, k.hip_l_y_m = set.angles.hip_l_y_m;
+    k.events = set.events;
+    req.kinematics = k;
+    const auto r = og::api::analyze(req);
+    ASSERT_TRUE(r.fit.has_value()) << set.name;
+    EXPECT_TRUE(r.fit->converged) << set.name;
+    double worst = 0;
+    for (std::size_t i = 0; i < r.time_s.size(); ++i)
+      for (int j = 0; j < og::kJointCount; ++j)
+        worst = std::max(
+            worst, std::abs(r.fit->samples[i].moment_nm[j] - r.moments_nm[j][i]) / r.body_mass_kg);
+    // Measured: Winter A 0.012, Winter 1991 0.039, the child 0.044 N m/kg.
+    EXPECT_LE(worst, 0.05) << set.name;
+  }
 }
