@@ -1,7 +1,9 @@
 #include "csv_table.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -27,17 +29,20 @@ std::vector<std::string> split(std::string_view line) {
   return out;
 }
 
-double to_number(const std::string& s, const std::string& what) {
+// The cell's number (NaN when empty); nullopt when it is not one.
+std::optional<double> to_number(const std::string& s) {
   if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::size_t used = 0;
   double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size()) throw std::runtime_error("not a number in " + what + ": '" + s + "'");
+  const char* end = s.data() + s.size();
+  const auto [stop, error] = std::from_chars(s.data(), end, v);
+  if (error != std::errc() || stop != end) return std::nullopt;
   return v;
+}
+
+double number_or_throw(const std::string& s, const std::string& what) {
+  const auto v = to_number(s);
+  if (!v) throw std::runtime_error("not a number in " + what + ": '" + s + "'");
+  return *v;
 }
 
 }  // namespace
@@ -83,14 +88,17 @@ std::vector<double> CsvTable::numbers(const std::string& column) const {
   const auto c = column_index(column);
   std::vector<double> out;
   out.reserve(cells.size());
-  for (const auto& row : cells) out.push_back(to_number(row[c], "column " + column));
+  for (const auto& row : cells) {
+    const auto v = to_number(row[c]);
+    out.push_back(v ? *v : number_or_throw(row[c], "column " + column));
+  }
   return out;
 }
 
 double CsvTable::meta_number(const std::string& key) const {
   const auto it = meta.find(key);
   if (it == meta.end()) throw std::runtime_error("missing header value '" + key + "'");
-  return to_number(it->second, "header " + key);
+  return number_or_throw(it->second, "header " + key);
 }
 
 }  // namespace og
