@@ -7,11 +7,14 @@
 namespace og {
 
 void sin_cos_avx(const double* angle_rad, int n, double* sin_out, double* cos_out) {
-  sin_cos_by_lanes<4>(angle_rad, n, sin_out, cos_out, [](const double* a, double* s, double* c) {
-    const Sleef___m256d_2 r = Sleef_sincosd4_u10(_mm256_loadu_pd(a));
-    _mm256_storeu_pd(s, r.x);
-    _mm256_storeu_pd(c, r.y);
-  });
+  double a[kMaxSinCos] = {}, s[kMaxSinCos], c[kMaxSinCos];  // padded to whole lanes of four
+  for (int i = 0; i < n; ++i) a[i] = angle_rad[i];
+  for (int i = 0; i < n; i += 4) {
+    const Sleef___m256d_2 r = Sleef_sincosd4_u10(_mm256_loadu_pd(a + i));
+    _mm256_storeu_pd(s + i, r.x);
+    _mm256_storeu_pd(c + i, r.y);
+  }
+  for (int i = 0; i < n; ++i) sin_out[i] = s[i], cos_out[i] = c[i];
 }
 
 }  // namespace og

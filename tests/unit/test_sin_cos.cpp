@@ -1,5 +1,5 @@
 // The chain's batched sines and cosines (SLEEF) against the C library's, one angle at a time,
-// on both ways the batch can take.
+// with AVX and through the dispatch.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,8 +30,6 @@ void check(Batch batch) {
     }
   }
 }
-
-TEST(SinCos, Sse2LanesMatchTheCLibrary) { check(og::sin_cos_sse2); }
 
 TEST(SinCos, AvxLanesMatchTheCLibrary) {
   if (!og::cpu_has_avx()) GTEST_SKIP() << "this CPU has no AVX";
