@@ -26,7 +26,7 @@ struct HttpRequest {
   std::string method, path;
   Headers headers;
   std::string_view body;                 // valid for the duration of the handler call
-  std::vector<std::string> path_params;  // the route pattern's capture groups
+  std::vector<std::string> path_params;  // the route template's {...} segments, in order
 
   std::string header(const std::string& name) const {
     const auto it = headers.find(name);

@@ -3,7 +3,6 @@
 // 405 with Allow; OPTIONS on a known path gets 204 with Allow (the CORS middleware adds its headers
 // to that answer for a preflight); an unknown path gets 404.
 #include <functional>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -15,10 +14,10 @@ using Handler = std::function<HttpResponse(const HttpRequest&)>;
 
 class Router {
  public:
-  // route: the path template logs and metrics name it by ("/api/v1/jobs/{id}"); pattern: the
-  // regular expression of the path, whose groups become HttpRequest::path_params.
-  void add(const std::string& method, const std::string& route, const std::string& pattern,
-           Handler handler);
+  // route: the path template ("/api/v1/jobs/{id}"), which logs and metrics name it by. A "{...}"
+  // segment matches any one non-empty segment, and becomes one of HttpRequest::path_params; every
+  // other segment matches itself.
+  void add(const std::string& method, const std::string& route, Handler handler);
 
   HttpResponse dispatch(HttpRequest request) const;
   // The route template of a path, "other_api" for an unknown /api/ path, otherwise "static".
@@ -29,9 +28,11 @@ class Router {
  private:
   struct Entry {
     std::string method, route;
-    std::regex pattern;
+    std::vector<std::string> segments;  // the route's, "/"-separated
     Handler handler;
   };
+  // Whether `path` matches the entry; its parameter segments appended to params if given.
+  static bool matches(const Entry& e, const std::string& path, std::vector<std::string>* params);
   std::vector<Entry> entries_;
 };
 

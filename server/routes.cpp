@@ -182,36 +182,28 @@ Handler constant(std::string body) {
 
 Router make_routes(ServiceState& s) {
   Router r;
-  r.add("POST", "/api/v1/analyses", "/api/v1/analyses",
+  r.add("POST", "/api/v1/analyses",
         [&s](const HttpRequest& req) { return post_analysis_rendered(s, req, nullptr); });
   // One POST sibling per result file, and one GET per job's: /api/v1/analyses/<name> and
   // /api/v1/jobs/{id}/<name>.
-  for (const ResultFile& f : result_files()) {
-    std::string pattern = f.name;
-    pattern.insert(pattern.find('.'), "\\");
-    r.add("POST", std::string("/api/v1/analyses/") + f.name, "/api/v1/analyses/" + pattern,
+  for (const ResultFile& f : result_files())
+    r.add("POST", std::string("/api/v1/analyses/") + f.name,
           [&s, &f](const HttpRequest& req) { return post_analysis_rendered(s, req, &f); });
-  }
   const auto with_jobs = [&s](HttpResponse (*f)(ServiceState&, const HttpRequest&)) {
     return [&s, f](const HttpRequest& req) { return with_job_store([&] { return f(s, req); }); };
   };
-  r.add("POST", "/api/v1/jobs", "/api/v1/jobs", with_jobs(post_job));
-  r.add("GET", "/api/v1/jobs/{id}", "/api/v1/jobs/([^/]+)", with_jobs(get_job));
-  for (const ResultFile& f : result_files()) {
-    std::string pattern = f.name;
-    pattern.insert(pattern.find('.'), "\\");
-    r.add("GET", std::string("/api/v1/jobs/{id}/") + f.name, "/api/v1/jobs/([^/]+)/" + pattern,
-          [&s, &f](const HttpRequest& req) {
-            return with_job_store([&] { return job_file(s, req.path_params.at(0), f); });
-          });
-  }
-  r.add("DELETE", "/api/v1/jobs/{id}", "/api/v1/jobs/([^/]+)", with_jobs(delete_job));
-  r.add("GET", "/api/v1/reference", "/api/v1/reference", constant(api::reference_json().dump()));
-  r.add("GET", "/api/v1/openapi.json", "/api/v1/openapi.json",
-        constant(std::string(embedded::openapi_json())));
-  r.add("GET", "/healthz", "/healthz", constant(R"({"status":"ok"})"));
-  r.add("GET", "/readyz", "/readyz", [&s](const HttpRequest&) { return get_ready(s); });
-  r.add("GET", "/metrics", "/metrics", [&s](const HttpRequest&) { return get_metrics(s); });
+  r.add("POST", "/api/v1/jobs", with_jobs(post_job));
+  r.add("GET", "/api/v1/jobs/{id}", with_jobs(get_job));
+  for (const ResultFile& f : result_files())
+    r.add("GET", std::string("/api/v1/jobs/{id}/") + f.name, [&s, &f](const HttpRequest& req) {
+      return with_job_store([&] { return job_file(s, req.path_params.at(0), f); });
+    });
+  r.add("DELETE", "/api/v1/jobs/{id}", with_jobs(delete_job));
+  r.add("GET", "/api/v1/reference", constant(api::reference_json().dump()));
+  r.add("GET", "/api/v1/openapi.json", constant(std::string(embedded::openapi_json())));
+  r.add("GET", "/healthz", constant(R"({"status":"ok"})"));
+  r.add("GET", "/readyz", [&s](const HttpRequest&) { return get_ready(s); });
+  r.add("GET", "/metrics", [&s](const HttpRequest&) { return get_metrics(s); });
   return r;
 }
 

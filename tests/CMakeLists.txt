@@ -22,7 +22,7 @@ target_compile_definitions(unit_tests PRIVATE ORTHOGAIT_SOURCE_DIR="${CMAKE_SOUR
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # The service's own logic without a socket: the cgroup CPU quota, the job store's URL.
-add_executable(server_unit_tests unit/test_cpu_quota.cpp unit/test_redis_url.cpp)
+add_executable(server_unit_tests unit/test_cpu_quota.cpp unit/test_redis_url.cpp unit/test_router.cpp)
 target_link_libraries(server_unit_tests PRIVATE og_server GTest::gtest_main)
 gtest_discover_tests(server_unit_tests DISCOVERY_TIMEOUT 60)
 
