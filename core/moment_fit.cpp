@@ -182,8 +182,8 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
 
 // One candidate's residuals, each passed to sink(value) -> keep going: the effort term's
 // sqrt(effort_w) M_j / mass per muscle joint, then per compared node of both halves
-// (Half::fit_nodes) and per link the
-// angle and rate errors (rad, rad/s). The tracking cost (eq. 20) is their sum of squares.
+// (Half::fit_nodes) and per link the angle and rate errors (rad, rad/s). The tracking cost
+// (eq. 20) is their sum of squares.
 template <class Sink>
 void visit_residuals(const Interval& iv, const TorqueRamp& M, double effort_w, double mass,
                      ChainState& s, Sink&& sink) {
