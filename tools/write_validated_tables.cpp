@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   out << "// Generated at build time by tools/write_validated_tables.cpp. Do not edit.\n"
       << "#include <limits>\n\n#include \"api/validated_tables.hpp\"\n\n"
       << "namespace og::api {\nnamespace {\n\n"
-      << "constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();\n\n"
+      << "[[maybe_unused]] constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();\n\n"
       << "ValidatedTables built() {\n  ValidatedTables t;\n";
   for (int preset = 0; preset < 2; ++preset) write_patterns(out, tables.patterns[preset], preset);
   out << "  t.lab_moment_rate_limit_nm_per_kg_s = "
