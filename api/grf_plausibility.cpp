@@ -107,6 +107,30 @@ std::vector<Warning> check_measured_grf(const AnalysisRequest& req, const GaitAt
   return out;
 }
 
+std::vector<Warning> check_predicted_vertical_force(const std::vector<InverseDynamicsSample>& id,
+                                                    double mass_kg, double stride_time_s) {
+  const double bw = mass_kg * kGravity;
+  int pulling = 0;
+  double worst_bw = 0, worst_pct = 0;
+  for (const auto& s : id)
+    for (int k = 0; k < 2; ++k) {
+      const double fy_bw = s.grf_n[k].y() / bw;
+      if (s.bottom_up[k] || !(fy_bw < -kLoadedBw)) continue;
+      ++pulling;
+      if (fy_bw < worst_bw) worst_bw = fy_bw, worst_pct = 100 * s.time_s / stride_time_s;
+    }
+  if (pulling == 0) return {};
+  return {{"grf_pulls_on_floor",
+           "the kinematics-only ground reaction pulls a foot down onto the floor at " +
+               std::to_string(pulling) + " foot-samples (at most " + fmt(-worst_bw) + " BW, at " +
+               fmt(worst_pct, "%.0f") +
+               " % of the cycle): what the kinematics leave for that foot (the whole body's "
+               "force, less the other foot's plate where one is given) points down, so the "
+               "kinematics (no hip path, say) or kinematics and plate disagree there, and the "
+               "moments there are not physical",
+           "grf"}};
+}
+
 std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& body,
                                          const std::vector<InverseDynamicsSample>& id) {
   int off = 0, loaded = 0;

@@ -42,6 +42,14 @@ const std::array<double, 3>& lab_moment_rate_limit_nm_per_kg_s();
 std::vector<Warning> check_moment_rates(const std::vector<InverseDynamicsSample>& id,
                                         double mass_kg, double stride_time_s);
 
+// Where a kinematics-only foot pulls on the floor (its vertical force below -0.05 BW): what the
+// kinematics leave for it (the whole body's force, less the other foot's plate where one is
+// given) points down, so the kinematics, or kinematics and plate, do not describe a body the
+// floor holds up there, and the moments are not physical. A warning with how many samples, the
+// worst and where.
+std::vector<Warning> check_predicted_vertical_force(const std::vector<InverseDynamicsSample>& id,
+                                                    double mass_kg, double stride_time_s);
+
 // The kinematics-only prediction's own plausibility: a predicted CoP off the foot (id at the
 // same samples).
 std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& body,

@@ -515,6 +515,8 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
 
   const auto id = inverse_dynamics(g.model, g.kin, r.time_s, samples, opt);
   for (auto& w : check_predicted_cop(gait, g.body, id)) r.warnings.push_back(std::move(w));
+  for (auto& w : check_predicted_vertical_force(id, g.body.mass_kg, stride))
+    r.warnings.push_back(std::move(w));
   for (auto& w : check_moment_rates(id, g.body.mass_kg, stride)) r.warnings.push_back(std::move(w));
   record_inverse_dynamics(id, r);
   if (r.default_gait) r.reference = winter_reference_at(r.time_s);

@@ -126,3 +126,21 @@ TEST(MomentRates, TheDefaultAnalysisSaysWhereItJumps) {
   req.options.fit.method = FitMethod::kNone;
   EXPECT_TRUE(has_warning(analyze(req), "moment_rate_unphysiological", "moments"));
 }
+
+// A kinematics-only foot may not pull on the floor: a pull beyond 0.05 BW is named with where, a
+// smaller one (rounding near unloading) or one measured by a plate is not.
+TEST(PredictedVerticalForce, AFootPullingOnTheFloorIsWarnedAbout) {
+  const double mass = 70, bw = mass * og::kGravity;
+  auto id = smooth_series(mass);
+  for (auto& s : id) s.grf_n = {Vec2(0, 0.6 * bw), Vec2(0, 0.4 * bw)};
+  id[30].grf_n[1] = Vec2(0, -0.04 * bw);
+  EXPECT_TRUE(check_predicted_vertical_force(id, mass, 1.0).empty());
+  id[60].grf_n[0] = Vec2(0, -0.33 * bw);
+  const auto w = check_predicted_vertical_force(id, mass, 1.0);
+  ASSERT_TRUE(has_code(w, "grf_pulls_on_floor"));
+  EXPECT_EQ(w[0].field, "grf");
+  EXPECT_NE(w[0].message.find("1 foot-samples (at most 0.33 BW, at 60 %"), std::string::npos)
+      << w[0].message;
+  id[60].bottom_up[0] = true;
+  EXPECT_TRUE(check_predicted_vertical_force(id, mass, 1.0).empty());
+}
