@@ -22,43 +22,42 @@ double kinematic_cop_rel_ankle_m(const Model& model, const KinematicSample& ks, 
 
 }  // namespace
 
-CopPrior::FlatWindow CopPrior::flat_window(const GaitKinematics& kin, Side side, double start,
-                                           double end) {
+// When the foot first lands flat (within kFlatFootTolerance) between start and end; end if never.
+double CopPrior::flat_from_s(const GaitKinematics& kin, Side side, double start, double end) {
   constexpr int kSteps = 200;
-  const SegmentId foot = foot_of(side);
   const double T = kin.events().stride_time_s;
-  double on = end, off = end;
   for (int i = 0; i <= kSteps; ++i) {
     const double t = start + (end - start) * i / kSteps;
-    const double th = kin.at(std::fmod(t, T)).q[foot];
-    if (on == end && th <= kFlatFootToleranceRad) on = t;
-    if (on != end && th <= -kFlatFootToleranceRad) {
-      off = t;
-      break;
-    }
+    if (kin.at(std::fmod(t, T)).q[foot_of(side)] <= kFlatFootToleranceRad) return t;
   }
-  return {on, off};
+  return end;
 }
 
-// Each foot's stance, heel strike to toe-off, unwrapped past the stride end for the left.
-CopPrior::CopPrior(const Foot& foot, const GaitKinematics& kin)
-    : foot_(foot),
-      events_(kin.events()),
-      right_(flat_window(kin, Side::kRight, 0.0, events_.toe_off_r_s)),
-      left_(flat_window(kin, Side::kLeft, events_.heel_strike_l_s,
-                        events_.toe_off_l_s + events_.stride_time_s)) {}
+CopPrior::CopPrior(const Foot& foot, const GaitKinematics& kin) : foot_(foot) {
+  const GaitEvents& e = kin.events();
+  stride_s_ = e.stride_time_s;
+  right_ = {0.0, flat_from_s(kin, Side::kRight, 0.0, e.toe_off_r_s), e.heel_strike_l_s};
+  left_ = {e.heel_strike_l_s,
+           flat_from_s(kin, Side::kLeft, e.heel_strike_l_s, e.toe_off_l_s + e.stride_time_s),
+           e.stride_time_s};
+}
 
 double CopPrior::rel_ankle_m(Side side, double t, double foot_angle_rad) const {
-  const FlatWindow& w = side == Side::kRight ? right_ : left_;
-  const double tu =
-      side == Side::kLeft && t < events_.heel_strike_l_s ? t + events_.stride_time_s : t;
-  const double frac = w.off_s > w.on_s ? (tu - w.on_s) / (w.off_s - w.on_s) : 0.0;
-  return cop_prior_rel_ankle_m(foot_, foot_angle_rad, frac);
+  const Stance& s = side == Side::kRight ? right_ : left_;
+  const double tu = side == Side::kLeft && t < s.strike_s ? t + stride_s_ : t;
+  const auto share = [](double x, double from, double to) {
+    return to > from ? std::clamp((x - from) / (to - from), 0.0, 1.0) : 1.0;
+  };
+  const double progress =
+      tu < s.flat_s ? kHeelRegionFraction * share(tu, s.strike_s, s.flat_s)
+                    : kHeelRegionFraction +
+                          (1 - kHeelRegionFraction) * share(tu, s.flat_s, s.other_strike_s);
+  return cop_prior_rel_ankle_m(foot_, foot_angle_rad, progress);
 }
 
-double cop_prior_rel_ankle_m(const Foot& foot, double foot_angle_rad, double flat_fraction) {
+double cop_prior_rel_ankle_m(const Foot& foot, double foot_angle_rad, double progress) {
   const FootContacts p = foot.contacts_at(foot_angle_rad);
-  return p.heel_m.x() + (p.toe_m.x() - p.heel_m.x()) * std::clamp(flat_fraction, 0.0, 1.0);
+  return p.heel_m.x() + (p.toe_m.x() - p.heel_m.x()) * std::clamp(progress, 0.0, 1.0);
 }
 
 namespace {

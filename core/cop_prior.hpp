@@ -2,8 +2,8 @@
 // Residual reduction without force plates (docs/model.md §4). In single support the stance foot's
 // centre of pressure (CoP) follows from the whole body's angular balance, and a fore-aft error of
 // about 1 m/s^2 in the HAT's acceleration (2 mm of marker motion at 4 Hz) moves it by about 7 cm.
-// The foot's own geometry says where a CoP can be: under the heel while the foot rolls on it,
-// under the toe once the heel is off, progressing between them while the foot is flat. The
+// The foot's own geometry and the stance's timing say where a CoP can be: under the heel at heel
+// strike, progressing under the foot to the toe by the other foot's heel strike (CopPrior). The
 // estimate combines the two: the HAT's fore-aft acceleration gets the correction that best
 // reconciles the kinematic CoP with that prior, each weighted by its uncertainty, in single
 // support; in double support, the whole body's CoP with a linear load handover between the feet's
@@ -26,11 +26,19 @@ struct CopPriorOptions {
   double handover_share_sd = 0.1;
 };
 
-// The prior CoP of a stance foot relative to its ankle (world x, m): heel point rolling on the
-// heel, toe point rolling on the toe, heel to toe linearly over the flat part (flat_fraction 0..1).
-double cop_prior_rel_ankle_m(const Foot& foot, double foot_angle_rad, double flat_fraction);
+// The prior CoP of a stance foot relative to its ankle (world x, m): the point a fraction
+// `progress` (0..1) of the way from the heel point to the toe point, on the foot at that angle.
+double cop_prior_rel_ankle_m(const Foot& foot, double foot_angle_rad, double progress);
 
-// When each foot is flat over its stance, from the kinematics once: the prior CoP at any time.
+// Where the CoP runs over each stance, from the kinematics once. It starts at the back of the heel
+// at heel strike and reaches the front of the heel region (kHeelRegionFraction) when the foot is
+// flat; then it rolls on at a steady pace and reaches the toe point as the other foot strikes, the
+// end of the stance foot's roll-over (Hansen & Childress: the ankle-foot rocker runs from heel
+// contact to opposite heel contact). After that the other foot takes the load over (the split's
+// handover). Two plates' worth of evidence: the CoP is 0.28 (Winter), 0.38 and 0.25 (the child's
+// feet) of the way when the foot lands flat and reaches the toe point within 5 % of the cycle
+// before the other heel strike. The heel rising is no milestone: Winter's rises from 21 % of the
+// cycle with the CoP half-way, the child's from 38 % with it 0.8 of the way.
 class CopPrior {
  public:
   CopPrior(const Foot& foot, const GaitKinematics& kin);
@@ -38,13 +46,13 @@ class CopPrior {
   double rel_ankle_m(Side side, double t_s, double foot_angle_rad) const;
 
  private:
-  struct FlatWindow {
-    double on_s, off_s;  // foot flat from on_s (within +tolerance) to the heel off (-tolerance)
+  struct Stance {
+    double strike_s, flat_s, other_strike_s;  // unwrapped past the stride's end for the left
   };
   Foot foot_;
-  GaitEvents events_;
-  FlatWindow right_, left_;
-  static FlatWindow flat_window(const GaitKinematics& kin, Side side, double start, double end);
+  double stride_s_;
+  Stance right_, left_;
+  static double flat_from_s(const GaitKinematics& kin, Side side, double start, double end);
 };
 
 struct HatCorrection {

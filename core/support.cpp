@@ -88,8 +88,8 @@ std::array<double, 2> contact_interval_rel_ankle_m(const Foot& foot, double foot
   const FootContacts p = foot.contacts_at(foot_angle_rad);
   const double heel = p.heel_m.x(), toe = p.toe_m.x();
   const double s = std::clamp(foot_angle_rad / kFlatFootToleranceRad, -1.0, 1.0);
-  if (s >= 0) return {heel, heel + (toe - heel) * (1 - s)};  // rolling onto the heel
-  return {heel + (toe - heel) * (-s), toe};                  // rolling onto the toe
+  if (s >= 0) return {heel, heel + (toe - heel) * std::max(kHeelRegionFraction, 1 - s)};
+  return {heel + (toe - heel) * (-s), toe};  // rolling onto the toe
 }
 
 Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q, bool keep_feet_on_floor,

@@ -87,9 +87,14 @@ double root_cop_rel_ankle_m(const Model& model, const ChainEvaluation& e, double
                             const Vec2& f_root_n, double root_moment_nm, double min_load_n);
 
 // Where the root foot can bear weight, as its centre of pressure relative to its ankle (world x):
-// the heel point while the foot is turned toes-up by kFlatFootTolerance or more, the toe point
-// when turned toes-down as far, the whole sole in between, narrowing linearly.
+// the heel region while the foot is turned toes-up by kFlatFootTolerance or more, the toe point
+// when turned toes-down as far, the whole sole in between, narrowing linearly. The heel point is
+// the back of the heel (its marker on the floor); the heel bears weight through its pad, which
+// reaches kHeelRegionFraction of the way to the toe. The plates put the CoP that far forward
+// while the foot still rolls on its heel: at 9-11 degrees toes-up Winter's is 0.23 of the way,
+// the child's 0.35 (right) and 0.21 (left).
 inline constexpr double kFlatFootToleranceRad = 5.0 * 3.14159265358979323846 / 180.0;
+inline constexpr double kHeelRegionFraction = 0.25;
 std::array<double, 2> contact_interval_rel_ankle_m(const Foot& foot, double foot_angle_rad);
 
 }  // namespace og
