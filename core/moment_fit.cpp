@@ -180,32 +180,40 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
   return iv;
 }
 
+// The torques of one interval: the value at the sample, with one rate after it and one before,
+// so that a kink in the moments at the sample (a correction reaching its limit, say) does not
+// bias the value there.
+struct SampleTorques {
+  TorqueRamp after, before;  // the same at0
+};
+
 // One candidate's residuals, each passed to sink(value) -> keep going: the effort term's
 // sqrt(effort_w) M_j / mass per muscle joint, then per compared node of both halves
 // (Half::fit_nodes) and per link the angle and rate errors (rad, rad/s). The tracking cost
 // (eq. 20) is their sum of squares.
 template <class Sink>
-void visit_residuals(const Interval& iv, const TorqueRamp& M, double effort_w, double mass,
+void visit_residuals(const Interval& iv, const SampleTorques& M, double effort_w, double mass,
                      ChainState& s, Sink&& sink) {
   // The effort of the least-effort part only: the analysis's split is a given, not a choice.
   const double root_w = std::sqrt(effort_w);
-  for (int j = 0; j < M.at0.size(); ++j)
-    if (iv.actuated[j] && !sink(root_w * (M.at0[j] - iv.split[j]) / mass)) return;
+  for (int j = 0; j < M.after.at0.size(); ++j)
+    if (iv.actuated[j] && !sink(root_w * (M.after.at0[j] - iv.split[j]) / mass)) return;
   for (const Half* h : {&iv.fwd, &iv.bwd}) {
     if (h->fit_nodes == 0) continue;
     bool more = true;
-    integrate_interval(
-        h->setup, iv.q0, iv.qd0, M, s, [&](int j, const VecN& q, const VecN& qd, double) {
-          for (int i = 0; i < q.size() && more; ++i)
-            more = sink(q[i] - h->q_ref[j - 1][i]) && sink(qd[i] - h->qd_ref[j - 1][i]);
-          return more && j < h->fit_nodes;
-        });
+    integrate_interval(h->setup, iv.q0, iv.qd0, h == &iv.fwd ? M.after : M.before, s,
+                       [&](int j, const VecN& q, const VecN& qd, double) {
+                         for (int i = 0; i < q.size() && more; ++i)
+                           more =
+                               sink(q[i] - h->q_ref[j - 1][i]) && sink(qd[i] - h->qd_ref[j - 1][i]);
+                         return more && j < h->fit_nodes;
+                       });
     if (!more) return;
   }
 }
 
 // The cost, stopping once above abort_at (hopeless candidates, as SCONE's MimicMeasure does).
-double interval_cost(const Interval& iv, const TorqueRamp& M, double effort_w, double mass,
+double interval_cost(const Interval& iv, const SampleTorques& M, double effort_w, double mass,
                      double abort_at, ChainState& s) {
   double cost = 0;
   visit_residuals(iv, M, effort_w, mass, s, [&](double r) {
@@ -216,10 +224,11 @@ double interval_cost(const Interval& iv, const TorqueRamp& M, double effort_w, d
 }
 
 // Decision variables: generalised-acceleration offsets x (rad/s^2) for the torques at the sample
-// and their rates y (rad/s^3), M(tau) = Pi (base + P x) + tau Pi (base rate + P y). The same
-// torques, but a cost about equally sensitive in every direction (a light foot and the heavy HAT
-// would otherwise differ by three orders of magnitude). The rate lets the torque follow the
-// gait within the interval, so the value at the sample is not biased by its curvature.
+// and their rates after and before it, y+ and y- (rad/s^3): M(tau) = Pi (base + P x) +
+// tau Pi (base rate + P y+-) for tau >= 0 and tau < 0. The same torques, but a cost about equally
+// sensitive in every direction (a light foot and the heavy HAT would otherwise differ by three
+// orders of magnitude). The rates let the torque follow the gait within the interval, so the
+// value at the sample is biased neither by its curvature nor by a kink there.
 struct Objective {
   const Interval* iv = nullptr;
   const TorqueRamp* base = nullptr;  // the torques at x = 0
@@ -233,18 +242,21 @@ struct Objective {
   const RunControl* control = nullptr;
 };
 
-TorqueRamp ramp(const Interval& iv, const TorqueRamp& base, const std::vector<double>& x) {
+SampleTorques ramp(const Interval& iv, const TorqueRamp& base, const std::vector<double>& x) {
   const int n = static_cast<int>(iv.P.rows());
-  VecN a(n), b(n);
-  for (int i = 0; i < n; ++i) a[i] = x[i], b[i] = x[n + i];
-  return {iv.Pi * (base.at0 + iv.P * a) + iv.split,
-          iv.Pi * (base.slope + iv.P * b) + iv.split_rate};
+  VecN a(n), after(n), before(n);
+  for (int i = 0; i < n; ++i) a[i] = x[i], after[i] = x[n + i], before[i] = x[2 * n + i];
+  const VecN at0 = iv.Pi * (base.at0 + iv.P * a) + iv.split;
+  const auto slope = [&](const VecN& y) {
+    return VecN(iv.Pi * (base.slope + iv.P * y) + iv.split_rate);
+  };
+  return {{at0, slope(after)}, {at0, slope(before)}};
 }
 
 double objective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
   auto& o = *static_cast<Objective*>(data);
   if (o.control->stop_requested()) throw nlopt::forced_stop();
-  const TorqueRamp M = ramp(*o.iv, *o.base, x);
+  const SampleTorques M = ramp(*o.iv, *o.base, x);
   const double abort_at = o.early_termination ? o.abort_factor * o.best : 1e300;
   const double f = interval_cost(*o.iv, M, o.effort_w, o.mass, abort_at, *o.s);
   ++o.evaluations;
@@ -253,7 +265,7 @@ double objective(const std::vector<double>& x, std::vector<double>& grad, void* 
     for (std::size_t i = 0; i < x.size(); ++i) {
       std::vector<double> xh = x;
       xh[i] += h;
-      const TorqueRamp Mh = ramp(*o.iv, *o.base, xh);
+      const SampleTorques Mh = ramp(*o.iv, *o.base, xh);
       grad[i] = (interval_cost(*o.iv, Mh, o.effort_w, o.mass, 1e300, *o.s) - f) / h;
       ++o.evaluations;
     }
@@ -327,14 +339,14 @@ Eigen::VectorXd residuals_at(Objective& o, const std::vector<double>& x) {
 // acceleration variable of the same link. Over an interval this short the chain is an
 // acceleration-driven double integrator to first order: an offset a gives q a tau^2 / 2 and
 // q' a tau, a ramp a tau gives q a tau^3 / 6 and q' a tau^2 / 2 (tau from the centre, signed), so
-// the ratios are tau / 3 and tau / 2; the effort term sees no rate.
-Eigen::VectorXd rate_response_factors(const Interval& iv) {
+// the ratios are tau / 3 and tau / 2; the effort term sees no rate, and each half only its own.
+Eigen::VectorXd rate_response_factors(const Interval& iv, const Half& rated) {
   std::vector<double> f;
   for (bool actuated : iv.actuated)
     if (actuated) f.push_back(0.0);
   for (const Half* h : {&iv.fwd, &iv.bwd})
     for (int j = 1; j <= h->fit_nodes; ++j) {
-      const double tau = j * h->setup.step_s;
+      const double tau = h == &rated ? j * h->setup.step_s : 0.0;
       for (int i = 0; i < h->setup.chain->size(); ++i) {
         f.push_back(tau / 3);
         f.push_back(tau / 2);
@@ -355,7 +367,7 @@ bool gauss_newton_stage(Objective& o, std::vector<double>& x, const std::vector<
                         const std::vector<double>& hi, long budget) {
   constexpr double kXtol = 1e-3;        // rad/s^2 (and rad/s^3), as the NLopt stages
   constexpr double kDifference = 1e-4;  // forward-difference step, rad/s^2
-  const std::size_t p = x.size(), n = p / 2;
+  const std::size_t p = x.size(), n = p / 3;
   const long limit = o.evaluations + budget;
   Eigen::VectorXd r = residuals_at(o, x);
   double cost = r.squaredNorm();
@@ -363,7 +375,8 @@ bool gauss_newton_stage(Objective& o, std::vector<double>& x, const std::vector<
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> jacobian;
   // The loop's null space has rounding-level singular values; a threshold of 1e-9 lets them in.
   jacobian.setThreshold(1e-6);
-  const Eigen::VectorXd to_rate = rate_response_factors(*o.iv);
+  const Eigen::VectorXd after = rate_response_factors(*o.iv, o.iv->fwd),
+                        before = rate_response_factors(*o.iv, o.iv->bwd);
   const auto differentiate = [&]() {
     Eigen::MatrixXd J(r.size(), static_cast<Eigen::Index>(p));
     for (std::size_t i = 0; i < n; ++i) {
@@ -371,7 +384,8 @@ bool gauss_newton_stage(Objective& o, std::vector<double>& x, const std::vector<
       xi[i] += kDifference;
       const auto col = static_cast<Eigen::Index>(i);
       J.col(col) = (residuals_at(o, xi) - r) / kDifference;
-      J.col(col + static_cast<Eigen::Index>(n)) = to_rate.cwiseProduct(J.col(col));
+      J.col(col + static_cast<Eigen::Index>(n)) = after.cwiseProduct(J.col(col));
+      J.col(col + static_cast<Eigen::Index>(2 * n)) = before.cwiseProduct(J.col(col));
     }
     jacobian.compute(J);
   };
@@ -403,7 +417,7 @@ bool gauss_newton_stage(Objective& o, std::vector<double>& x, const std::vector<
 
 struct IntervalResult {
   FitSample sample;
-  TorqueRamp M;  // chain order
+  SampleTorques M;  // chain order
   bool converged = true;
 };
 
@@ -421,11 +435,11 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
   o.s = &s;
   o.abort_factor = opt.abort_factor;
   o.control = &control;
-  std::vector<double> x(2 * n, 0.0), lo(2 * n), hi(2 * n);
+  std::vector<double> x(3 * n, 0.0), lo(3 * n), hi(3 * n);
   // Box half-widths: accelerations `half`, their rates `half` per half interval.
   const double rate_scale = 1.0 / (iv.fwd.setup.steps * std::abs(iv.fwd.setup.step_s));
   const auto box = [&](double half) {
-    for (int i = 0; i < 2 * n; ++i) {
+    for (int i = 0; i < 3 * n; ++i) {
       const double w = i < n ? half : half * rate_scale;
       lo[i] = x[i] - w, hi[i] = x[i] + w;
     }
@@ -463,10 +477,11 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
   FitSample& out = res.sample;
   out.evaluations = o.evaluations;
   out.cost = interval_cost(iv, res.M, opt.effort_weight, mass, 1e300, s);
-  clinical_moments(chain, res.M.at0, [&](int i) -> double& { return out.moment_nm[i]; });
+  const VecN& at0 = res.M.after.at0;
+  clinical_moments(chain, at0, [&](int i) -> double& { return out.moment_nm[i]; });
   // Ground reaction of the fitted torques at the sample (the multipliers of eq. 14).
   ForwardStep f;
-  forward_accelerations(chain, iv.q0, iv.qd0, res.M.at0 + spring_torques(iv.fwd.setup, iv.q0, 0),
+  forward_accelerations(chain, iv.q0, iv.qd0, at0 + spring_torques(iv.fwd.setup, iv.q0, 0),
                         iv.fwd.setup.root_acc[0], &iv.fwd.setup.offsets[0],
                         iv.fwd.setup.constrained,
                         iv.fwd.setup.constrained ? iv.fwd.setup.end_acc[0] : Vec2(0, 0), s, f);
@@ -578,8 +593,8 @@ FitResult check_tracking(const KinematicSource& kin, const std::vector<double>& 
   std::array<int, kSegmentCount> nodes{};
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t p = k == 0 ? count : k - 1;
-    forward_check(intervals[p], results[p].M, intervals[k], results[k].M, s, results[k].sample,
-                  r.max_constraint_drift_m);
+    forward_check(intervals[p], results[p].M.after, intervals[k], results[k].M.before, s,
+                  results[k].sample, r.max_constraint_drift_m);
     const KinematicSample ref = kin(times[k]);
     for (int seg = 0; seg < kSegmentCount; ++seg) {
       if (!std::isfinite(results[k].sample.q_sim[seg])) continue;
@@ -624,7 +639,7 @@ int minimum_population(const Model& model, GlobalAlgorithm algorithm) {
   if (algorithm != GlobalAlgorithm::kCrs2Lm) return 1;
   int links = 0;
   for (const Chain& c : model.chains) links = std::max(links, c.size());
-  return 2 * links + 1;  // x holds an acceleration offset and its rate per link
+  return 3 * links + 1;  // x holds an acceleration offset and its two rates per link
 }
 
 }  // namespace og

@@ -108,7 +108,7 @@ TEST(FitPipeline, APopulationCrs2CannotStartFromIsRefusedNamingTheField) {
   } catch (const og::api::RequestError& e) {
     EXPECT_EQ(e.field, "options.fit.population");
   }
-  enough["population"] = 15;  // 2 x 7 links + 1 on foot7
+  enough["population"] = 22;  // 3 x 7 links + 1 on foot7
   EXPECT_TRUE(run(request(enough))["fit"]["evaluations"].get<long>() > 0);
 }
 

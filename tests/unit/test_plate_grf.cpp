@@ -88,13 +88,17 @@ TEST(PlateGrf, SampleFilesGiveTheAnalysisOfTheArrays) {
   const double kg = winter().mass_kg, bw = kg * og::kGravity;
   std::printf("right stance, RMS N m/kg (GRF: BW): file vs arrays | kinematics only vs arrays\n");
   const char* names[] = {"ankle_r", "knee_r", "hip_r"};
+  double sum = 0, sum0 = 0;
   for (int j = 0; j < 3; ++j) {
     const double d = rms(file.moments_nm[j], arrays.moments_nm[j], kg, stance);
     const double d0 = rms(none.moments_nm[j], arrays.moments_nm[j], kg, stance);
     std::printf("  %-8s %.3f | %.3f\n", names[j], d, d0);
     EXPECT_LT(d, 0.1) << names[j];
-    EXPECT_LT(d, 0.5 * d0) << names[j] << ": the plate must do what the arrays do";
+    EXPECT_LT(d, d0) << names[j] << ": the plate must do what the arrays do";
+    sum += d, sum0 += d0;
   }
+  // Kinematics alone now come near the plate at the ankle (0.13), not at the knee and hip.
+  EXPECT_LT(sum, 0.5 * sum0);
   const double fy = rms(file.grf_right.fy_n, arrays.grf_right.fy_n, bw, stance);
   const double fx = rms(file.grf_right.fx_n, arrays.grf_right.fx_n, bw, stance);
   std::printf("  grf_r_fx %.3f\n  grf_r_fy %.3f\n", fx, fy);

@@ -136,9 +136,14 @@ TEST(FootContactSplit, ContactNarrowsFromTheSoleToTheHeelOrToe) {
   const auto flat = contact_interval_rel_ankle_m(foot, 0.0);
   EXPECT_NEAR(flat[0], heel, 1e-12);
   EXPECT_NEAR(flat[1], toe, 1e-12);
+  // On the heel: its region, the pad from the back of the heel a fixed share towards the toe.
   const auto on_heel = contact_interval_rel_ankle_m(foot, kFlatFootToleranceRad);
-  EXPECT_NEAR(on_heel[0], on_heel[1], 1e-12);
-  EXPECT_NEAR(on_heel[0], rotate(kFlatFootToleranceRad, foot.heel_m).x(), 1e-12);
+  const double heel_up = rotate(kFlatFootToleranceRad, foot.heel_m).x();
+  const double toe_up = rotate(kFlatFootToleranceRad, foot.toe_m).x();
+  EXPECT_NEAR(on_heel[0], heel_up, 1e-12);
+  EXPECT_NEAR(on_heel[1], heel_up + kHeelRegionFraction * (toe_up - heel_up), 1e-12);
+  const auto far_up = contact_interval_rel_ankle_m(foot, 3 * kFlatFootToleranceRad);
+  EXPECT_GT(far_up[1] - far_up[0], 0.2 * (toe - heel));  // still the pad, not a point
   const auto on_toe = contact_interval_rel_ankle_m(foot, -2 * kFlatFootToleranceRad);
   EXPECT_NEAR(on_toe[0], on_toe[1], 1e-12);
   EXPECT_NEAR(on_toe[1], rotate(-2 * kFlatFootToleranceRad, foot.toe_m).x(), 1e-12);
