@@ -154,11 +154,11 @@ TEST(FitPipeline, ReportsProgressAndCancels) {
 }  // namespace
 
 // The fit takes the analysis's support choice and double-support split: its moments are the
-// inverse dynamics' for every criterion, within what the fit's linear torque ramp over its short
-// interval can represent, except where a sample's interval holds a change of support: the fit
-// simulates one chain over the whole interval, the inverse dynamics is instantaneous. Legs solved
-// bottom-up from a measured plate are left out: the tracking of the top-down chain cannot see
-// their residual.
+// inverse dynamics' for every criterion, within what the fit's torque ramps over its short
+// interval (a value and a rate on each side of the sample) can represent, except where a sample's
+// interval holds a change of support: the fit simulates one chain over the whole interval, the
+// inverse dynamics is instantaneous. Legs solved bottom-up from a measured plate are left out: the
+// tracking of the top-down chain cannot see their residual.
 TEST(FitPipeline, FittedMomentsFollowTheSplitCriterion) {
   // [away from support changes, in an interval holding one] (N m/kg)
   const auto worst_differences = [](const og::api::AnalysisRequest& req) {
@@ -193,7 +193,7 @@ TEST(FitPipeline, FittedMomentsFollowTheSplitCriterion) {
     for (auto* r : {&req, &measured}) {
       r->options.double_support = split;
       const auto worst = worst_differences(*r);
-      // Measured 0.014 without plates, 0.037 with them; at support changes 0.004 and 0.019
+      // Measured 0.004 without plates, 0.036 with them; at support changes 0.004 and 0.019
       // (0.056 without plates before the fit stopped comparing nodes past a gait event).
       EXPECT_LE(worst[0], 0.05) << static_cast<int>(split) << (r == &measured ? " plates" : "");
       EXPECT_LE(worst[1], 0.05) << static_cast<int>(split) << (r == &measured ? " plates" : "");
@@ -226,7 +226,8 @@ TEST(FitPipeline, FittedMomentsFollowInverseDynamicsOnEveryRecording) {
       for (int j = 0; j < og::kJointCount; ++j)
         worst = std::max(
             worst, std::abs(r.fit->samples[i].moment_nm[j] - r.moments_nm[j][i]) / r.body_mass_kg);
-    // Measured: Winter A 0.012, Winter 1991 0.039, the child 0.044 N m/kg.
+    // Measured: Winter A 0.004, Winter 1991 0.023, the child 0.007 N m/kg (0.012, 0.039 and
+    // 0.044 with one torque rate per interval, before the rates after and before the sample).
     EXPECT_LE(worst, 0.05) << set.name;
   }
 }
