@@ -240,7 +240,7 @@ TEST(CopPrior, TheHandoverPriorBringsDoubleSupportNearerThePlate) {
       }
     return std::sqrt(sum / n);
   };
-  // Measured here (no HAT calibration, no held CoP): 0.191 -> 0.172 BW.
+  // Measured here (no HAT calibration, no held CoP): 0.176 -> 0.156 BW.
   EXPECT_LT(ds_error(with), 0.95 * ds_error(without));
 }
 

@@ -47,8 +47,8 @@ TEST_P(BothModels, EachFootsCopStaysOnItsFoot) {  // issue: wherever it carries 
 }
 
 TEST_P(BothModels, SingleSupportMomentsComeNearerThePlate) {
-  // Winter A: 0.59 / 0.41 / 0.33 N m/kg -> 0.28 / 0.24 / 0.26 (foot7); the child: 1.81 / 1.28 /
-  // 0.81 -> 0.31 / 0.42 / 0.56 (right). Issue goal 0.25 at every joint: reached at Winter's knee.
+  // Winter A: 0.59 / 0.41 / 0.33 N m/kg -> 0.16 / 0.18 / 0.25 (foot7); the child: 1.81 / 1.28 /
+  // 0.81 -> 0.32 / 0.41 / 0.55 (right). Issue goal 0.25 at every joint: reached on Winter's.
   const auto& m = GetParam();
   for (const char* set : {"winter_a", "td_child"})
     for (const char* j : {"ankle_r", "knee_r", "hip_r"})
@@ -59,8 +59,8 @@ TEST_P(BothModels, SingleSupportMomentsComeNearerThePlate) {
     EXPECT_LT(by_default("td_child", m, "single_support", j),
               0.85 * least_effort("td_child", m, "single_support", j))
         << j;
-  EXPECT_LE(by_default("winter_a", m, "single_support", "ankle_r"), 0.30);  // guard (0.278)
-  EXPECT_LE(by_default("winter_a", m, "single_support", "knee_r"), 0.25);   // issue
+  for (const char* j : {"ankle_r", "knee_r", "hip_r"})
+    EXPECT_LE(by_default("winter_a", m, "single_support", j), 0.25) << j;  // issue
 }
 
 TEST_P(BothModels, TheCorrectionAlsoMendsTheHorizontalForce) {
@@ -93,8 +93,8 @@ TEST_P(BothModels, DoubleSupportPerFootAgainstLeastEffort) {
 }
 
 TEST_P(BothModels, PlantarflexorPeak) {
-  // Issue: within 15 % of the plate's. Reached on the child's right side (1.02); Winter 1.28
-  // (from 1.65), the child's left 1.35 (guards). Winter 1991 has no moments.
+  // Issue: within 15 % of the plate's. Reached on the child's right side (1.02); Winter 1.26
+  // (from 1.65), the child's left 1.36 (guards). Winter 1991 has no moments.
   const auto& m = GetParam();
   EXPECT_NEAR(by_default("td_child", m, "stance", "ankle_r_peak_ratio"), 1.0, 0.15);
   EXPECT_LE(by_default("winter_a", m, "stance", "ankle_r_peak_ratio"), 1.30);
@@ -103,9 +103,9 @@ TEST_P(BothModels, PlantarflexorPeak) {
 
 TEST_P(BothModels, MomentRatesAgainstTheForcePlates) {
   // The physiological rate is the fastest change the labs' own moments show between neighbouring
-  // samples (Winter A and the child: ankle 40, knee 17, hip 40 N m/kg/s). The child's ankle stays
-  // within it (35); elsewhere the default's fastest changes are 1.3-2.8 times it (guards, the
-  // issue's limit not reached; README).
+  // samples (Winter A and the child: ankle 40, knee 17, hip 40 N m/kg/s). The ankle stays within
+  // it on both (34, 34 on foot7); the knee's and hip's fastest changes are 1.2-2.8 times it
+  // (guards, the issue's limit not reached; README).
   const auto& m = GetParam();
   const auto measured = [&](const char* j) {
     return std::max(by_default("winter_a", m, "cycle", std::string("measured_max_rate_") + j),
@@ -113,9 +113,8 @@ TEST_P(BothModels, MomentRatesAgainstTheForcePlates) {
   };
   EXPECT_NEAR(measured("ankle"), 40.0, 1.0);
   EXPECT_NEAR(measured("knee"), 17.1, 1.0);
-  EXPECT_LE(by_default("td_child", m, "cycle", "max_rate_ankle"), measured("ankle"));  // issue
   for (const char* set : {"winter_a", "td_child"}) {
-    EXPECT_LE(by_default(set, m, "cycle", "max_rate_ankle"), 1.35 * measured("ankle")) << set;
+    EXPECT_LE(by_default(set, m, "cycle", "max_rate_ankle"), measured("ankle")) << set;  // issue
     EXPECT_LE(by_default(set, m, "cycle", "max_rate_knee"), 3.0 * measured("knee")) << set;
     EXPECT_LE(by_default(set, m, "cycle", "max_rate_hip"), 2.2 * measured("hip")) << set;
   }
