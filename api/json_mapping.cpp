@@ -1110,8 +1110,10 @@ json model_json(const AnalysisResult& r) {
       r.hat_correction
           ? json{{"method",
                   "cop_prior: the HAT's fore-aft acceleration corrected so that each "
-                  "single-support CoP agrees with where the foot can bear weight, weighted by "
-                  "their uncertainties (0.03 m, 1 m/s^2); in double support, the body's CoP "
+                  "single-support CoP agrees with a typical roll-over (heel at heel strike, a "
+                  "quarter of the way to the toe at foot flat, the toe at the other heel "
+                  "strike), weighted by their uncertainties (0.03 m, 1 m/s^2); in double "
+                  "support, the body's CoP "
                   "with a linear load handover between the trailing toe and the leading foot's "
                   "prior CoP (share uncertainty 0.1), which the foot-contact split holds"},
                  {"hat_acceleration_correction_rms_m_s2", r.hat_correction->rms_m_s2},

@@ -49,9 +49,9 @@ double CopPrior::rel_ankle_m(Side side, double t, double foot_angle_rad) const {
     return to > from ? std::clamp((x - from) / (to - from), 0.0, 1.0) : 1.0;
   };
   const double progress =
-      tu < s.flat_s ? kHeelRegionFraction * share(tu, s.strike_s, s.flat_s)
-                    : kHeelRegionFraction +
-                          (1 - kHeelRegionFraction) * share(tu, s.flat_s, s.other_strike_s);
+      tu < s.flat_s
+          ? kHeelRegionFraction * share(tu, s.strike_s, s.flat_s)
+          : kHeelRegionFraction + (1 - kHeelRegionFraction) * share(tu, s.flat_s, s.other_strike_s);
   return cop_prior_rel_ankle_m(foot_, foot_angle_rad, progress);
 }
 
