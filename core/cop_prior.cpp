@@ -137,7 +137,9 @@ HatCorrection estimate_hat_correction(const Model& model, const GaitKinematics& 
   const double T = kin.events().stride_time_s;
   const auto ph = phases(kin.events());
   const CopPrior prior(model.body.foot, kin);
-  CopFusion fusion(model, options);
+  CopPriorOptions o = options;
+  if (!kin.at(0.0).has_hip) o.hat_acc_sd_m_s2 = options.hat_acc_sd_without_hip_path_m_s2;
+  CopFusion fusion(model, o);
   std::vector<double> in_stride;  // one period: the stride's end is its start
   for (double t : times_s)
     if (t >= 0 && t < T * (1 - 1e-9)) in_stride.push_back(t);

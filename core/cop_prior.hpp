@@ -20,6 +20,10 @@ namespace og {
 struct CopPriorOptions {
   double cop_sd_m = 0.03;        // the prior CoP's uncertainty
   double hat_acc_sd_m_s2 = 1.0;  // the HAT's fore-aft acceleration uncertainty from markers
+  // Without a hip path the HAT's acceleration is not measured at all, only what the chain
+  // pinned at the foot implies: its uncertainty is then the signal's own size (Winter's A.3 HAT
+  // fore-aft acceleration has an SD of 1.96 m/s^2 over the stride).
+  double hat_acc_sd_without_hip_path_m_s2 = 2.0;
   // Double support: the uncertainty of the leading foot's share of the load under a linear
   // handover. Winter's plate stays within 0.1 of it; the child's runs about 0.2 ahead, its events
   // taken where its GRF crosses 20 N. Zero leaves the correction interpolated there.
