@@ -244,6 +244,68 @@ TEST(CopPrior, TheHandoverPriorBringsDoubleSupportNearerThePlate) {
   EXPECT_LT(ds_error(with), 0.95 * ds_error(without));
 }
 
+// Each stance's prior, as a share of the way from the heel point to the toe point on the foot at
+// its angle: 0 at heel strike, the heel region's front when the foot first lands flat, steadily on
+// to the toe by the other foot's heel strike.
+TEST(CopPrior, RunsFromTheHeelAtHeelStrikeToTheToeAtTheOtherHeelStrike) {
+  const Foot& foot = winter().body.foot;
+  const GaitKinematics& kin = winter().kin;
+  const GaitEvents& e = kin.events();
+  const CopPrior prior(foot, kin);
+  for (const Side side : {Side::kRight, Side::kLeft}) {
+    const double strike = side == Side::kRight ? 0.0 : e.heel_strike_l_s;
+    const double other = side == Side::kRight ? e.heel_strike_l_s : e.stride_time_s;
+    const auto progress = [&](double t) {
+      const double tt = std::fmod(t, e.stride_time_s);
+      const double th = kin.at(tt).q[foot_of(side)];
+      const FootContacts c = foot.contacts_at(th);
+      return (prior.rel_ankle_m(side, tt, th) - c.heel_m.x()) / (c.toe_m.x() - c.heel_m.x());
+    };
+    EXPECT_NEAR(progress(strike), 0.0, 1e-9);
+    EXPECT_NEAR(progress(other - 1e-9), 1.0, 1e-6);
+    double flat = strike;  // where the foot first lands flat
+    while (kin.at(std::fmod(flat, e.stride_time_s)).q[foot_of(side)] > kFlatFootToleranceRad)
+      flat += 1e-4;
+    EXPECT_NEAR(progress(flat), kHeelRegionFraction, 0.01);
+    const double rate = (1 - kHeelRegionFraction) / (other - flat);  // steady after foot flat
+    for (double t = flat + 0.02; t < other; t += 0.05)
+      EXPECT_NEAR(progress(t), kHeelRegionFraction + rate * (t - flat), 0.01) << t;
+    double last = 0;
+    for (double t = strike; t < other; t += 0.01) {
+      EXPECT_GE(progress(t), last - 1e-9) << t;
+      last = progress(t);
+    }
+  }
+}
+
+// Without a hip path the HAT's acceleration is not measured, so the correction may go further
+// than marker noise would allow: Winter's gait with its hip paths taken away needs more than
+// 3 m/s^2 in places, and gets up to the 6 m/s^2 of its wider uncertainty.
+TEST(CopPrior, WithoutAHipPathTheCorrectionMayGoFurther) {
+  const auto& g = api::default_gait();
+  SegmentAngles a = g.angles;
+  a.hip_x_m.clear(), a.hip_y_m.clear(), a.hip_l_x_m.clear(), a.hip_l_y_m.clear();
+  const GaitKinematics no_hip(a, g.events, 6.0);
+  const Model model = make_model(winter().body, Preset::kFoot7);
+  const std::vector<double> t = hundred_samples(g.events.stride_time_s);
+  const auto largest = [&](const CopPriorOptions& o) {
+    double m = 0;
+    for (double x : estimate_hat_correction(model, no_hip, t, o).ax_m_s2)
+      m = std::max(m, std::abs(x));
+    return m;
+  };
+  EXPECT_GT(largest({}), 3.0 + 1e-6);
+  EXPECT_LE(largest({}), 6.0 + 1e-9);
+  CopPriorOptions as_if_measured;
+  as_if_measured.hat_acc_sd_without_hip_path_m_s2 = as_if_measured.hat_acc_sd_m_s2;
+  EXPECT_LE(largest(as_if_measured), 3.0 + 1e-9);
+  // With the hip paths, marker noise's 1 m/s^2: the limit stays 3.
+  double with_hips = 0;
+  for (double x : estimate_hat_correction(model, winter().kin, t).ax_m_s2)
+    with_hips = std::max(with_hips, std::abs(x));
+  EXPECT_LE(with_hips, 3.0 + 1e-9);
+}
+
 TEST(CopPrior, PriorRunsHeelToToe) {
   const Foot& foot = winter().body.foot;
   EXPECT_NEAR(cop_prior_rel_ankle_m(foot, 0.0, 0.0), foot.heel_m.x(), 1e-12);
