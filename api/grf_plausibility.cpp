@@ -157,6 +157,22 @@ std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& 
            "moments"}};
 }
 
+std::vector<Warning> check_hip_path(const std::vector<KinematicSample>& samples,
+                                    const std::vector<InverseDynamicsSample>& id) {
+  if (samples.empty() || samples.front().has_hip) return {};
+  bool predicted = false;  // a loaded foot solved from the kinematics
+  for (const auto& s : id)
+    for (int side = 0; side < 2; ++side)
+      predicted = predicted || (!s.bottom_up[side] && s.grf_n[side].y() > 0);
+  if (!predicted) return {};
+  return {{"no_hip_path",
+           "the kinematics carry no hip path (hip_x_m / hip_y_m, pelvis_tx / pelvis_ty, or hip "
+           "markers): the trunk moves only as the chain rolling on the stance foot implies, so the "
+           "kinematics-only ground reaction and moments are far less certain than the reported "
+           "uncertainty, which was measured with hip paths; add the path, or the force plates",
+           "kinematics"}};
+}
+
 const std::array<double, 3>& lab_moment_rate_limit_nm_per_kg_s() {
   return validated_tables().lab_moment_rate_limit_nm_per_kg_s;
 }

@@ -50,6 +50,13 @@ std::vector<Warning> check_moment_rates(const std::vector<InverseDynamicsSample>
 std::vector<Warning> check_predicted_vertical_force(const std::vector<InverseDynamicsSample>& id,
                                                     double mass_kg, double stride_time_s);
 
+// Kinematics without a hip path (samples at id's times): the trunk then moves only as the chain
+// rolling on the stance foot implies, so wherever a loaded foot is solved from the kinematics its
+// force and the moments are far less certain than the reported uncertainty, which was measured
+// with hip paths (README: Winter's gait without its path). A warning saying what to add.
+std::vector<Warning> check_hip_path(const std::vector<KinematicSample>& samples,
+                                    const std::vector<InverseDynamicsSample>& id);
+
 // The kinematics-only prediction's own plausibility: a predicted CoP off the foot (id at the
 // same samples).
 std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& body,

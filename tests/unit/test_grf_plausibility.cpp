@@ -8,6 +8,7 @@
 #include "api/default_gait.hpp"
 #include "api/grf_plausibility.hpp"
 #include "api/pipeline.hpp"
+#include "api/sampled_series.hpp"
 
 namespace {
 
@@ -144,3 +145,44 @@ TEST(PredictedVerticalForce, AFootPullingOnTheFloorIsWarnedAbout) {
   id[60].bottom_up[0] = true;
   EXPECT_TRUE(check_predicted_vertical_force(id, mass, 1.0).empty());
 }
+
+namespace {
+
+// Winter's gait as the request's own kinematics, with or without his hip paths.
+og::api::AnalysisRequest winter_kinematics(bool with_hip_paths) {
+  const og::api::DefaultGait& g = og::api::default_gait();
+  og::api::AnalysisRequest req;
+  req.subject.height_m = g.height_m;
+  req.subject.mass_kg = g.mass_kg;
+  req.options.fit.method = og::FitMethod::kNone;
+  og::api::KinematicsInput k;
+  k.time_s = g.angles.time_s;
+  for (int s = 0; s < og::kSegmentCount; ++s)
+    for (double v : g.angles.angle_rad[s]) k.angles_deg[og::kSegmentNames[s]].push_back(og::deg(v));
+  if (with_hip_paths) {
+    k.hip_x_m = g.angles.hip_x_m, k.hip_y_m = g.angles.hip_y_m;
+    k.hip_l_x_m = g.angles.hip_l_x_m, k.hip_l_y_m = g.angles.hip_l_y_m;
+  }
+  k.events = g.events;
+  req.kinematics = k;
+  return req;
+}
+
+TEST(HipPath, KinematicsWithoutOneAreWarnedAbout) {
+  EXPECT_FALSE(has_warning(og::api::analyze(winter_kinematics(true)), "no_hip_path", "kinematics"));
+  const auto without = og::api::analyze(winter_kinematics(false));
+  EXPECT_TRUE(has_warning(without, "no_hip_path", "kinematics"));
+  // Why: Winter's own gait without its path is far off his plate in single support.
+  const og::api::DefaultGait& g = og::api::default_gait();
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < without.time_s.size(); ++i) {
+    const double t = without.time_s[i];
+    if (t < g.events.toe_off_l_s || t >= g.events.heel_strike_l_s) continue;
+    const double ref = og::api::interpolate(g.angles.time_s, g.ref_fy_n, t);
+    sum += std::pow((without.grf_right.fy_n[i] - ref) / (g.mass_kg * og::kGravity), 2), ++n;
+  }
+  EXPECT_GT(std::sqrt(sum / n), 0.15);  // 0.25 BW measured; 0.08 with the path
+}
+
+}  // namespace
