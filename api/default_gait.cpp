@@ -62,12 +62,24 @@ const DefaultGait& default_gait() {
   return g;
 }
 
-SegmentAngles default_angles_for(double height_m) {
+DefaultStride default_stride_for(double height_m) {
   const DefaultGait& g = default_gait();
-  SegmentAngles a = g.angles;
-  for (auto* v : {&a.hip_x_m, &a.hip_y_m, &a.hip_l_x_m, &a.hip_l_y_m})
-    for (double& x : *v) x *= height_m / g.height_m;
-  return a;
+  const double length_scale = height_m / g.height_m;
+  const double time_scale = std::sqrt(length_scale);
+  DefaultStride d{g.angles, g.events};
+  for (auto* v : {&d.angles.hip_x_m, &d.angles.hip_y_m, &d.angles.hip_l_x_m, &d.angles.hip_l_y_m})
+    for (double& x : *v) x *= length_scale;
+  for (double& t : d.angles.time_s) t *= time_scale;
+  for (double* t : {&d.events.heel_strike_r_s, &d.events.toe_off_l_s, &d.events.heel_strike_l_s,
+                    &d.events.toe_off_r_s, &d.events.stride_time_s})
+    *t *= time_scale;
+  return d;
+}
+
+double winter_time_s(double t, double stride_s) {
+  double cycle_fraction = t / stride_s;
+  if (cycle_fraction < 0 || cycle_fraction > 1) cycle_fraction -= std::floor(cycle_fraction);
+  return cycle_fraction * default_gait().events.stride_time_s;
 }
 
 }  // namespace og::api

@@ -27,8 +27,18 @@ struct DefaultGait {
 
 const DefaultGait& default_gait();
 
-// The default gait's angles with Winter's hip paths scaled to a subject's height (same stride
-// time: accelerations scale with length too).
-SegmentAngles default_angles_for(double height_m);
+// The default gait scaled to a subject's height as dynamically similar walking (Hof 1996, Gait
+// Posture 4:222): Winter's hip paths by height / his height, his clock by its square root, so
+// the subject walks at his Froude number and every acceleration stays his in g. Scaling the
+// lengths alone would drive a 1.90 m subject 17 % faster relative to his own pendulum.
+struct DefaultStride {
+  SegmentAngles angles;
+  GaitEvents events;
+};
+DefaultStride default_stride_for(double height_m);
+
+// The time on Winter's own clock (default_gait().angles.time_s) at time t of a default stride
+// that lasts stride_s: the same fraction of the cycle, wrapped into it.
+double winter_time_s(double t, double stride_s);
 
 }  // namespace og::api

@@ -225,7 +225,8 @@ double published_minus_model_ankle(const KinematicSource& source, double stride_
   const double cycle_t = t - stride_s * std::floor(t / stride_s);
   const KinematicSample ks = source(cycle_t);
   const JointAngleSegments seg = joint_angle_segments(JointKind::kAnkle, side);
-  return interpolate(dg.angles.time_s, dg.published_ankle_rad[static_cast<int>(side)], cycle_t) -
+  return interpolate(dg.angles.time_s, dg.published_ankle_rad[static_cast<int>(side)],
+                     winter_time_s(t, stride_s)) -
          (ks.q[seg.plus] - ks.q[seg.minus]);
 }
 
@@ -271,14 +272,15 @@ void run_refits(const AnalysisRequest& req, const FitOptions& base, const RunCon
 // published ankle angle frame by frame (the zero his data and a goniometer use); else the
 // request's own.
 std::vector<InverseDynamicsSample> in_study_angles(const std::vector<InverseDynamicsSample>& id,
-                                                   bool on_default_gait) {
+                                                   bool on_default_gait, double stride_s) {
   std::vector<InverseDynamicsSample> out = id;
   if (!on_default_gait) return out;
   const DefaultGait& dg = default_gait();
   for (auto& s : out)
     for (Side side : {Side::kRight, Side::kLeft})
       s.joint_angle_rad[joint_index(JointKind::kAnkle, side)] =
-          interpolate(dg.angles.time_s, dg.published_ankle_rad[static_cast<int>(side)], s.time_s);
+          interpolate(dg.angles.time_s, dg.published_ankle_rad[static_cast<int>(side)],
+                      winter_time_s(s.time_s, stride_s));
   return out;
 }
 
@@ -342,8 +344,9 @@ SegmentAngles stride_angles(const AnalysisRequest& req, const Body& table_body, 
     r.events = stride.events;
     r.stride = stride.origin;
   } else {
-    angles = default_angles_for(req.subject.height_m);
-    r.events = default_gait().events;
+    DefaultStride stride = default_stride_for(req.subject.height_m);
+    angles = std::move(stride.angles);
+    r.events = stride.events;
   }
   if (!req.options.follow_marker_lengths)
     for (auto& len : angles.marker_length_m) len.clear();
@@ -429,12 +432,14 @@ void record_inverse_dynamics(const std::vector<InverseDynamicsSample>& id, Analy
   }
 }
 
-// Winter's measured moments, GRF and CoP at the output samples (the default gait is his).
-ReferenceOut winter_reference_at(const std::vector<double>& time_s) {
+// Winter's measured moments, GRF and CoP at the output samples' fractions of the cycle (the
+// default gait is his, on a clock scaled to the subject).
+ReferenceOut winter_reference_at(const std::vector<double>& time_s, double stride_s) {
   const DefaultGait& dg = default_gait();
   ReferenceOut ref;
   const double bw = dg.mass_kg * kGravity;
-  for (double t : time_s) {
+  for (double subject_t : time_s) {
+    const double t = winter_time_s(subject_t, stride_s);
     for (int j = 0; j < 3; ++j)
       ref.moments_nm_per_kg[j].push_back(interpolate(dg.angles.time_s, dg.ref_moment_nm[j], t) /
                                          dg.mass_kg);
@@ -521,10 +526,10 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     r.warnings.push_back(std::move(w));
   for (auto& w : check_moment_rates(id, g.body.mass_kg, stride)) r.warnings.push_back(std::move(w));
   record_inverse_dynamics(id, r);
-  if (r.default_gait) r.reference = winter_reference_at(r.time_s);
+  if (r.default_gait) r.reference = winter_reference_at(r.time_s, stride);
   r.ankle_angle_offset_rad = r.default_gait ? default_gait().published_ankle_offset_rad : 0.0;
 
-  const auto study_samples = in_study_angles(id, r.default_gait);
+  const auto study_samples = in_study_angles(id, r.default_gait, stride);
   study_orthosis(req, study_samples, r);
   fit_and_refit(req, control, g.model, g.kin, id, study_samples, r);
   for (auto& w : check_fit_agreement(r)) r.warnings.push_back(std::move(w));

@@ -47,11 +47,10 @@ int main(int argc, char** argv) {
     }
   }
   // The stiffness study alone, on the default analysis's inverse dynamics.
-  const auto& g = og::api::default_gait();
-  const og::SegmentAngles a = og::api::default_angles_for(1.65);
-  const og::GaitKinematics kin(a, g.events, 6.0);
+  const og::api::DefaultStride d = og::api::default_stride_for(1.65);
+  const og::GaitKinematics kin(d.angles, d.events, 6.0);
   std::vector<double> times;
-  for (int k = 0; k < 101; ++k) times.push_back(g.events.stride_time_s * k / 100);
+  for (int k = 0; k < 101; ++k) times.push_back(d.events.stride_time_s * k / 100);
   const og::Model model = og::make_model(og::scale_body(1.65, 65.0), og::Preset::kFoot7);
   const auto id = og::inverse_dynamics(model, kin, times, {});
   og::StiffnessOptions bilateral, dorsiflexion, optimise;
@@ -59,7 +58,7 @@ int main(int argc, char** argv) {
   optimise.optimise_rest_angle = true;
   out["stiffness_study_bilateral"] = time_it(runs * 4, [&] { og::stiffness_study(id, bilateral); });
   // The study with its map and the interval from the moments' uncertainty, as the analysis runs it.
-  const og::api::MomentProvenance provenance{og::Preset::kFoot7, g.events, times, {}};
+  const og::api::MomentProvenance provenance{og::Preset::kFoot7, d.events, times, {}};
   const auto patterns = og::api::moment_error_patterns_nm(provenance, 65.0);
   out["stiffness_study_with_interval"] = time_it(runs * 4, [&] {
     const auto st = og::stiffness_study(id, bilateral);

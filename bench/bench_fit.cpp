@@ -25,13 +25,12 @@ struct Case {
 
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::atoi(argv[1]) : 5;
-  const auto& g = api::default_gait();
   const Body body = scale_body(1.65, 65.0);
-  const SegmentAngles angles = api::default_angles_for(1.65);
-  const GaitKinematics kin(angles, g.events, 6.0);
+  const api::DefaultStride d = api::default_stride_for(1.65);
+  const GaitKinematics kin(d.angles, d.events, 6.0);
   std::vector<double> times;
-  for (int k = 0; k < 101; ++k) times.push_back(g.events.stride_time_s * k / 100);
-  const auto ph = phases(g.events);
+  for (int k = 0; k < 101; ++k) times.push_back(d.events.stride_time_s * k / 100);
+  const auto ph = phases(d.events);
 
   std::vector<Case> cases;
   const auto add = [&](std::string name, FitMethod m, auto&& tweak) {
@@ -66,7 +65,7 @@ int main(int argc, char** argv) {
         FitResult r;
         for (int i = 0; i < runs; ++i) {
           r = fit_moments(
-              model, g.events, [&](double t) { return kin.at(t); }, times, c.opt, control);
+              model, d.events, [&](double t) { return kin.at(t); }, times, c.opt, control);
           ms.push_back(r.wall_time_ms);
         }
         std::sort(ms.begin(), ms.end());

@@ -154,10 +154,37 @@ Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const 
     for (const HalfPlane& h : cop_within(lo_m, hi_m)) set.push_back(h);
     return set;
   };
+  // The narrowest CoP window(delta), 0 <= delta <= delta_max, that the feet can reach
+  // (bisection: what is reachable only grows with delta); nullopt when delta_max is out of reach.
+  const auto narrowest_reachable = [&](auto window,
+                                       double delta_max) -> std::optional<std::vector<HalfPlane>> {
+    const auto set_at = [&](double delta) {
+      const auto [w_lo, w_hi] = window(delta);
+      return with_cop(w_lo, w_hi);
+    };
+    if (!minimise_on_polygon(A, b, set_at(delta_max))) return std::nullopt;
+    double reachable = delta_max, out_of_reach = 0;
+    for (int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (reachable + out_of_reach);
+      (minimise_on_polygon(A, b, set_at(mid)) ? reachable : out_of_reach) = mid;
+    }
+    return set_at(reachable);
+  };
   std::vector<std::vector<HalfPlane>> sets;
   if (leading_cop_rel_ankle_m) {
+    // Where the held CoP is out of reach, the CoP nearest it that is not: it then moves on with
+    // the kinematics instead of jumping to wherever least effort alone would put it.
     const double held = std::clamp(*leading_cop_rel_ankle_m, lo, hi);
-    sets.push_back(with_cop(held, held));
+    const auto around_held = [&](double d) {
+      return std::pair{std::max(lo, held - d), std::min(hi, held + d)};
+    };
+    const auto past_contact = [&](double d) { return std::pair{lo - d, hi + d}; };
+    if (minimise_on_polygon(A, b, with_cop(held, held)))
+      sets.push_back(with_cop(held, held));
+    else if (auto on_contact = narrowest_reachable(around_held, std::max(held - lo, hi - held)))
+      sets.push_back(std::move(*on_contact));
+    else if (auto near_contact = narrowest_reachable(past_contact, kContactReachM))
+      sets.push_back(std::move(*near_contact));
   }
   sets.push_back(with_cop(lo, hi));
   sets.push_back(without_cop);

@@ -73,8 +73,9 @@ MatN least_effort_projection(const ChainEvaluation& e);
 // The foot-contact split (DoubleSupportSplit::kFootContact) for an evaluated chain rooted at the
 // leading foot, whose sample `ks` gives the foot's angle. With leading_cop_rel_ankle_m the
 // leading foot's CoP is held there (within where the foot touches the floor). Constraints that
-// the kinematics cannot meet together are relaxed in order: the held CoP to the contact interval,
-// then the centre of pressure dropped, then friction.
+// the kinematics cannot meet together are relaxed in order: the held CoP to the nearest one the
+// feet can reach on the contact interval, then within kContactReachM past it; then the contact
+// interval with least effort, then the centre of pressure dropped, then friction.
 Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,
                             const KinematicSample& ks,
                             std::optional<double> leading_cop_rel_ankle_m = std::nullopt);
@@ -93,6 +94,11 @@ double root_cop_rel_ankle_m(const Model& model, const ChainEvaluation& e, double
 // reaches kHeelRegionFraction of the way to the toe. The plates put the CoP that far forward
 // while the foot still rolls on its heel: at 9-11 degrees toes-up Winter's is 0.23 of the way,
 // the child's 0.35 (right) and 0.21 (left).
+// How far past the contact interval the split may still place the leading CoP when the
+// kinematics leave it none on the interval (in double support as the HAT correction saturates).
+// The same 5 cm the plausibility checks accept a CoP as on the foot within: farther, the
+// kinematics themselves are at fault, and no CoP choice can mend them.
+inline constexpr double kContactReachM = 0.05;
 inline constexpr double kFlatFootToleranceRad = 5.0 * 3.14159265358979323846 / 180.0;
 inline constexpr double kHeelRegionFraction = 0.25;
 std::array<double, 2> contact_interval_rel_ankle_m(const Foot& foot, double foot_angle_rad);

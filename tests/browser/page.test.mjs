@@ -293,8 +293,9 @@ for (const [width, options] of WIDTHS) {
     await page.setInputFiles("#kinematics-file", path.join(web, "samples/winter_gait.c3d"));
     assert.ok(await page.isEnabled("#c3d-plates") && await page.isChecked("#c3d-plates"));
     await page.locator("#grf-file").locator("xpath=ancestor::fieldset").screenshot({ path: path.join(artifacts, `files-c3d-${width}.png`) });
-    // The sample's second stride is the default gait's own: its events one stride on.
-    const e = lastApi[width].events;
+    // The sample's second stride is Winter's own (the shipped default gait on his clock): its
+    // events one stride on.
+    const e = (await (await fetch(base + "/api/v1/reference")).json()).events;
     const T = e.stride_time_s;
     // Rounded down, so that the stride typed ends within the recording.
     const typed = [T, T + e.toe_off_l_s, T + e.heel_strike_l_s, T + e.toe_off_r_s, T]

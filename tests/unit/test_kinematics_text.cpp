@@ -380,24 +380,25 @@ TEST(KinematicsText, ArraysWithoutEventsAreDetected) {
   EXPECT_DOUBLE_EQ(given["events"]["toe_off_r_s"].get<double>(), g.events.toe_off_r_s);
 }
 
-// The default gait as segment-angle arrays with its true events and hip paths scaled by
-// hip_scale (the left one too when asked).
-json default_gait_arrays(double hip_scale, bool left_hip) {
+// The default gait as segment-angle arrays with its true events, hip paths scaled by hip_scale
+// (the left one too when asked) and its clock by time_scale.
+json default_gait_arrays(double hip_scale, bool left_hip, double time_scale = 1.0) {
   const auto& g = winter();
-  const auto scaled = [&](const std::vector<double>& v) {
+  const auto scaled_by = [](const std::vector<double>& v, double scale) {
     std::vector<double> out;
-    for (double x : v) out.push_back(x * hip_scale);
+    for (double x : v) out.push_back(x * scale);
     return out;
   };
+  const auto scaled = [&](const std::vector<double>& v) { return scaled_by(v, hip_scale); };
   json arrays = {
       {"format", "segment_angles"},
-      {"time_s", g.angles.time_s},
+      {"time_s", scaled_by(g.angles.time_s, time_scale)},
       {"hip_position_m", {{"x", scaled(g.angles.hip_x_m)}, {"y", scaled(g.angles.hip_y_m)}}},
       {"events",
        {{"heel_strike_r_s", 0.0},
-        {"toe_off_l_s", g.events.toe_off_l_s},
-        {"heel_strike_l_s", g.events.heel_strike_l_s},
-        {"toe_off_r_s", g.events.toe_off_r_s}}}};
+        {"toe_off_l_s", g.events.toe_off_l_s * time_scale},
+        {"heel_strike_l_s", g.events.heel_strike_l_s * time_scale},
+        {"toe_off_r_s", g.events.toe_off_r_s * time_scale}}}};
   if (left_hip)
     arrays["left_hip_position_m"] = {{"x", scaled(g.angles.hip_l_x_m)},
                                      {"y", scaled(g.angles.hip_l_y_m)}};
@@ -448,11 +449,13 @@ TEST(KinematicsText, SampleFilesGiveTheMomentsOfTheArrays) {
 }
 
 // The default gait sent as arrays with both hip paths (scaled to the subject as the default
-// analysis scales them) is the default analysis; with the right path only, the left stance
-// changes (the left leg then hangs from the right hip's path).
+// analysis scales them: lengths by height, time by its square root) is the default analysis;
+// with the right path only, the left stance changes (the left leg then hangs from the right
+// hip's path).
 TEST(KinematicsText, BothHipPathsGiveTheDefaultAnalysis) {
   // With the marker lengths too, the arrays are the default gait; without them, its rigid twin.
-  json arrays = default_gait_arrays(1.65 / winter().height_m, true);
+  const double length_scale = 1.65 / winter().height_m;
+  json arrays = default_gait_arrays(length_scale, true, std::sqrt(length_scale));
   for (int s : {og::kThighR, og::kShankR, og::kThighL, og::kShankL})
     arrays["marker_lengths_m"][og::kSegmentNames[s]] = winter().angles.marker_length_m[s];
   const auto defaults_with = [&](const char* lengths) {

@@ -1,7 +1,10 @@
 // The whole analysis: shapes, conventions and consistency between input formats.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "api/default_gait.hpp"
 #include "api/json_mapping.hpp"
@@ -33,6 +36,59 @@ TEST(Pipeline, DefaultAnalysisHasTheContractShape) {
   for (const auto& v : r["reference"]["moments_nm_per_kg"]["ankle_r"])
     if (v.is_number()) peak = std::max(peak, v.get<double>());
   EXPECT_NEAR(peak, 1.58, 0.05);
+}
+
+// The default gait at another height is Winter's walking dynamically similar: lengths scaled by
+// the height ratio, time by its square root, so the hip's acceleration stays his in g and the
+// events stay at their share of the cycle.
+TEST(Pipeline, TheDefaultGaitScalesAsDynamicallySimilarWalking) {
+  const auto& g = og::api::default_gait();
+  const double ratio = 1.90 / g.height_m;
+  const og::api::DefaultStride d = og::api::default_stride_for(1.90);
+  EXPECT_NEAR(d.events.stride_time_s, g.events.stride_time_s * std::sqrt(ratio), 1e-12);
+  EXPECT_NEAR(d.events.heel_strike_l_s / d.events.stride_time_s,
+              g.events.heel_strike_l_s / g.events.stride_time_s, 1e-12);
+  const auto acceleration = [](const std::vector<double>& t, const std::vector<double>& y,
+                               std::size_t i) {
+    return 2 * ((y[i + 1] - y[i]) / (t[i + 1] - t[i]) - (y[i] - y[i - 1]) / (t[i] - t[i - 1])) /
+           (t[i + 1] - t[i - 1]);
+  };
+  for (std::size_t i = 1; i + 1 < g.angles.time_s.size(); i += 7)
+    EXPECT_NEAR(acceleration(d.angles.time_s, d.angles.hip_y_m, i),
+                acceleration(g.angles.time_s, g.angles.hip_y_m, i), 1e-9)
+        << i;
+  // Winter's measured reference stays at its share of the cycle: his plantarflexor peak.
+  const json r = analyze({{"subject", {{"height_m", 1.90}, {"mass_kg", 95.0}}},
+                          {"options", {{"fit", {{"method", "none"}}}}}});
+  double peak = 0;
+  for (const auto& v : r["reference"]["moments_nm_per_kg"]["ankle_r"])
+    if (v.is_number()) peak = std::max(peak, v.get<double>());
+  EXPECT_NEAR(peak, 1.58, 0.05);
+}
+
+// Kinematics-only moments of the default gait change about as fast at every height (scaled by
+// length alone, the 1.90 m subject's ankle moved at 106 N m/kg/s between samples, its hip at 82):
+// within 1.25x the labs' fastest (40 / 17 / 40 N m/kg/s; the knee within 2x).
+TEST(Pipeline, DefaultMomentsAtEveryHeightChangeAtAboutTheLabsRates) {
+  for (const auto [height_m, mass_kg] :
+       {std::pair{1.50, 45.0}, {1.65, 65.0}, {1.78, 82.0}, {1.90, 95.0}}) {
+    og::api::AnalysisRequest req;
+    req.subject.height_m = height_m;
+    req.subject.mass_kg = mass_kg;
+    req.options.fit.method = og::FitMethod::kNone;
+    const og::api::AnalysisResult r = og::api::analyze(req);
+    std::array<double, 3> fastest{};
+    for (int j = 0; j < og::kJointCount; ++j)
+      for (std::size_t i = 1; i < r.time_s.size(); ++i)
+        fastest[j % 3] =
+            std::max(fastest[j % 3], std::abs(r.moments_nm[j][i] - r.moments_nm[j][i - 1]) /
+                                         mass_kg / (r.time_s[i] - r.time_s[i - 1]));
+    std::printf("%.2f m: fastest ankle / knee / hip %.1f / %.1f / %.1f N m/kg/s\n", height_m,
+                fastest[0], fastest[1], fastest[2]);
+    EXPECT_LE(fastest[0], 1.25 * 40) << height_m;
+    EXPECT_LE(fastest[1], 2.0 * 17) << height_m;
+    EXPECT_LE(fastest[2], 1.25 * 40) << height_m;
+  }
 }
 
 TEST(Pipeline, FeetShareTheTotalGroundReaction) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "api/default_gait.hpp"
 #include "core/chain_evaluation.hpp"
@@ -93,19 +94,26 @@ TEST(FootContactSplit, IsTheLeastEffortForceTheFeetCanTransmit) {
 }
 
 // Holding the leading foot's CoP at a point: where that is feasible, the root CoP lands there
-// (the long way, from the moments) and the floor and friction hold; where it is not, the split is
-// the one without the hold.
+// (the long way, from the moments) and the floor and friction hold. Where it is not, the CoP is
+// the reachable one nearest the held point: on the contact, the nearest of the points that can be
+// held (found by holding each millimetre of the contact in turn); where none can, within
+// kContactReachM past the contact and nearer it than the split without the hold.
 TEST(FootContactSplit, AHeldCopIsKeptWhereTheFeetAllowIt) {
   const Model model = make_model(winter().body, Preset::kFoot7);
   const auto& g = api::default_gait();
   const auto ph = phases(g.events);
   const CopPrior prior(model.body.foot, winter().kin);
-  int held = 0, released = 0;
-  for (int k = 0; k < 100; ++k) {
-    const double t = k / 100.0 * g.events.stride_time_s;
+  // Winter's gait as measured, and with the CoP prior's HAT correction (which saturates late in
+  // his double support).
+  const HatCorrection c =
+      estimate_hat_correction(model, winter().kin, hundred_samples(g.events.stride_time_s));
+  const GaitKinematics corrected = winter().kin.with_hat_correction(c.time_s, c.ax_m_s2);
+  int held = 0, nearest_on_contact = 0, past_contact = 0, released = 0;
+  for (int k = 0; k < 200; ++k) {
+    const double t = (k % 100) / 100.0 * g.events.stride_time_s;
     const Phase phase = phase_at(ph, t);
     if (phase.kind != PhaseKind::kDoubleSupport) continue;
-    const KinematicSample ks = winter().kin.at(t);
+    const KinematicSample ks = (k < 100 ? winter().kin : corrected).at(t);
     ChainEvaluation e;
     evaluate_chain(model, ks, phase.root, e);
     const VecN Q = e.s.B * e.qdd - e.s.c;
@@ -118,16 +126,41 @@ TEST(FootContactSplit, AHeldCopIsKeptWhereTheFeetAllowIt) {
                                     std::abs(f.x()) <= 0.8 * f.y() + 1e-6 * F.y() &&
                                     std::abs(F.x() - f.x()) <= 0.8 * (F.y() - f.y()) + 1e-6 * F.y();
     EXPECT_TRUE(floor_and_friction) << k;
-    if (std::abs(outcome(e, f).cop_root_rel_ankle_m - target) < 1e-6) {
+    const double cop = outcome(e, f).cop_root_rel_ankle_m;
+    if (std::abs(cop - target) < 1e-6) {
       ++held;
+      continue;
+    }
+    std::optional<double> nearest_holdable;
+    for (double c = lo; c <= hi; c += 0.001) {
+      const Vec2 fc = foot_contact_end_force(model, e, Q, ks, c);
+      if (std::abs(outcome(e, fc).cop_root_rel_ankle_m - c) < 1e-6 &&
+          (!nearest_holdable || std::abs(c - target) < std::abs(*nearest_holdable - target)))
+        nearest_holdable = c;
+    }
+    if (nearest_holdable) {
+      ++nearest_on_contact;
+      EXPECT_NEAR(cop, *nearest_holdable, 0.0011) << k;
     } else {
-      ++released;
       const Vec2 free = foot_contact_end_force(model, e, Q, ks);
-      EXPECT_NEAR((f - free).norm(), 0.0, 1e-6 * F.y()) << k;
+      const auto past = [&](double c) { return std::max({lo - c, c - hi, 0.0}); };
+      if (past(cop) <= kContactReachM + 1e-6) {
+        ++past_contact;
+        EXPECT_LE(past(cop), past(outcome(e, free).cop_root_rel_ankle_m) + 1e-6) << k;
+      } else {  // out of reach: the split without the hold
+        ++released;
+        EXPECT_NEAR((f - free).norm(), 0.0, 1e-6 * F.y()) << k;
+      }
     }
   }
-  EXPECT_GE(held, 10);  // Winter's gait: most double-support samples keep the held CoP
-  EXPECT_GE(held + released, 15);
+  std::printf("held %d, nearest on the contact %d, within reach past it %d, released %d\n", held,
+              nearest_on_contact, past_contact, released);
+  // Most double-support samples keep the held CoP; where the CoP is moved, the contact and the
+  // reach past it are both met.
+  EXPECT_GE(held, 20);
+  EXPECT_GE(nearest_on_contact, 1);
+  EXPECT_GE(past_contact, 1);
+  EXPECT_GE(held + nearest_on_contact + past_contact + released, 30);
 }
 
 TEST(FootContactSplit, ContactNarrowsFromTheSoleToTheHeelOrToe) {
