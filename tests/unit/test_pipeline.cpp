@@ -70,7 +70,7 @@ TEST(Pipeline, TheDefaultGaitScalesAsDynamicallySimilarWalking) {
 // length alone, the 1.90 m subject's ankle moved at 106 N m/kg/s between samples, its hip at 82):
 // within 1.25x the labs' fastest (40 / 17 / 40 N m/kg/s; the knee within 2x).
 TEST(Pipeline, DefaultMomentsAtEveryHeightChangeAtAboutTheLabsRates) {
-  for (const auto [height_m, mass_kg] :
+  for (const auto& [height_m, mass_kg] :
        {std::pair{1.50, 45.0}, {1.65, 65.0}, {1.78, 82.0}, {1.90, 95.0}}) {
     og::api::AnalysisRequest req;
     req.subject.height_m = height_m;
