@@ -15,13 +15,14 @@ GaitEvents events_of(const CsvTable& t) {
           t.meta_number("stride_time_s")};
 }
 
-// Segment angles from clinical joint angles (docs/model.md §1) under a given pelvis angle; the
-// trunk is taken upright where the set has no trunk angle.
+// Segment angles from clinical joint angles (docs/model.md §1) under a given pelvis angle. With
+// no lumbar angle the trunk turns with the pelvis, as the API reads an OpenSim file without
+// lumbar_extension (and as the child's source model had it: its lumbar joint held at 0).
 SegmentAngles segment_angles_from_joints(const CsvTable& t, const std::vector<double>& pelvis_deg) {
   SegmentAngles a;
   a.time_s = t.numbers("time_s");
   const std::size_t n = a.time_s.size();
-  a.angle_rad[kTrunk].assign(n, 0.0);
+  for (double p : pelvis_deg) a.angle_rad[kTrunk].push_back(rad(p));
   for (const Side side : {Side::kRight, Side::kLeft}) {
     const std::string s = suffix(side);
     const auto hip = t.numbers("hip_" + s + "_deg"), knee = t.numbers("knee_" + s + "_deg"),
@@ -52,8 +53,8 @@ ForcePlateSet winter_appendix_a() {
   return s;
 }
 
-// Group mean: no trunk angle, hip path or centre of pressure; the left side is the right one
-// shifted by half a cycle in the source.
+// Group mean: no pelvis or trunk angle (both taken upright), hip path or centre of pressure; the
+// left side is the right one shifted by half a cycle in the source.
 ForcePlateSet winter1991() {
   const CsvTable t = parse_csv(embedded::winter1991_csv());
   ForcePlateSet s;

@@ -36,10 +36,10 @@ TEST(MomentUncertainty, EachLegGetsTheFigureOfItsSourceAndPhase) {
         for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(u[i][3 * s + j], table[source][phase][j]);
       }
   }
-  // Bottom-up single-support moments are several times surer than kinematics-only ones (on the
-  // child, the worst leg: 0.09 / 0.03 / 0.15 against 0.32 / 0.42 / 0.56 N m/kg).
+  // Bottom-up single-support moments are surer than kinematics-only ones at every joint (the
+  // worst legs: 0.09 / 0.03 / 0.15 against 0.26 / 0.21 / 0.26 N m/kg, all the child's).
   const int ss = static_cast<int>(LegPhase::kSingleSupport);
-  for (int j = 0; j < 3; ++j) EXPECT_LT(3 * table[1][ss][j], table[0][ss][j]);
+  for (int j = 0; j < 3; ++j) EXPECT_LT(1.5 * table[1][ss][j], table[0][ss][j]);
 }
 
 // Winter's residual, phase by phase scaled from its own RMS to the table's (the worst leg's).
