@@ -135,7 +135,8 @@ Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const 
   }
   const double n0 = l.M0[0] + h * F.x() - p * F.y();
   const Eigen::Vector2d nvec = l.G.row(0).transpose() + Eigen::Vector2d(h, -p);
-  const auto [lo, hi] = contact_interval_rel_ankle_m(foot, th);
+  const std::array<double, 2> contact = contact_interval_rel_ankle_m(foot, th);
+  const double lo = contact[0], hi = contact[1];
 
   std::vector<HalfPlane> floor = {{{0, -1}, 0}, {{0, 1}, F.y()}};
   const std::vector<HalfPlane> friction = {{{1, -kFriction}, 0},

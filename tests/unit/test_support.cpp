@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -118,7 +119,8 @@ TEST(FootContactSplit, AHeldCopIsKeptWhereTheFeetAllowIt) {
     evaluate_chain(model, ks, phase.root, e);
     const VecN Q = e.s.B * e.qdd - e.s.c;
     const double th = ks.q[foot_of(phase.root)];
-    const auto [lo, hi] = contact_interval_rel_ankle_m(model.body.foot, th);
+    const std::array<double, 2> contact = contact_interval_rel_ankle_m(model.body.foot, th);
+    const double lo = contact[0], hi = contact[1];
     const double target = std::clamp(prior.rel_ankle_m(phase.root, t, th), lo, hi);
     const Vec2 f = foot_contact_end_force(model, e, Q, ks, target);
     const Vec2 F = e.total;
