@@ -155,43 +155,50 @@ Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const 
     for (const HalfPlane& h : cop_within(lo_m, hi_m)) set.push_back(h);
     return set;
   };
-  // The narrowest CoP window(delta), 0 <= delta <= delta_max, that the feet can reach
-  // (bisection: what is reachable only grows with delta); nullopt when delta_max is out of reach.
-  const auto narrowest_reachable = [&](auto window,
-                                       double delta_max) -> std::optional<std::vector<HalfPlane>> {
-    const auto set_at = [&](double delta) {
+  const auto as_force = [](const Eigen::Vector2d& f) { return Vec2(f.x(), f.y()); };
+  // The least-effort force within the narrowest CoP window(delta), 0 <= delta <= delta_max, that
+  // the feet can reach (bisection: what is reachable only grows with delta); nullopt when
+  // delta_max is out of reach.
+  const auto within_narrowest_reachable = [&](auto window, double delta_max) {
+    const auto solve_at = [&](double delta) {
       const auto [w_lo, w_hi] = window(delta);
-      return with_cop(w_lo, w_hi);
+      return minimise_on_polygon(A, b, with_cop(w_lo, w_hi));
     };
-    if (!minimise_on_polygon(A, b, set_at(delta_max))) return std::nullopt;
+    auto best = solve_at(delta_max);
+    if (!best) return best;
     double reachable = delta_max, out_of_reach = 0;
     for (int i = 0; i < 30; ++i) {
       const double mid = 0.5 * (reachable + out_of_reach);
-      (minimise_on_polygon(A, b, set_at(mid)) ? reachable : out_of_reach) = mid;
+      if (auto f = solve_at(mid)) {
+        reachable = mid;
+        best = f;
+      } else {
+        out_of_reach = mid;
+      }
     }
-    return set_at(reachable);
+    return best;
   };
-  std::vector<std::vector<HalfPlane>> sets;
   if (leading_cop_rel_ankle_m) {
     // Where the held CoP is out of reach, the CoP nearest it that is not: it then moves on with
-    // the kinematics instead of jumping to wherever least effort alone would put it.
+    // the kinematics instead of jumping to wherever least effort alone would put it. The widest
+    // window around it is the whole contact.
     const double held = std::clamp(*leading_cop_rel_ankle_m, lo, hi);
     const auto around_held = [&](double d) {
       return std::pair{std::max(lo, held - d), std::min(hi, held + d)};
     };
     const auto past_contact = [&](double d) { return std::pair{lo - d, hi + d}; };
-    if (minimise_on_polygon(A, b, with_cop(held, held)))
-      sets.push_back(with_cop(held, held));
-    else if (auto on_contact = narrowest_reachable(around_held, std::max(held - lo, hi - held)))
-      sets.push_back(std::move(*on_contact));
-    else if (auto near_contact = narrowest_reachable(past_contact, kContactReachM))
-      sets.push_back(std::move(*near_contact));
+    if (const auto f = minimise_on_polygon(A, b, with_cop(held, held))) return as_force(*f);
+    if (const auto f = within_narrowest_reachable(around_held, std::max(held - lo, hi - held)))
+      return as_force(*f);
+    if (const auto f = within_narrowest_reachable(past_contact, kContactReachM))
+      return as_force(*f);
   }
-  sets.push_back(with_cop(lo, hi));
+  std::vector<std::vector<HalfPlane>> sets;
+  if (!leading_cop_rel_ankle_m) sets.push_back(with_cop(lo, hi));
   sets.push_back(without_cop);
   sets.push_back(floor);
   for (const auto& set : sets)
-    if (const auto f = minimise_on_polygon(A, b, set)) return Vec2(f->x(), f->y());
+    if (const auto f = minimise_on_polygon(A, b, set)) return as_force(*f);
   return Vec2(0, 0);  // no vertical load at all
 }
 

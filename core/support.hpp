@@ -74,8 +74,8 @@ MatN least_effort_projection(const ChainEvaluation& e);
 // leading foot, whose sample `ks` gives the foot's angle. With leading_cop_rel_ankle_m the
 // leading foot's CoP is held there (within where the foot touches the floor). Constraints that
 // the kinematics cannot meet together are relaxed in order: the held CoP to the nearest one the
-// feet can reach on the contact interval, then within kContactReachM past it; then the contact
-// interval with least effort, then the centre of pressure dropped, then friction.
+// feet can reach on the contact interval (without a held CoP: anywhere on it, with least effort),
+// then within kContactReachM past it; then the centre of pressure dropped, then friction.
 Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,
                             const KinematicSample& ks,
                             std::optional<double> leading_cop_rel_ankle_m = std::nullopt);
