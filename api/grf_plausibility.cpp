@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/chain_evaluation.hpp"
+#include "core/support.hpp"
 #include "moment_uncertainty.hpp"
 #include "sampled_series.hpp"
 #include "validated_tables.hpp"
@@ -155,6 +156,36 @@ std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& 
                std::to_string(loaded) + " loaded foot-samples (at most " + fmt(worst) + " m, at " +
                fmt(worst_pct, "%.0f") + " % of the cycle): the moments there are uncertain",
            "moments"}};
+}
+
+std::vector<Warning> check_foot_lands_flat(const GaitAtSamples& gait, const Body& body,
+                                           const std::vector<InverseDynamicsSample>& id) {
+  std::vector<Warning> out;
+  const double bw = body.mass_kg * kGravity;
+  for (const Side side : {Side::kRight, Side::kLeft}) {
+    const int k = static_cast<int>(side);
+    double highest = -kPi, lowest = kPi;  // the foot's angle while it carries weight
+    bool measured = false;
+    for (std::size_t i = 0; i < id.size(); ++i) {
+      measured = measured || id[i].bottom_up[k];
+      if (id[i].grf_n[k].y() < kLoadedBw * bw) continue;
+      const double th = gait.angle_rad[foot_of(side)][i];
+      highest = std::max(highest, th), lowest = std::min(lowest, th);
+    }
+    if (measured || !(highest < -kFlatFootToleranceRad)) continue;
+    out.push_back({"foot_never_flat",
+                   std::string("the ") + (side == Side::kRight ? "right" : "left") +
+                       " foot never lands flat while it carries weight (at least " +
+                       fmt(-deg(highest), "%.0f") + " degrees toes-down throughout, " +
+                       fmt(-deg(lowest), "%.0f") +
+                       " at most: toe walking): its kinematics-only centre of "
+                       "pressure is kept on the forefoot, off the raised heel, but the roll-over "
+                       "it starts from and the reported uncertainty were measured on heel-strike "
+                       "gait, so that stance's moments are less certain than reported; force "
+                       "plates would settle them",
+                   "kinematics"});
+  }
+  return out;
 }
 
 std::vector<Warning> check_hip_path(const std::vector<KinematicSample>& samples,

@@ -57,6 +57,12 @@ std::vector<Warning> check_predicted_vertical_force(const std::vector<InverseDyn
 std::vector<Warning> check_hip_path(const std::vector<KinematicSample>& samples,
                                     const std::vector<InverseDynamicsSample>& id);
 
+// A foot that carries weight only toes-down (toe walking, an equinus foot): its CoP prior keeps
+// off the raised heel, but the roll-over it starts from and the reported uncertainty come from
+// heel-strike gait. Legs on a force plate are not warned about.
+std::vector<Warning> check_foot_lands_flat(const GaitAtSamples& gait, const Body& body,
+                                           const std::vector<InverseDynamicsSample>& id);
+
 // The kinematics-only prediction's own plausibility: a predicted CoP off the foot (id at the
 // same samples).
 std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& body,

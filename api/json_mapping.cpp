@@ -1112,7 +1112,8 @@ json model_json(const AnalysisResult& r) {
                   "cop_prior: the HAT's fore-aft acceleration corrected so that each "
                   "single-support CoP agrees with a typical roll-over (heel at heel strike, a "
                   "quarter of the way to the toe at foot flat, the toe at the other heel "
-                  "strike), weighted by their uncertainties (0.03 m, 1 m/s^2); in double "
+                  "strike; never under a heel raised more than 1 cm, as in toe walking), "
+                  "weighted by their uncertainties (0.03 m, 1 m/s^2); in double "
                   "support, the body's CoP "
                   "with a linear load handover between the trailing toe and the leading foot's "
                   "prior CoP (share uncertainty 0.1), which the foot-contact split holds"},

@@ -522,6 +522,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   const auto id = inverse_dynamics(g.model, g.kin, r.time_s, samples, opt);
   for (auto& w : check_hip_path(samples, id)) r.warnings.push_back(std::move(w));
   for (auto& w : check_predicted_cop(gait, g.body, id)) r.warnings.push_back(std::move(w));
+  for (auto& w : check_foot_lands_flat(gait, g.body, id)) r.warnings.push_back(std::move(w));
   for (auto& w : check_predicted_vertical_force(id, g.body.mass_kg, stride))
     r.warnings.push_back(std::move(w));
   for (auto& w : check_moment_rates(id, g.body.mass_kg, stride)) r.warnings.push_back(std::move(w));

@@ -57,7 +57,10 @@ double CopPrior::rel_ankle_m(Side side, double t, double foot_angle_rad) const {
 
 double cop_prior_rel_ankle_m(const Foot& foot, double foot_angle_rad, double progress) {
   const FootContacts p = foot.contacts_at(foot_angle_rad);
-  return p.heel_m.x() + (p.toe_m.x() - p.heel_m.x()) * std::clamp(progress, 0.0, 1.0);
+  const double rolled =
+      p.heel_m.x() + (p.toe_m.x() - p.heel_m.x()) * std::clamp(progress, 0.0, 1.0);
+  const auto [from, to] = contact_interval_rel_ankle_m(foot, foot_angle_rad);
+  return std::clamp(rolled, std::min(from, to), std::max(from, to));
 }
 
 namespace {

@@ -31,7 +31,9 @@ struct CopPriorOptions {
 };
 
 // The prior CoP of a stance foot relative to its ankle (world x, m): the point a fraction
-// `progress` (0..1) of the way from the heel point to the toe point, on the foot at that angle.
+// `progress` (0..1) of the way from the heel point to the toe point, on the foot at that angle,
+// kept where the foot can bear weight (contact_interval_rel_ankle_m): never under a heel raised
+// off the floor, which on a toe walker's foot is the whole stance.
 double cop_prior_rel_ankle_m(const Foot& foot, double foot_angle_rad, double progress);
 
 // Where the CoP runs over each stance, from the kinematics once. It starts at the back of the heel

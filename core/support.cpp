@@ -87,9 +87,14 @@ double root_cop_rel_ankle_m(const Model& model, const ChainEvaluation& e, double
 std::array<double, 2> contact_interval_rel_ankle_m(const Foot& foot, double foot_angle_rad) {
   const FootContacts p = foot.contacts_at(foot_angle_rad);
   const double heel = p.heel_m.x(), toe = p.toe_m.x();
-  const double s = std::clamp(foot_angle_rad / kFlatFootToleranceRad, -1.0, 1.0);
-  if (s >= 0) return {heel, heel + (toe - heel) * std::max(kHeelRegionFraction, 1 - s)};
-  return {heel + (toe - heel) * (-s), toe};  // rolling onto the toe
+  if (foot_angle_rad >= 0) {
+    const double s = std::min(foot_angle_rad / kFlatFootToleranceRad, 1.0);
+    return {heel, heel + (toe - heel) * std::max(kHeelRegionFraction, 1 - s)};
+  }
+  const double heel_raised_m = p.heel_m.y() - p.toe_m.y();
+  const double on_floor_from =
+      heel_raised_m > kSoleOnFloorM ? 1 - kSoleOnFloorM / heel_raised_m : 0;
+  return {heel + (toe - heel) * on_floor_from, toe};
 }
 
 Vec2 min_effort_end_force(const ChainEvaluation& e, const VecN& Q, bool keep_feet_on_floor,

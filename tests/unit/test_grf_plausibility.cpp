@@ -168,6 +168,39 @@ og::api::AnalysisRequest winter_kinematics(bool with_hip_paths) {
   return req;
 }
 
+// A toe walker (Winter's gait, both feet 25 degrees toes-down: neither heel comes down) is warned
+// about per foot; Winter's own heel-strike gait is not, nor a leg solved from its force plate.
+TEST(FootLandsFlat, AToeWalkerIsWarnedAbout) {
+  EXPECT_FALSE(
+      has_warning(og::api::analyze(winter_kinematics(true)), "foot_never_flat", "kinematics"));
+  og::api::AnalysisRequest toe_walking = winter_kinematics(true);
+  for (const char* foot : {"foot_r", "foot_l"})
+    for (double& v : toe_walking.kinematics->angles_deg[foot]) v -= 25;
+  const auto r = og::api::analyze(toe_walking);
+  int warned = 0;
+  for (const auto& w : r.warnings)
+    if (w.code == "foot_never_flat") {
+      ++warned;
+      EXPECT_EQ(w.field, "kinematics");
+      EXPECT_NE(w.message.find("toe walking"), std::string::npos) << w.message;
+    }
+  EXPECT_EQ(warned, 2);
+
+  const og::api::DefaultGait& g = og::api::default_gait();
+  og::api::GaitAtSamples gait{g.events, r.time_s, {}};
+  for (int s = 0; s < og::kSegmentCount; ++s) gait.angle_rad[s] = r.reference_angle_rad[s];
+  std::vector<og::InverseDynamicsSample> id(r.time_s.size());
+  for (std::size_t i = 0; i < id.size(); ++i) {
+    id[i].time_s = r.time_s[i];
+    id[i].grf_n = {og::Vec2(0, r.grf_right.fy_n[i]), og::Vec2(0, r.grf_left.fy_n[i])};
+    id[i].bottom_up = {true, false};  // the right leg on its plate
+  }
+  const og::Body body = og::scale_body(g.height_m, g.mass_kg);
+  const auto w = og::api::check_foot_lands_flat(gait, body, id);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].message.find("left foot"), std::string::npos) << w[0].message;
+}
+
 TEST(HipPath, KinematicsWithoutOneAreWarnedAbout) {
   EXPECT_FALSE(has_warning(og::api::analyze(winter_kinematics(true)), "no_hip_path", "kinematics"));
   const auto without = og::api::analyze(winter_kinematics(false));

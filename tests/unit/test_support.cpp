@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "api/default_gait.hpp"
+#include "api/force_plate_sets.hpp"
 #include "core/chain_evaluation.hpp"
 #include "core/cop_prior.hpp"
 #include "core/inverse_dynamics.hpp"
@@ -179,9 +180,48 @@ TEST(FootContactSplit, ContactNarrowsFromTheSoleToTheHeelOrToe) {
   EXPECT_NEAR(on_heel[1], heel_up + kHeelRegionFraction * (toe_up - heel_up), 1e-12);
   const auto far_up = contact_interval_rel_ankle_m(foot, 3 * kFlatFootToleranceRad);
   EXPECT_GT(far_up[1] - far_up[0], 0.2 * (toe - heel));  // still the pad, not a point
-  const auto on_toe = contact_interval_rel_ankle_m(foot, -2 * kFlatFootToleranceRad);
-  EXPECT_NEAR(on_toe[0], on_toe[1], 1e-12);
-  EXPECT_NEAR(on_toe[1], rotate(-2 * kFlatFootToleranceRad, foot.toe_m).x(), 1e-12);
+  // Toes-down, the heel raised: the sole from where it is kSoleOnFloorM above the floor to the
+  // toe; all of it while the heel is lower than that.
+  for (const double deg : {-2.0, -5.0, -10.0, -30.0}) {
+    const double th = deg * kPi / 180;
+    const Vec2 h = rotate(th, foot.heel_m), t = rotate(th, foot.toe_m);
+    const auto down = contact_interval_rel_ankle_m(foot, th);
+    EXPECT_NEAR(down[1], t.x(), 1e-12) << deg;
+    const double share = (down[0] - h.x()) / (t.x() - h.x());
+    const double height_m = (1 - share) * (h.y() - t.y());  // the sole there, above the toe's level
+    if (h.y() - t.y() <= kSoleOnFloorM)
+      EXPECT_NEAR(share, 0.0, 1e-12) << deg;
+    else
+      EXPECT_NEAR(height_m, kSoleOnFloorM, 1e-12) << deg;
+  }
+  EXPECT_NEAR(contact_interval_rel_ankle_m(foot, -2.0 * kPi / 180)[0],
+              rotate(-2.0 * kPi / 180, foot.heel_m).x(), 1e-12);
+  EXPECT_GT(contact_interval_rel_ankle_m(foot, -10.0 * kPi / 180)[0], 0.5 * (heel + toe));
+}
+
+// The plates bear the contact out: wherever a foot's heel is raised and it carries more than 5 %
+// BW, its measured CoP lies on the part of the rigid sole within kSoleOnFloorM of the floor, on
+// Winter's right foot and on both of the child's.
+TEST(FootContactSplit, APlateCopIsNeverUnderARaisedHeel) {
+  int checked = 0;
+  for (const auto& set : api::force_plate_sets()) {
+    if (set.name == "winter1991") continue;  // no CoP
+    const GaitKinematics kin(set.angles, set.events, 6.0);
+    for (const Side side : {Side::kRight, Side::kLeft}) {
+      const int i = static_cast<int>(side);
+      if (set.cop_rel_ankle_x_m[i].empty()) continue;
+      for (std::size_t k = 0; k + 1 < set.angles.time_s.size(); ++k) {
+        const double cop = set.cop_rel_ankle_x_m[i][k];
+        if (!std::isfinite(cop) || set.fy_n[i][k] < 0.05 * set.body.mass_kg * kGravity) continue;
+        const double th = kin.at(set.angles.time_s[k]).q[foot_of(side)];
+        if (th >= 0) continue;
+        EXPECT_GE(cop, contact_interval_rel_ankle_m(set.body.foot, th)[0])
+            << set.name << " side " << i << " sample " << k;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 100);
 }
 
 // A fore-aft error in the HAT's acceleration, the kind marker noise makes (1.5 m/s^2 at four
@@ -339,6 +379,32 @@ TEST(CopPrior, WithoutAHipPathTheCorrectionMayGoFurther) {
   for (double x : estimate_hat_correction(model, winter().kin, t).ax_m_s2)
     with_hips = std::max(with_hips, std::abs(x));
   EXPECT_LE(with_hips, 3.0 + 1e-9);
+}
+
+// A toe walker (Winter's gait with both feet turned 25 degrees toes-down: each lands on its
+// forefoot and its heel never comes down) has no weight under the heel: the prior keeps to the part
+// of the sole on the floor, where the roll-over alone would put it on a part up to 5.5 cm above it.
+TEST(CopPrior, KeepsOffARaisedHeel) {
+  const auto& g = api::default_gait();
+  SegmentAngles a = g.angles;
+  for (const int f : {kFootR, kFootL})
+    for (double& th : a.angle_rad[f]) th -= 25.0 * kPi / 180;
+  const GaitKinematics toe_walking(a, g.events, 6.0);
+  const Foot& foot = winter().body.foot;
+  const CopPrior prior(foot, toe_walking);
+  const GaitEvents& e = g.events;
+  int off_the_heel = 0;
+  for (double t = 0; t < e.heel_strike_l_s; t += 0.01) {  // the right stance's roll-over
+    const double th = toe_walking.at(t).q[kFootR];
+    const Vec2 h = rotate(th, foot.heel_m), toe = rotate(th, foot.toe_m);
+    const double share = (prior.rel_ankle_m(Side::kRight, t, th) - h.x()) / (toe.x() - h.x());
+    EXPECT_LE((1 - share) * (h.y() - toe.y()), kSoleOnFloorM + 1e-9) << t;
+    // The roll-over's own share: a quarter at the strike (the foot is flat at once), the toe at
+    // the other heel strike.
+    const double rolled = kHeelRegionFraction + (1 - kHeelRegionFraction) * t / e.heel_strike_l_s;
+    if ((1 - rolled) * (h.y() - toe.y()) > 2 * kSoleOnFloorM) ++off_the_heel;
+  }
+  EXPECT_GE(off_the_heel, 10);
 }
 
 TEST(CopPrior, PriorRunsHeelToToe) {
