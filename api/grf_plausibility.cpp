@@ -158,32 +158,55 @@ std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& 
            "moments"}};
 }
 
-std::vector<Warning> check_foot_lands_flat(const GaitAtSamples& gait, const Body& body,
-                                           const std::vector<InverseDynamicsSample>& id) {
-  std::vector<Warning> out;
+std::array<bool, 2> feet_never_flat(const GaitAtSamples& gait, const Body& body,
+                                    const std::vector<InverseDynamicsSample>& id) {
+  std::array<bool, 2> out{};
   const double bw = body.mass_kg * kGravity;
   for (const Side side : {Side::kRight, Side::kLeft}) {
     const int k = static_cast<int>(side);
-    double highest = -kPi, lowest = kPi;  // the foot's angle while it carries weight
-    bool measured = false;
+    double highest = -kPi;  // the foot's angle while it carries weight
+    bool measured = false, loaded = false;
     for (std::size_t i = 0; i < id.size(); ++i) {
       measured = measured || id[i].bottom_up[k];
       if (id[i].grf_n[k].y() < kLoadedBw * bw) continue;
-      const double th = gait.angle_rad[foot_of(side)][i];
-      highest = std::max(highest, th), lowest = std::min(lowest, th);
+      loaded = true;
+      highest = std::max(highest, gait.angle_rad[foot_of(side)][i]);
     }
-    if (measured || !(highest < -kFlatFootToleranceRad)) continue;
-    out.push_back({"foot_never_flat",
-                   std::string("the ") + (side == Side::kRight ? "right" : "left") +
-                       " foot never lands flat while it carries weight (at least " +
-                       fmt(-deg(highest), "%.0f") + " degrees toes-down throughout, " +
-                       fmt(-deg(lowest), "%.0f") +
-                       " at most: toe walking): its kinematics-only centre of "
-                       "pressure is kept on the forefoot, off the raised heel, but the roll-over "
-                       "it starts from and the reported uncertainty were measured on heel-strike "
-                       "gait, so that stance's moments are less certain than reported; force "
-                       "plates would settle them",
-                   "kinematics"});
+    out[k] = loaded && !measured && highest < -kFlatFootToleranceRad;
+  }
+  return out;
+}
+
+std::vector<Warning> check_foot_lands_flat(const GaitAtSamples& gait, const Body& body,
+                                           const std::vector<InverseDynamicsSample>& id,
+                                           Preset preset) {
+  std::vector<Warning> out;
+  const std::array<bool, 2> never_flat = feet_never_flat(gait, body, id);
+  const double bw = body.mass_kg * kGravity;
+  const PhaseRms& without = validated_tables().patterns[static_cast<int>(preset)].without_cop_prior;
+  const auto& ss = without[static_cast<int>(LegPhase::kSingleSupport)];
+  for (const Side side : {Side::kRight, Side::kLeft}) {
+    const int k = static_cast<int>(side);
+    if (!never_flat[k]) continue;
+    double highest = -kPi, lowest = kPi;
+    for (std::size_t i = 0; i < id.size(); ++i)
+      if (id[i].grf_n[k].y() >= kLoadedBw * bw) {
+        const double th = gait.angle_rad[foot_of(side)][i];
+        highest = std::max(highest, th), lowest = std::min(lowest, th);
+      }
+    out.push_back(
+        {"foot_never_flat",
+         std::string("the ") + (side == Side::kRight ? "right" : "left") +
+             " foot never lands flat while it carries weight (at least " +
+             fmt(-deg(highest), "%.0f") + " degrees toes-down throughout, " +
+             fmt(-deg(lowest), "%.0f") +
+             " at most: toe walking): its kinematics-only centre of pressure is kept on the "
+             "forefoot, off the raised heel, but the roll-over it starts from was measured on "
+             "heel-strike gait only, so that leg's stance gets the uncertainty of moments "
+             "without the CoP prior (single support " +
+             fmt(ss[0]) + " / " + fmt(ss[1]) + " / " + fmt(ss[2]) +
+             " N m/kg, ankle / knee / hip); force plates would settle them",
+         "kinematics"});
   }
   return out;
 }

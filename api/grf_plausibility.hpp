@@ -60,8 +60,13 @@ std::vector<Warning> check_hip_path(const std::vector<KinematicSample>& samples,
 // A foot that carries weight only toes-down (toe walking, an equinus foot): its CoP prior keeps
 // off the raised heel, but the roll-over it starts from and the reported uncertainty come from
 // heel-strike gait. Legs on a force plate are not warned about.
+// [right, left]: the foot carried weight from the kinematics alone, and only toes-down by more
+// than kFlatFootTolerance.
+std::array<bool, 2> feet_never_flat(const GaitAtSamples& gait, const Body& body,
+                                    const std::vector<InverseDynamicsSample>& id);
 std::vector<Warning> check_foot_lands_flat(const GaitAtSamples& gait, const Body& body,
-                                           const std::vector<InverseDynamicsSample>& id);
+                                           const std::vector<InverseDynamicsSample>& id,
+                                           Preset preset);
 
 // The kinematics-only prediction's own plausibility: a predicted CoP off the foot (id at the
 // same samples).

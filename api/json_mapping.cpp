@@ -19,6 +19,7 @@
 #include "marker_kinematics.hpp"
 #include "moment_uncertainty.hpp"
 #include "names.hpp"
+#include "validated_tables.hpp"
 
 namespace og::api {
 namespace {
@@ -966,6 +967,10 @@ json uncertainty_by_phase_json(Preset model) {
     for (int ph = 0; ph < 3; ++ph)
       for (int j = 0; j < 3; ++j)
         by_phase[sources[src]][phase_names[ph]][joints[j]] = table[src][ph][j];
+  const PhaseRms& without = validated_tables().patterns[static_cast<int>(model)].without_cop_prior;
+  for (int ph = 0; ph < 3; ++ph)
+    for (int j = 0; j < 3; ++j)
+      by_phase["kinematics_only_without_cop_prior"][phase_names[ph]][joints[j]] = without[ph][j];
   return by_phase;
 }
 
@@ -995,7 +1000,9 @@ json moments_json(const AnalysisResult& r) {
            "uncertainty_nm_per_kg: per sample, the RMS error of this kind of moment (kinematics "
            "only, or bottom-up where that leg's force plate was given) in that leg's phase, the "
            "worst leg on the recordings with the lab's own inverse dynamics (Winter's subject, a "
-           "typically developing child: `orthogait validate`); "
+           "typically developing child: `orthogait validate`); for a leg whose foot never lands "
+           "flat (warning foot_never_flat) its stance takes the larger of that and "
+           "kinematics_only_without_cop_prior; "
            "kinematics_only_stance_rms_error_nm_per_kg: its RMS over both legs' stance in this "
            "request."}};
 }

@@ -45,14 +45,20 @@ LegPhase leg_phase(const GaitEvents& e, Side side, double t) {
 
 std::vector<std::array<double, kJointCount>> moment_uncertainty_nm_per_kg(
     const MomentProvenance& p) {
-  const UncertaintyTable& table = validated_uncertainty(p.preset);
+  const ResidualPatterns& w = validated_tables().patterns[static_cast<int>(p.preset)];
   std::vector<std::array<double, kJointCount>> out(p.time_s.size());
   for (std::size_t i = 0; i < p.time_s.size(); ++i)
     for (Side side : {Side::kRight, Side::kLeft}) {
       const int s = static_cast<int>(side);
-      const int phase = static_cast<int>(leg_phase(p.events, side, p.time_s[i]));
-      const int source = static_cast<int>(source_at(p, s, i));
-      for (int j = 0; j < kLegJoints; ++j) out[i][3 * s + j] = table[source][phase][j];
+      const LegPhase leg = leg_phase(p.events, side, p.time_s[i]);
+      const int phase = static_cast<int>(leg);
+      const MomentSource source = source_at(p, s, i);
+      const bool unvalidated = source == MomentSource::kKinematicsOnly &&
+                               p.roll_over_unvalidated[s] && leg != LegPhase::kSwing;
+      for (int j = 0; j < kLegJoints; ++j) {
+        const double figure = w.table[static_cast<int>(source)][phase][j];
+        out[i][3 * s + j] = unvalidated ? std::max(figure, w.without_cop_prior[phase][j]) : figure;
+      }
     }
   return out;
 }

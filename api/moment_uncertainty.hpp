@@ -24,13 +24,16 @@ const UncertaintyTable& validated_uncertainty(Preset preset);
 
 LegPhase leg_phase(const GaitEvents& events, Side side, double t_s);
 
-// The moments' samples as the uncertainty needs them: times, events, and which legs were solved
-// bottom-up at each sample ([right, left]).
+// The moments' samples as the uncertainty needs them: times, events, which legs were solved
+// bottom-up at each sample ([right, left]), and which legs' stance the CoP prior's roll-over was
+// not validated for (a foot that never lands flat): there a kinematics-only moment gets the
+// larger of its figure and the one without the prior.
 struct MomentProvenance {
   Preset preset;
   GaitEvents events;
   std::vector<double> time_s;
   std::array<std::vector<bool>, 2> bottom_up;
+  std::array<bool, 2> roll_over_unvalidated{};
 };
 
 // Per sample, per joint (kJointNames order): the RMS error that applies there (N m/kg).

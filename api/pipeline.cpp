@@ -308,7 +308,7 @@ void study_orthosis(const AnalysisRequest& req, const std::vector<InverseDynamic
   const StiffnessOptions& so = req.options.stiffness;
   r.stiffness_options = so;
   r.stiffness = stiffness_study(samples, so);
-  const MomentProvenance provenance{r.model, r.events, r.time_s, r.bottom_up};
+  const MomentProvenance provenance{r.model, r.events, r.time_s, r.bottom_up, r.foot_never_flat};
   r.moment_uncertainty_nm_per_kg = moment_uncertainty_nm_per_kg(provenance);
   for (int kind = 0; kind < 3; ++kind) {  // RMS over each leg's stance
     double sum = 0;
@@ -522,7 +522,9 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   const auto id = inverse_dynamics(g.model, g.kin, r.time_s, samples, opt);
   for (auto& w : check_hip_path(samples, id)) r.warnings.push_back(std::move(w));
   for (auto& w : check_predicted_cop(gait, g.body, id)) r.warnings.push_back(std::move(w));
-  for (auto& w : check_foot_lands_flat(gait, g.body, id)) r.warnings.push_back(std::move(w));
+  r.foot_never_flat = feet_never_flat(gait, g.body, id);
+  for (auto& w : check_foot_lands_flat(gait, g.body, id, g.model.preset))
+    r.warnings.push_back(std::move(w));
   for (auto& w : check_predicted_vertical_force(id, g.body.mass_kg, stride))
     r.warnings.push_back(std::move(w));
   for (auto& w : check_moment_rates(id, g.body.mass_kg, stride)) r.warnings.push_back(std::move(w));

@@ -187,6 +187,8 @@ struct AnalysisResult {
   std::vector<double> percent_gait_cycle, time_s;
   std::array<std::vector<double>, kJointCount> moments_nm;
   std::array<std::vector<bool>, 2> bottom_up;  // per foot: sample solved from measured GRF
+  // Per foot: it carried weight from the kinematics alone and never landed flat (toe walking).
+  std::array<bool, 2> foot_never_flat{};
   ForceSeries grf_right, grf_left, grf_total;
   std::vector<PlateAssignment> plates;  // with a force-plate file
   std::optional<ReferenceOut> reference;

@@ -32,20 +32,24 @@ PhaseRms phase_rms(const std::array<std::vector<double>, kLegJoints>& residual,
   return out;
 }
 
+// Per phase and joint, the largest per-leg RMS on any recording with the lab's moments.
+PhaseRms worst_leg_rms(Preset preset, const SupportPolicy& policy) {
+  PhaseRms worst{};
+  for (const LegResiduals& leg : leg_residuals(preset, policy)) {
+    const PhaseRms r = phase_rms(leg.residual_nm_per_kg, leg.time_s, leg.events, leg.side);
+    for (int phase = 0; phase < 3; ++phase)
+      for (int j = 0; j < kLegJoints; ++j) worst[phase][j] = std::max(worst[phase][j], r[phase][j]);
+  }
+  return worst;
+}
+
 UncertaintyTable worst_leg_table(Preset preset) {
   UncertaintyTable table{};
   const int ko = static_cast<int>(MomentSource::kKinematicsOnly);
   const int bu = static_cast<int>(MomentSource::kBottomUp);
   const AnalysisOptions defaults;
-  const SupportPolicy kinematics_only{defaults.double_support, defaults.cop_prior, false};
-  const SupportPolicy bottom_up{defaults.double_support, false, true};
-  for (const auto& [source, policy] : {std::pair{ko, kinematics_only}, std::pair{bu, bottom_up}})
-    for (const LegResiduals& leg : leg_residuals(preset, policy)) {
-      const PhaseRms r = phase_rms(leg.residual_nm_per_kg, leg.time_s, leg.events, leg.side);
-      for (int phase = 0; phase < 3; ++phase)
-        for (int j = 0; j < kLegJoints; ++j)
-          table[source][phase][j] = std::max(table[source][phase][j], r[phase][j]);
-    }
+  table[ko] = worst_leg_rms(preset, {defaults.double_support, defaults.cop_prior, false});
+  table[bu] = worst_leg_rms(preset, {defaults.double_support, false, true});
   table[bu][static_cast<int>(LegPhase::kSwing)] = table[ko][static_cast<int>(LegPhase::kSwing)];
   return table;
 }
@@ -66,6 +70,7 @@ ResidualPatterns residual_patterns(Preset preset) {
     p.own_rms_nm_per_kg[source] =
         phase_rms(p.residual_nm_per_kg[source], p.time_s, p.events, Side::kRight);
   p.table = worst_leg_table(preset);
+  p.without_cop_prior = worst_leg_rms(preset, {AnalysisOptions{}.double_support, false, false});
   return p;
 }
 

@@ -30,6 +30,9 @@ struct ResidualPatterns {
   std::array<std::array<std::vector<double>, kLegJoints>, 2> residual_nm_per_kg;  // [source][joint]
   std::array<PhaseRms, 2> own_rms_nm_per_kg{};                                    // [source]
   UncertaintyTable table{};
+  // Kinematics only with the CoP prior off, the worst leg: what applies where the prior's
+  // roll-over was not validated (a foot that never lands flat).
+  PhaseRms without_cop_prior{};
 };
 
 struct ValidatedTables {

@@ -57,6 +57,10 @@ void write_patterns(std::ostream& out, const og::api::ResidualPatterns& p, int p
         out << name << ".table" << cell << " = " << number(p.table[source][phase][j]) << ";\n";
       }
     }
+  for (int phase = 0; phase < 3; ++phase)
+    for (int j = 0; j < og::api::kLegJoints; ++j)
+      out << name << ".without_cop_prior" << brackets({phase, j}) << " = "
+          << number(p.without_cop_prior[phase][j]) << ";\n";
 }
 
 }  // namespace

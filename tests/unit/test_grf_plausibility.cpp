@@ -9,6 +9,7 @@
 #include "api/grf_plausibility.hpp"
 #include "api/pipeline.hpp"
 #include "api/sampled_series.hpp"
+#include "api/validated_tables.hpp"
 
 namespace {
 
@@ -196,9 +197,41 @@ TEST(FootLandsFlat, AToeWalkerIsWarnedAbout) {
     id[i].bottom_up = {true, false};  // the right leg on its plate
   }
   const og::Body body = og::scale_body(g.height_m, g.mass_kg);
-  const auto w = og::api::check_foot_lands_flat(gait, body, id);
+  const auto w = og::api::check_foot_lands_flat(gait, body, id, og::Preset::kFoot7);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].message.find("left foot"), std::string::npos) << w[0].message;
+}
+
+// The roll-over of the CoP prior was validated on heel-strike gait: a toe walker's stance gets
+// the uncertainty of moments without the prior (larger), its swing and Winter's own gait the
+// validated figures.
+TEST(FootLandsFlat, AToeWalkersStanceGetsTheUncertaintyWithoutTheCopPrior) {
+  og::api::AnalysisRequest toe_walking = winter_kinematics(true);
+  for (const char* foot : {"foot_r", "foot_l"})
+    for (double& v : toe_walking.kinematics->angles_deg[foot]) v -= 25;
+  const auto toe = og::api::analyze(toe_walking);
+  const auto heel = og::api::analyze(winter_kinematics(true));
+  const auto& w = og::api::validated_tables().patterns[static_cast<int>(og::Preset::kFoot7)];
+  const int ko = static_cast<int>(og::api::MomentSource::kKinematicsOnly);
+  int single = 0, swing = 0;
+  for (std::size_t i = 0; i < toe.time_s.size(); ++i) {
+    const og::api::LegPhase phase = og::api::leg_phase(toe.events, og::Side::kRight, toe.time_s[i]);
+    const int ph = static_cast<int>(phase);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(heel.moment_uncertainty_nm_per_kg[i][j], w.table[ko][ph][j]);
+      const double expected = phase == og::api::LegPhase::kSwing
+                                  ? w.table[ko][ph][j]
+                                  : std::max(w.table[ko][ph][j], w.without_cop_prior[ph][j]);
+      EXPECT_EQ(toe.moment_uncertainty_nm_per_kg[i][j], expected) << i << " " << j;
+    }
+    single += phase == og::api::LegPhase::kSingleSupport;
+    swing += phase == og::api::LegPhase::kSwing;
+  }
+  EXPECT_GT(single, 10);
+  EXPECT_GT(swing, 10);
+  const int ss = static_cast<int>(og::api::LegPhase::kSingleSupport);
+  for (int j = 0; j < 3; ++j) EXPECT_GT(w.without_cop_prior[ss][j], w.table[ko][ss][j]);
+  EXPECT_GT(toe.stance_uncertainty_nm_per_kg[0], heel.stance_uncertainty_nm_per_kg[0]);
 }
 
 TEST(HipPath, KinematicsWithoutOneAreWarnedAbout) {

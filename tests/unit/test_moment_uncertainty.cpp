@@ -99,6 +99,7 @@ TEST(ValidatedTables, TheCompiledInTablesEqualAFreshDerivation) {
         for (int phase = 0; phase < 3; ++phase) {
           EXPECT_EQ(b.own_rms_nm_per_kg[source][phase][j], d.own_rms_nm_per_kg[source][phase][j]);
           EXPECT_EQ(b.table[source][phase][j], d.table[source][phase][j]);
+          EXPECT_EQ(b.without_cop_prior[phase][j], d.without_cop_prior[phase][j]);
         }
       }
   }
