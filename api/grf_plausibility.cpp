@@ -179,9 +179,8 @@ std::array<bool, 2> feet_never_flat(const GaitAtSamples& gait, const Body& body,
 
 std::vector<Warning> check_foot_lands_flat(const GaitAtSamples& gait, const Body& body,
                                            const std::vector<InverseDynamicsSample>& id,
-                                           Preset preset) {
+                                           const std::array<bool, 2>& never_flat, Preset preset) {
   std::vector<Warning> out;
-  const std::array<bool, 2> never_flat = feet_never_flat(gait, body, id);
   const double bw = body.mass_kg * kGravity;
   const PhaseRms& without = validated_tables().patterns[static_cast<int>(preset)].without_cop_prior;
   const auto& ss = without[static_cast<int>(LegPhase::kSingleSupport)];

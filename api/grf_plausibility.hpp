@@ -57,16 +57,17 @@ std::vector<Warning> check_predicted_vertical_force(const std::vector<InverseDyn
 std::vector<Warning> check_hip_path(const std::vector<KinematicSample>& samples,
                                     const std::vector<InverseDynamicsSample>& id);
 
-// A foot that carries weight only toes-down (toe walking, an equinus foot): its CoP prior keeps
-// off the raised heel, but the roll-over it starts from and the reported uncertainty come from
-// heel-strike gait. Legs on a force plate are not warned about.
-// [right, left]: the foot carried weight from the kinematics alone, and only toes-down by more
-// than kFlatFootTolerance.
+// [right, left]: the foot carried weight from the kinematics alone (no force plate) and only
+// toes-down by more than kFlatFootTolerance: toe walking, an equinus foot.
 std::array<bool, 2> feet_never_flat(const GaitAtSamples& gait, const Body& body,
                                     const std::vector<InverseDynamicsSample>& id);
+
+// A warning per foot that never lands flat (never_flat from feet_never_flat): its CoP prior keeps
+// off the raised heel, but the roll-over it starts from was validated on heel-strike gait, so
+// that leg's stance gets the uncertainty without the CoP prior (moment_uncertainty.hpp).
 std::vector<Warning> check_foot_lands_flat(const GaitAtSamples& gait, const Body& body,
                                            const std::vector<InverseDynamicsSample>& id,
-                                           Preset preset);
+                                           const std::array<bool, 2>& never_flat, Preset preset);
 
 // The kinematics-only prediction's own plausibility: a predicted CoP off the foot (id at the
 // same samples).

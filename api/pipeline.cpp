@@ -523,7 +523,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   for (auto& w : check_hip_path(samples, id)) r.warnings.push_back(std::move(w));
   for (auto& w : check_predicted_cop(gait, g.body, id)) r.warnings.push_back(std::move(w));
   r.foot_never_flat = feet_never_flat(gait, g.body, id);
-  for (auto& w : check_foot_lands_flat(gait, g.body, id, g.model.preset))
+  for (auto& w : check_foot_lands_flat(gait, g.body, id, r.foot_never_flat, g.model.preset))
     r.warnings.push_back(std::move(w));
   for (auto& w : check_predicted_vertical_force(id, g.body.mass_kg, stride))
     r.warnings.push_back(std::move(w));

@@ -197,7 +197,10 @@ TEST(FootLandsFlat, AToeWalkerIsWarnedAbout) {
     id[i].bottom_up = {true, false};  // the right leg on its plate
   }
   const og::Body body = og::scale_body(g.height_m, g.mass_kg);
-  const auto w = og::api::check_foot_lands_flat(gait, body, id, og::Preset::kFoot7);
+  const std::array<bool, 2> never_flat = og::api::feet_never_flat(gait, body, id);
+  EXPECT_FALSE(never_flat[0]);  // on its plate
+  EXPECT_TRUE(never_flat[1]);
+  const auto w = og::api::check_foot_lands_flat(gait, body, id, never_flat, og::Preset::kFoot7);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].message.find("left foot"), std::string::npos) << w[0].message;
 }
