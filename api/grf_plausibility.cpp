@@ -158,21 +158,36 @@ std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& 
            "moments"}};
 }
 
+namespace {
+
+// A foot's angle range while it carries weight, and whether any sample of it was measured.
+struct LoadedFootAngles {
+  bool loaded = false, measured = false;
+  double highest_rad = -kPi, lowest_rad = kPi;
+};
+
+LoadedFootAngles loaded_foot_angles(const GaitAtSamples& gait, const Body& body,
+                                    const std::vector<InverseDynamicsSample>& id, Side side) {
+  LoadedFootAngles a;
+  const int k = static_cast<int>(side);
+  for (std::size_t i = 0; i < id.size(); ++i) {
+    a.measured = a.measured || id[i].bottom_up[k];
+    if (id[i].grf_n[k].y() < kLoadedBw * body.mass_kg * kGravity) continue;
+    a.loaded = true;
+    const double th = gait.angle_rad[foot_of(side)][i];
+    a.highest_rad = std::max(a.highest_rad, th), a.lowest_rad = std::min(a.lowest_rad, th);
+  }
+  return a;
+}
+
+}  // namespace
+
 std::array<bool, 2> feet_never_flat(const GaitAtSamples& gait, const Body& body,
                                     const std::vector<InverseDynamicsSample>& id) {
   std::array<bool, 2> out{};
-  const double bw = body.mass_kg * kGravity;
   for (const Side side : {Side::kRight, Side::kLeft}) {
-    const int k = static_cast<int>(side);
-    double highest = -kPi;  // the foot's angle while it carries weight
-    bool measured = false, loaded = false;
-    for (std::size_t i = 0; i < id.size(); ++i) {
-      measured = measured || id[i].bottom_up[k];
-      if (id[i].grf_n[k].y() < kLoadedBw * bw) continue;
-      loaded = true;
-      highest = std::max(highest, gait.angle_rad[foot_of(side)][i]);
-    }
-    out[k] = loaded && !measured && highest < -kFlatFootToleranceRad;
+    const LoadedFootAngles a = loaded_foot_angles(gait, body, id, side);
+    out[static_cast<int>(side)] = a.loaded && !a.measured && a.highest_rad < -kFlatFootToleranceRad;
   }
   return out;
 }
@@ -181,24 +196,17 @@ std::vector<Warning> check_foot_lands_flat(const GaitAtSamples& gait, const Body
                                            const std::vector<InverseDynamicsSample>& id,
                                            const std::array<bool, 2>& never_flat, Preset preset) {
   std::vector<Warning> out;
-  const double bw = body.mass_kg * kGravity;
   const PhaseRms& without = validated_tables().patterns[static_cast<int>(preset)].without_cop_prior;
   const auto& ss = without[static_cast<int>(LegPhase::kSingleSupport)];
   for (const Side side : {Side::kRight, Side::kLeft}) {
-    const int k = static_cast<int>(side);
-    if (!never_flat[k]) continue;
-    double highest = -kPi, lowest = kPi;
-    for (std::size_t i = 0; i < id.size(); ++i)
-      if (id[i].grf_n[k].y() >= kLoadedBw * bw) {
-        const double th = gait.angle_rad[foot_of(side)][i];
-        highest = std::max(highest, th), lowest = std::min(lowest, th);
-      }
+    if (!never_flat[static_cast<int>(side)]) continue;
+    const LoadedFootAngles a = loaded_foot_angles(gait, body, id, side);
     out.push_back(
         {"foot_never_flat",
          std::string("the ") + (side == Side::kRight ? "right" : "left") +
              " foot never lands flat while it carries weight (at least " +
-             fmt(-deg(highest), "%.0f") + " degrees toes-down throughout, " +
-             fmt(-deg(lowest), "%.0f") +
+             fmt(-deg(a.highest_rad), "%.0f") + " degrees toes-down throughout, " +
+             fmt(-deg(a.lowest_rad), "%.0f") +
              " at most: toe walking): its kinematics-only centre of pressure is kept on the "
              "forefoot, off the raised heel, but the roll-over it starts from was measured on "
              "heel-strike gait only, so that leg's stance gets the uncertainty of moments "

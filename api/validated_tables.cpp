@@ -70,7 +70,8 @@ ResidualPatterns residual_patterns(Preset preset) {
     p.own_rms_nm_per_kg[source] =
         phase_rms(p.residual_nm_per_kg[source], p.time_s, p.events, Side::kRight);
   p.table = worst_leg_table(preset);
-  p.without_cop_prior = worst_leg_rms(preset, {AnalysisOptions{}.double_support, false, false});
+  const AnalysisOptions defaults;
+  p.without_cop_prior = worst_leg_rms(preset, {defaults.double_support, false, false});
   return p;
 }
 
