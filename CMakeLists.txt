@@ -62,19 +62,24 @@ set_source_files_properties(core/sin_cos_avx.cpp PROPERTIES COMPILE_OPTIONS -mav
 target_include_directories(og_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core)
 target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads PkgConfig::SLEEF)
 
-# api/ compiled once, as objects: into og_api with the validation's tables compiled in, and into
-# write_validated_tables, which derives those tables (api/validated_tables.hpp).
+# Everything above core/ compiled once, as objects: into og_api with the validation's tables
+# compiled in, and into write_validated_tables, which derives those tables
+# (validation/table_derivation.hpp).
 add_library(og_api_objects OBJECT
-  api/default_gait.cpp api/sampled_series.cpp api/json_mapping.cpp api/kinematics_text.cpp api/names.cpp
-  api/pipeline.cpp api/fit_agreement.cpp api/grf_plausibility.cpp api/moment_uncertainty.cpp api/summary.cpp api/validation.cpp
-  api/force_plate_sets.cpp api/support_validation.cpp api/validated_tables.cpp
-  api/opensim_convention.cpp api/text_table.cpp api/grf_text.cpp api/plate_grf.cpp api/sto_export.cpp
-  api/csv_export.cpp api/marker_set.cpp api/trc_text.cpp api/marker_kinematics.cpp
-  api/base64.cpp api/c3d_file.cpp api/c3d_input.cpp)
+  analysis/default_gait.cpp analysis/fit_agreement.cpp analysis/grf_plausibility.cpp
+  analysis/moment_uncertainty.cpp analysis/names.cpp analysis/pipeline.cpp analysis/plate_grf.cpp
+  analysis/sampled_series.cpp analysis/summary.cpp
+  formats/base64.cpp formats/c3d_file.cpp formats/c3d_input.cpp formats/csv_export.cpp
+  formats/grf_text.cpp formats/kinematics_text.cpp formats/marker_kinematics.cpp
+  formats/marker_set.cpp formats/opensim_convention.cpp formats/sto_export.cpp
+  formats/text_table.cpp formats/trc_text.cpp
+  validation/force_plate_sets.cpp validation/recordings.cpp validation/support_validation.cpp
+  validation/table_derivation.cpp
+  api/json_mapping.cpp)
 target_link_libraries(og_api_objects PUBLIC og_core nlohmann_json::nlohmann_json)
 
 add_executable(write_validated_tables tools/write_validated_tables.cpp
-  api/validated_tables_derived.cpp $<TARGET_OBJECTS:og_api_objects>)
+  validation/validated_tables_derived.cpp $<TARGET_OBJECTS:og_api_objects>)
 target_link_libraries(write_validated_tables PRIVATE og_api_objects)
 set_target_properties(write_validated_tables PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
 set(VALIDATED_TABLES_OUT ${CMAKE_BINARY_DIR}/generated/validated_tables.cpp)

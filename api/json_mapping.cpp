@@ -8,18 +8,18 @@
 #include <limits>
 #include <sstream>
 
-#include "base64.hpp"
-#include "c3d_input.hpp"
+#include "analysis/moment_uncertainty.hpp"
+#include "analysis/names.hpp"
+#include "analysis/validated_tables.hpp"
 #include "core/anthropometry.hpp"
 #include "core/model.hpp"
 #include "core/moment_fit.hpp"
 #include "core/vec2.hpp"
-#include "grf_text.hpp"
-#include "kinematics_text.hpp"
-#include "marker_kinematics.hpp"
-#include "moment_uncertainty.hpp"
-#include "names.hpp"
-#include "validated_tables.hpp"
+#include "formats/base64.hpp"
+#include "formats/c3d_input.hpp"
+#include "formats/grf_text.hpp"
+#include "formats/kinematics_text.hpp"
+#include "formats/marker_kinematics.hpp"
 
 namespace og::api {
 namespace {
@@ -315,7 +315,7 @@ void no_array_keys(const json& j, const std::string& format, const std::string& 
                                         " the file in " + quoted(file_field) + " holds the series");
 }
 
-// A clinic file in "text" (api/kinematics_text): csv, or OpenSim mot/sto.
+// A clinic file in "text" (formats/kinematics_text): csv, or OpenSim mot/sto.
 KinematicsInput parse_kinematics_file(const json& j, const std::string& format) {
   no_array_keys(j, format, "kinematics.text");
   if (j.contains("data_base64"))
@@ -349,7 +349,7 @@ KinematicsInput parse_kinematics_file(const json& j, const std::string& format) 
   return parse_kinematics_mot(content, convention);
 }
 
-// A C3D trial (api/c3d_input): its markers, and the file kept for grf.format c3d (its plates).
+// A C3D trial (formats/c3d_input): its markers, and the file kept for grf.format c3d (its plates).
 KinematicsInput parse_kinematics_c3d(const json& j, std::optional<C3dTrial>& trial) {
   const std::string field = "kinematics.data_base64";
   no_array_keys(j, "c3d", field);
@@ -436,8 +436,8 @@ GrfInput parse_grf_side(const json& j, const std::string& path) {
   return g;
 }
 
-// A force-plate file: OpenSim external loads (api/grf_text), or the plates of the kinematics' C3D
-// file (api/c3d_input); and optionally which plate is whose.
+// A force-plate file: OpenSim external loads (formats/grf_text), or the plates of the kinematics'
+// C3D file (formats/c3d_input); and optionally which plate is whose.
 PlateGrfInput parse_grf_file(const json& g, const std::optional<C3dTrial>& c3d) {
   const std::string format = text(g["format"], "grf.format");
   PlateGrfInput p;

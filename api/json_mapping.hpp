@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "default_gait.hpp"
-#include "support_validation.hpp"
-#include "types.hpp"
-#include "validation.hpp"
+#include "analysis/default_gait.hpp"
+#include "analysis/types.hpp"
+#include "validation/recordings.hpp"
+#include "validation/support_validation.hpp"
 
 namespace og::api {
 

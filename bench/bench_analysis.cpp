@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "api/default_gait.hpp"
+#include "analysis/default_gait.hpp"
+#include "analysis/moment_uncertainty.hpp"
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/moment_uncertainty.hpp"
-#include "api/pipeline.hpp"
 #include "core/stiffness.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "api/default_gait.hpp"
+#include "analysis/default_gait.hpp"
 #include "bench/timing.hpp"
 #include "core/forward_dynamics.hpp"
 #include "core/inverse_dynamics.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "api/default_gait.hpp"
+#include "analysis/default_gait.hpp"
 #include "core/moment_fit.hpp"
 
 namespace {

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "api/default_gait.hpp"
+#include "analysis/default_gait.hpp"
 #include "bench/timing.hpp"
 #include "core/forward_dynamics.hpp"
 #include "core/model.hpp"

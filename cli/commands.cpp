@@ -10,14 +10,14 @@
 #include <optional>
 #include <sstream>
 
-#include "api/base64.hpp"
-#include "api/csv_export.hpp"
+#include "analysis/pipeline.hpp"
+#include "analysis/summary.hpp"
 #include "api/json_mapping.hpp"
-#include "api/pipeline.hpp"
-#include "api/sto_export.hpp"
-#include "api/summary.hpp"
-#include "api/validation.hpp"
+#include "formats/base64.hpp"
+#include "formats/csv_export.hpp"
+#include "formats/sto_export.hpp"
 #include "server/cpu_quota.hpp"
+#include "validation/recordings.hpp"
 
 namespace og::cli {
 namespace {

@@ -3,7 +3,7 @@
 // place where an api::ErrorKind becomes an HTTP status.
 #include <string>
 
-#include "api/types.hpp"
+#include "analysis/types.hpp"
 #include "http_message.hpp"
 
 namespace og::server {

@@ -1,9 +1,9 @@
 #include "job_runner.hpp"
 
-#include "api/csv_export.hpp"
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/pipeline.hpp"
-#include "api/sto_export.hpp"
+#include "formats/csv_export.hpp"
+#include "formats/sto_export.hpp"
 
 namespace og::server {
 

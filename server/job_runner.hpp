@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "api/types.hpp"
+#include "analysis/types.hpp"
 #include "job_state.hpp"
 
 namespace og::server {

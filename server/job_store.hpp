@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "api/types.hpp"
+#include "analysis/types.hpp"
 #include "compute_pool.hpp"
 #include "job_runner.hpp"
 

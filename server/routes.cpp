@@ -7,9 +7,9 @@
 #include <optional>
 #include <variant>
 
+#include "analysis/names.hpp"
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/names.hpp"
-#include "api/pipeline.hpp"
 #include "error_response.hpp"
 #include "server/embedded_openapi.hpp"
 

@@ -50,3 +50,9 @@ set_tests_properties(openapi_responses PROPERTIES TIMEOUT 300 ENVIRONMENT "ORTHO
 add_test(NAME browser COMMAND node --test ${CMAKE_SOURCE_DIR}/tests/browser/page.test.mjs)
 set_tests_properties(browser PROPERTIES TIMEOUT 600
   ENVIRONMENT "ORTHOGAIT_BIN=$<TARGET_FILE:orthogait>;ORTHOGAIT_WEB=${CMAKE_SOURCE_DIR}/web")
+
+# The layers' include rule (core at the bottom, no upward include, no cycle), and the check's own
+# proof that it catches both faults.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR})
+add_test(NAME layering_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_layers.py --self-test)

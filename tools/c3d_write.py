@@ -1,7 +1,7 @@
 """A small C3D writer (Intel byte order, floating-point data), standard library only: enough for the
 shipped sample (tools/make_samples.py) and the hostile corpus (tools/make_hostile_corpus.py).
 It is written from the C3D format description (c3d.org), independently of the service's reader
-(api/c3d_file.cpp), so that the two check each other.
+(formats/c3d_file.cpp), so that the two check each other.
 
 A file: block 1 the header, then the parameter section (groups POINT, ANALOG, FORCE_PLATFORM and
 their parameters), then one record per frame: each point's x, y, z and residual, then the analog

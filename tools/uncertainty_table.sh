@@ -2,7 +2,7 @@
 # Prints README's moment-uncertainty table (markdown) from `orthogait validate`'s "support" figures:
 # per recording and leg, the RMS moment error (N m/kg) per phase of that leg, kinematics only under
 # the default policy and bottom-up from the recording's plates. The analysis reports, per cell, the
-# largest of these (api/moment_uncertainty.cpp).
+# largest of these (analysis/moment_uncertainty.cpp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model="${1:-foot7}"

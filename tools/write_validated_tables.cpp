@@ -1,5 +1,5 @@
-// write_validated_tables OUT.cpp: derives the validation's tables (api/validated_tables.hpp) and
-// writes them as a C++ file defining og::api::validated_tables(), for the build to compile in.
+// write_validated_tables OUT.cpp: derives the validation's tables (analysis/validated_tables.hpp)
+// and writes them as a C++ file defining og::api::validated_tables(), for the build to compile in.
 // Every double is written with 17 significant digits, so the compiled-in tables equal the
 // derivation exactly.
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "api/validated_tables.hpp"
+#include "validation/table_derivation.hpp"
 
 namespace {
 
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   const og::api::ValidatedTables tables = og::api::derive_validated_tables();
   std::ostringstream out;
   out << "// Generated at build time by tools/write_validated_tables.cpp. Do not edit.\n"
-      << "#include <limits>\n\n#include \"api/validated_tables.hpp\"\n\n"
+      << "#include <limits>\n\n#include \"analysis/validated_tables.hpp\"\n\n"
       << "namespace og::api {\nnamespace {\n\n"
       << "[[maybe_unused]] constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();\n\n"
       << "ValidatedTables built() {\n  ValidatedTables t;\n";

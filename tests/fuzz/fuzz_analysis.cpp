@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/pipeline.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto body = nlohmann::json::parse(data, data + size, nullptr, false);

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "api/c3d_input.hpp"
-#include "api/marker_kinematics.hpp"
+#include "formats/c3d_input.hpp"
+#include "formats/marker_kinematics.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

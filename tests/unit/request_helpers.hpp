@@ -6,10 +6,10 @@
 #include <sstream>
 #include <string>
 
-#include "api/base64.hpp"
-#include "api/default_gait.hpp"
+#include "analysis/default_gait.hpp"
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/pipeline.hpp"
+#include "formats/base64.hpp"
 
 namespace og::test {
 

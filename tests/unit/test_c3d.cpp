@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <cstring>
 
-#include "api/c3d_file.hpp"
-#include "api/c3d_input.hpp"
-#include "api/default_gait.hpp"
+#include "analysis/default_gait.hpp"
 #include "c3d_writer.hpp"
+#include "formats/c3d_file.hpp"
+#include "formats/c3d_input.hpp"
 #include "request_helpers.hpp"
 
 namespace {

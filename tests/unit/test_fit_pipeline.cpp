@@ -6,10 +6,10 @@
 #include <atomic>
 #include <cmath>
 
-#include "api/force_plate_sets.hpp"
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/pipeline.hpp"
 #include "request_helpers.hpp"
+#include "validation/force_plate_sets.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <random>
 
-#include "api/default_gait.hpp"
+#include "analysis/default_gait.hpp"
 #include "core/gait_events.hpp"
 
 namespace {

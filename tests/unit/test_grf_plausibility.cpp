@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "api/default_gait.hpp"
-#include "api/grf_plausibility.hpp"
-#include "api/pipeline.hpp"
-#include "api/sampled_series.hpp"
-#include "api/validated_tables.hpp"
+#include "analysis/default_gait.hpp"
+#include "analysis/grf_plausibility.hpp"
+#include "analysis/pipeline.hpp"
+#include "analysis/sampled_series.hpp"
+#include "analysis/validated_tables.hpp"
 
 namespace {
 

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "api/default_gait.hpp"
+#include "analysis/default_gait.hpp"
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/pipeline.hpp"
 #include "core/gait_events.hpp"
 #include "core/vec2.hpp"
 

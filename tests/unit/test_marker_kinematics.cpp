@@ -8,11 +8,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "api/c3d_input.hpp"
-#include "api/default_gait.hpp"
-#include "api/marker_kinematics.hpp"
+#include "analysis/default_gait.hpp"
 #include "c3d_writer.hpp"
 #include "core/periodic_lowpass.hpp"
+#include "formats/c3d_input.hpp"
+#include "formats/marker_kinematics.hpp"
 #include "request_helpers.hpp"
 
 namespace {

@@ -5,10 +5,10 @@
 #include <array>
 #include <cmath>
 
-#include "api/default_gait.hpp"
-#include "api/moment_uncertainty.hpp"
-#include "api/validated_tables.hpp"
-#include "api/validation.hpp"
+#include "analysis/default_gait.hpp"
+#include "analysis/moment_uncertainty.hpp"
+#include "validation/recordings.hpp"
+#include "validation/table_derivation.hpp"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/pipeline.hpp"
 #include "request_helpers.hpp"
 
 namespace {

@@ -10,10 +10,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "api/default_gait.hpp"
-#include "api/grf_text.hpp"
+#include "analysis/default_gait.hpp"
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/pipeline.hpp"
+#include "formats/grf_text.hpp"
 #include "request_helpers.hpp"
 
 namespace {

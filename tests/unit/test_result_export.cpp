@@ -8,10 +8,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "api/csv_export.hpp"
-#include "api/default_gait.hpp"
-#include "api/grf_text.hpp"
-#include "api/sto_export.hpp"
+#include "analysis/default_gait.hpp"
+#include "formats/csv_export.hpp"
+#include "formats/grf_text.hpp"
+#include "formats/sto_export.hpp"
 #include "request_helpers.hpp"
 
 namespace {

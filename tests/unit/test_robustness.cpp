@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "api/default_gait.hpp"
+#include "analysis/default_gait.hpp"
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/pipeline.hpp"
 #include "core/vec2.hpp"
 
 namespace {

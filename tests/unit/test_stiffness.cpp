@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
-#include "api/default_gait.hpp"
+#include "analysis/default_gait.hpp"
+#include "analysis/pipeline.hpp"
 #include "api/json_mapping.hpp"
-#include "api/pipeline.hpp"
 #include "core/quasi_stiffness.hpp"
 #include "core/stiffness.hpp"
 

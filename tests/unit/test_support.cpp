@@ -7,12 +7,12 @@
 #include <cmath>
 #include <optional>
 
-#include "api/default_gait.hpp"
-#include "api/force_plate_sets.hpp"
+#include "analysis/default_gait.hpp"
 #include "core/chain_evaluation.hpp"
 #include "core/cop_prior.hpp"
 #include "core/inverse_dynamics.hpp"
 #include "core/support.hpp"
+#include "validation/force_plate_sets.hpp"
 
 namespace og {
 namespace {

@@ -1,4 +1,4 @@
-// The support policy against every recording with force plates (api/support_validation): the
+// The support policy against every recording with force plates (validation/support_validation): the
 // default (foot contact on the CoP-prior kinematics) against least effort on the kinematics as
 // measured. Thresholds marked "issue" are the acceptance figures; "guard" holds today's measured
 // value (README, support table) where the goal is not reached, so that a regression shows.
@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "api/support_validation.hpp"
+#include "validation/support_validation.hpp"
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <string>
 
-#include "api/moment_uncertainty.hpp"
-#include "api/support_validation.hpp"
-#include "api/validation.hpp"
+#include "analysis/moment_uncertainty.hpp"
+#include "validation/recordings.hpp"
+#include "validation/support_validation.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <optional>
 #include <string_view>
 
+#include "analysis/types.hpp"
 #include "opensim_convention.hpp"
-#include "types.hpp"
 
 namespace og::api {
 

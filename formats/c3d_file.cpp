@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "types.hpp"
+#include "analysis/types.hpp"
 
 namespace og::api {
 namespace {

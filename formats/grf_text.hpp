@@ -4,7 +4,7 @@
 // "grf.text" naming the line and, for a cell, the column.
 #include <string_view>
 
-#include "types.hpp"
+#include "analysis/types.hpp"
 
 namespace og::api {
 

@@ -33,8 +33,8 @@ std::vector<Warning> check_measured_grf(const AnalysisRequest& req, const GaitAt
                                         const std::function<MeasuredGrf(double)>& measured);
 
 // The fastest the labs' own joint moments change between neighbouring samples (N m/kg/s; ankle,
-// knee, hip), over every recording with the lab's inverse dynamics (api/force_plate_sets): the
-// physiological rate a moment series should stay within.
+// knee, hip), over every recording with the lab's inverse dynamics (validation/force_plate_sets):
+// the physiological rate a moment series should stay within.
 const std::array<double, 3>& lab_moment_rate_limit_nm_per_kg_s();
 
 // Where kinematics-only moments change faster than that between neighbouring samples (a jump at

@@ -1,5 +1,5 @@
 // validated_tables() for the program that writes the build's tables: it has no tables yet.
-#include "validated_tables.hpp"
+#include "table_derivation.hpp"
 
 namespace og::api {
 

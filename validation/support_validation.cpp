@@ -4,13 +4,13 @@
 #include <cmath>
 #include <functional>
 
+#include "analysis/default_gait.hpp"
+#include "analysis/names.hpp"
+#include "analysis/sampled_series.hpp"
 #include "core/cop_prior.hpp"
 #include "core/hat_com_calibration.hpp"
 #include "core/inverse_dynamics.hpp"
-#include "default_gait.hpp"
 #include "force_plate_sets.hpp"
-#include "names.hpp"
-#include "sampled_series.hpp"
 
 namespace og::api {
 namespace {

@@ -4,7 +4,7 @@
 // sample of the per-sample series (moments, GRF per foot, joint angles).
 #include <string>
 
-#include "types.hpp"
+#include "analysis/types.hpp"
 
 namespace og::api {
 

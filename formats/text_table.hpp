@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "types.hpp"
+#include "analysis/types.hpp"
 
 namespace og::api::text {
 

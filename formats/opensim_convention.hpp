@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "types.hpp"
+#include "analysis/types.hpp"
 
 namespace og::api {
 

@@ -1,11 +1,11 @@
 #pragma once
 // How far the analysis's moments can be trusted, per joint and per phase of each leg, from the
 // recordings with the lab's own inverse dynamics (Winter's subject, the typically developing
-// child: api/force_plate_sets): the RMS error of kinematics-only moments under the default
+// child: validation/force_plate_sets): the RMS error of kinematics-only moments under the default
 // policy, and of bottom-up moments where a leg's force plate was given; per cell the worst leg on
 // any recording, since two subjects cannot say which one a request resembles. Derived from
-// api/support_validation when the project is built (api/validated_tables.hpp), so it always
-// matches the model; a unit test holds the table against `orthogait validate`.
+// validation/support_validation when the project is built (analysis/validated_tables.hpp), so it
+// always matches the model; a unit test holds the table against `orthogait validate`.
 #include <array>
 #include <vector>
 

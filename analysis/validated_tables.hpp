@@ -1,12 +1,12 @@
 #pragma once
-// What the analysis takes from the validation recordings (api/force_plate_sets, run through
-// api/validation and api/support_validation): per model preset, Winter's moment-residual patterns
-// and the worst-leg uncertainty table; and the fastest moment change the labs' own inverse
-// dynamics show. They depend on the model and the recordings only, not on a request, so the build
-// derives them once: write_validated_tables (tools/) calls derive_validated_tables() and writes
-// the result as C++, which the libraries compile in. A process then reads them instead of running
-// the validation (several ms per CLI call). A unit test holds the compiled-in tables equal to a
-// fresh derivation.
+// What the analysis takes from the validation recordings (validation/force_plate_sets, run through
+// validation/recordings and validation/support_validation): per model preset, Winter's
+// moment-residual patterns and the worst-leg uncertainty table; and the fastest moment change the
+// labs' own inverse dynamics show. They depend on the model and the recordings only, not on a
+// request, so the build derives them once: write_validated_tables (tools/) calls
+// derive_validated_tables() (validation/table_derivation.hpp) and writes the result as C++, which
+// the libraries compile in. A process then reads them instead of running the validation (several ms
+// per CLI call). A unit test holds the compiled-in tables equal to a fresh derivation.
 #include <array>
 #include <vector>
 
@@ -40,8 +40,6 @@ struct ValidatedTables {
   // Per joint (ankle, knee, hip): the largest |dM/dt| / mass of any lab's moments.
   std::array<double, kLegJoints> lab_moment_rate_limit_nm_per_kg_s{};
 };
-
-ValidatedTables derive_validated_tables();
 
 // The build's tables (generated/validated_tables.cpp); write_validated_tables itself links a
 // definition that derives them at first use (validated_tables_derived.cpp).

@@ -1,14 +1,14 @@
-#include "validated_tables.hpp"
+#include "table_derivation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
+#include "analysis/sampled_series.hpp"
+#include "analysis/types.hpp"
 #include "force_plate_sets.hpp"
-#include "sampled_series.hpp"
+#include "recordings.hpp"
 #include "support_validation.hpp"
-#include "types.hpp"
-#include "validation.hpp"
 
 namespace og::api {
 namespace {

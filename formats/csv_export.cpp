@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "names.hpp"
+#include "analysis/names.hpp"
 
 namespace og::api {
 namespace {

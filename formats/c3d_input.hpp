@@ -9,9 +9,9 @@
 // over the trial). Markers and plates are projected onto those two axes; the lateral one is unused.
 #include <string>
 
+#include "analysis/types.hpp"
 #include "c3d_file.hpp"
 #include "trc_text.hpp"
-#include "types.hpp"
 
 namespace og::api {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <map>
 
+#include "analysis/names.hpp"
 #include "core/vec2.hpp"
-#include "names.hpp"
 #include "opensim_convention.hpp"
 #include "text_table.hpp"
 

@@ -3,7 +3,7 @@
 // .sto InverseDynamicsTool writes) and the ground reactions in the external-loads layout.
 #include <string>
 
-#include "types.hpp"
+#include "analysis/types.hpp"
 
 namespace og::api {
 

@@ -1,6 +1,6 @@
 #include "base64.hpp"
 
-#include "types.hpp"
+#include "analysis/types.hpp"
 
 namespace og::api {
 

@@ -1,18 +1,18 @@
-#include "validation.hpp"
+#include "recordings.hpp"
 
 #include <cmath>
 #include <functional>
 
+#include "analysis/default_gait.hpp"
+#include "analysis/names.hpp"
+#include "analysis/sampled_series.hpp"
+#include "analysis/types.hpp"
 #include "core/cop_prior.hpp"
 #include "core/csv_table.hpp"
 #include "core/embedded_data.hpp"
 #include "core/hat_com_calibration.hpp"
 #include "core/model.hpp"
 #include "core/newton_euler.hpp"
-#include "default_gait.hpp"
-#include "names.hpp"
-#include "sampled_series.hpp"
-#include "types.hpp"
 
 namespace og::api {
 namespace {

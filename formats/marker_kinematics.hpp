@@ -4,8 +4,8 @@
 // and shank's marker length. The foot's angle is its heel -> forefoot line's, zeroed where the
 // sole is flattest (the median over the frames with heel and forefoot both within 1.5 cm of their
 // lowest): the model's foot geometry is that of a flat sole at zero.
+#include "analysis/types.hpp"
 #include "trc_text.hpp"
-#include "types.hpp"
 
 namespace og::api {
 

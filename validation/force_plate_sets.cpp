@@ -2,9 +2,9 @@
 
 #include <cmath>
 
+#include "analysis/default_gait.hpp"
 #include "core/csv_table.hpp"
 #include "core/embedded_data.hpp"
-#include "default_gait.hpp"
 
 namespace og::api {
 namespace {
