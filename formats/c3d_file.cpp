@@ -110,14 +110,19 @@ void read_parameters(const Bytes& b, std::size_t start, std::size_t end, C3dFile
                " is none of -1 (characters), 1 (byte), 2 (integer) and 4 (float)");
       const std::size_t ndims = b.u8(content + 1);
       if (content + 2 + ndims > end) b.fail(where + ": its dimensions run past the section's end");
+      // An element is as wide as its type (a character 1 byte, a float 4), and the values must
+      // fit in what is left of the section after the dimensions; checked per dimension so the
+      // product cannot overflow.
+      const std::size_t width = static_cast<std::size_t>(std::abs(p.type));
+      const std::size_t data = content + 2 + ndims;
       std::uint64_t count = 1;
       for (std::size_t d = 0; d < ndims; ++d) {
         p.dims.push_back(b.u8(content + 2 + d));
         count *= static_cast<std::uint64_t>(p.dims.back());
-        if (count * 4 > end) b.fail(where + ": dimensions larger than the parameter section");
+        if (count * width > end - data)
+          b.fail(where + ": its dimensions (" + std::to_string(count * width) +
+                 " bytes of values) run past the parameter section's end (" + at(end) + ")");
       }
-      const std::size_t width = static_cast<std::size_t>(std::abs(p.type));
-      const std::size_t data = content + 2 + ndims;
       if (data + count * width > end)
         b.fail(where + ": its " + std::to_string(count) +
                " values run past the parameter section's end (" + at(end) + ")");

@@ -22,6 +22,16 @@ struct C3dPlate {
   std::vector<double> cal_matrix;  // type 4: 36 values, column-major
 };
 
+// One parameter's type, dimensions and values (numbers, or strings padded to one width).
+struct C3dParam {
+  std::string name;
+  int group;
+  int type;
+  std::vector<int> dims;
+  std::vector<double> numbers;
+  std::vector<std::string> strings;
+};
+
 struct C3dTrial {
   C3dProcessor processor = C3dProcessor::kIntel;
   bool floats = true;
@@ -37,6 +47,10 @@ struct C3dTrial {
   int analog_per_frame = 1;
   double analog_scale = 1;  // integer data: physical units per count (ANALOG:SCALE)
   std::vector<C3dPlate> plates;
+  // More parameters, written after the standard ones: group 1 POINT, 2 ANALOG, 3 FORCE_PLATFORM,
+  // 4 onwards the extra_groups in order.
+  std::vector<C3dParam> extra;
+  std::vector<std::string> extra_groups;
 };
 
 class C3dBytes {
@@ -73,16 +87,6 @@ class C3dBytes {
 
  private:
   C3dProcessor p_;
-};
-
-// One parameter's type, dimensions and values (numbers, or strings padded to one width).
-struct C3dParam {
-  std::string name;
-  int group;
-  int type;
-  std::vector<int> dims;
-  std::vector<double> numbers;
-  std::vector<std::string> strings;
 };
 
 inline std::string c3d_file(const C3dTrial& t) {
@@ -132,11 +136,13 @@ inline std::string c3d_file(const C3dTrial& t) {
     }
     params.insert(params.end(), {type, corners, origin, channel, cal});
   }
-  const char* groups[] = {"POINT", "ANALOG", "FORCE_PLATFORM"};
+  params.insert(params.end(), t.extra.begin(), t.extra.end());
+  std::vector<std::string> groups = {"POINT", "ANALOG", "FORCE_PLATFORM"};
+  groups.insert(groups.end(), t.extra_groups.begin(), t.extra_groups.end());
   const auto section = [&](int data_start) {
     params[3].numbers = {static_cast<double>(data_start)};
     C3dBytes b(t.processor);
-    for (int g = 0; g < 3; ++g) {
+    for (int g = 0; g < static_cast<int>(groups.size()); ++g) {
       const std::string name = groups[g];
       b.u8(static_cast<int>(name.size()));
       b.u8(-(g + 1));

@@ -91,6 +91,35 @@ TEST(C3d, EveryProcessorAndNumberFormatReadsTheSameTrial) {
     }
 }
 
+// Vicon Nexus writes POINT:DESCRIPTIONS as 32 characters per point: a character parameter's
+// elements are 1 byte each, so 40 points' descriptions (1280 bytes) fit a 4-block section that
+// they would not fit at 4 bytes an element.
+TEST(C3d, LongCharacterParametersAreReadByTheByte) {
+  C3dTrial t = small_trial(C3dProcessor::kIntel, true);
+  for (int k = 3; k < 40; ++k) {
+    t.point_labels.push_back("P" + std::to_string(k));
+    for (auto& frame : t.frames) frame.push_back(std::array<double, 3>{1.0 * k, 2, 3});
+  }
+  std::vector<std::string> descriptions;
+  for (int k = 0; k < 40; ++k) descriptions.push_back("description of point " + std::to_string(k));
+  t.extra.push_back({"DESCRIPTIONS", 1, -1, {32, 40}, {}, descriptions});
+  const std::string bytes = og::test::c3d_file(t);
+  ASSERT_LT(static_cast<std::size_t>(static_cast<unsigned char>(bytes[512 + 2])) * 512,
+            32u * 40 * 4);  // the case: 4 bytes an element would overrun the section
+  const auto f = og::api::read_c3d(bytes, "kinematics.data_base64");
+  const auto* d = f.parameter("POINT:DESCRIPTIONS");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->strings, descriptions);
+  EXPECT_EQ(f.point_labels.size(), 40u);
+  EXPECT_NEAR(f.points[25 * 40 - 1][0], 39.0, 1e-6);  // the last frame's last point
+  // A character parameter whose values do overrun the section is still refused.
+  std::string bad = bytes;
+  const auto at = bad.find("DESCRIPTIONS");
+  ASSERT_NE(at, std::string::npos);
+  bad[at + 12 + 2 + 2 + 1] = static_cast<char>(255);  // 32 x 255 characters
+  EXPECT_THROW(og::api::read_c3d(bad, "kinematics.data_base64"), og::api::RequestError);
+}
+
 // A still subject walking toward -X (Z up), a rotated type-4 plate sampled four times a frame:
 // the force on the body and its CoP come back on the sagittal axes.
 TEST(C3d, APlateGivesTheForceOnTheBodyAndItsCentreOfPressure) {
