@@ -53,7 +53,7 @@ std::vector<Warning> check_predicted_vertical_force(const std::vector<InverseDyn
 // Kinematics without a hip path (samples at id's times): the trunk then moves only as the chain
 // rolling on the stance foot implies, so wherever a loaded foot is solved from the kinematics its
 // force and the moments are far less certain than the reported uncertainty, which was measured
-// with hip paths (README: Winter's gait without its path). A warning saying what to add.
+// with hip paths (docs/validation.md: without a hip path). A warning saying what to add.
 std::vector<Warning> check_hip_path(const std::vector<KinematicSample>& samples,
                                     const std::vector<InverseDynamicsSample>& id);
 

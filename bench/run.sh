@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Every benchmark into one JSON report (default bench/report.json), then README's tables from it
-# (bench/tables.sh, written between README's bench-tables markers). Medians of repeated runs; run
+# Every benchmark into one JSON report (default bench/report.json), then docs/performance.md's tables
+# from it (bench/tables.sh, written between its bench_tables markers). Medians of repeated runs; run
 # it on an otherwise idle machine (the report records the load average it ran under).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,13 +18,4 @@ jq -n --argjson e "$eom" --argjson s "$simbody" --argjson c "$cli" --argjson a "
   --argjson f "$fit" --argjson h "$http" \
   '{machine: {cores: '"$(nproc)"', load_average_1min: {before: '"$load_before"', after: '"$load_after"'}},
     command: "bash bench/run.sh", eom: $e, simbody: $s, cli: $c, analysis: $a, fit: $f, http: $h}' > "$out"
-tables=$(bash bench/tables.sh "$out")
-echo "$tables"
-# README's copy, between its markers.
-TABLES="$tables" python3 - <<'PY'
-import os, re
-text = open("README.md").read()
-begin, end = "<!-- bench tables (bench/run.sh) -->", "<!-- /bench tables -->"
-i, j = text.index(begin) + len(begin), text.index(end)
-open("README.md", "w").write(text[:i] + "\n" + os.environ["TABLES"] + "\n" + text[j:])
-PY
+bash bench/tables.sh "$out"

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Renders README's performance tables (markdown) from a bench/run.sh report.
+# Renders docs/performance.md's tables (markdown) from a bench/run.sh report, writes them between
+# its bench_tables markers and prints them. Re-rendering needs no benchmark run.
 set -euo pipefail
-report="${1:-bench/report.json}"
-jq -r '
+report=$(realpath "${1:-$(dirname "$0")/report.json}")
+cd "$(dirname "$0")/.."
+tables=$(jq -r '
   def r(n): . * n | round / n;
   "| chain | EOM (ns) | mass matrix (ns) | forward, single support (ns) | forward, double support (ns) | kinematics of 101 samples (µs) | inverse dynamics of 101 samples (µs) | both in one call (µs) |",
   "|---|---|---|---|---|---|---|---|",
@@ -28,4 +30,6 @@ jq -r '
   (.http | [["1 compute thread", .one_thread], ["2 compute threads", .two_threads]][] |
    "| \(.[0]) | \(.[1].requests_per_s) | \(.[1].latency_p50) | \(.[1].latency_p90) | \(.[1].latency_p99) | \(.[1].non_2xx) | \(if .[1].socket_errors == "" then "none" else .[1].socket_errors end) |"),
   "",
-  "HTTP speed-up on 2 cores: \(.http.speed_up | r(100))x. Made with `\(.command)` (report: bench/report.json), load average \(.machine.load_average_1min.before) before and \(.machine.load_average_1min.after) after."' "$report"
+  "HTTP speed-up on 2 cores: \(.http.speed_up | r(100))x. Made with `\(.command)` (report: bench/report.json), load average \(.machine.load_average_1min.before) before and \(.machine.load_average_1min.after) after."' "$report")
+printf '%s\n' "$tables"
+printf '%s\n' "$tables" | python3 tools/replace_between_markers.py docs/performance.md bench_tables

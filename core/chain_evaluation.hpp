@@ -34,8 +34,8 @@ void evaluate_chain(const Chain& chain, const KinematicSample& ks, ChainEvaluati
 // path its angle is measured from (Winter's trunk line runs from the right trochanter to the rib
 // cage), fore-aft and, by default, on the pelvis centre vertically (HatPath in
 // gait_kinematics.hpp). The differences enter as offset accelerations of those links (chain.hpp). A
-// trochanter marker moves with its thigh, so the two differ by up to 8 m/s^2 at push-off: mixing
-// one hip's path with another part's angles breaks the balance (README, validation). Zero offsets
+// trochanter marker moves with its thigh, so the two differ by several m/s^2 at push-off: mixing
+// one hip's path with another's angles breaks the balance (docs/validation.md). Zero offsets
 // when one path stands for both hips. The stance foot (foot7's root link) rolls on the floor: it
 // does not take the root's acceleration (root_acc), which only carries the hip path's mismatch with
 // the chain. Thighs and shanks with marker lengths stretch as the markers do (gait_kinematics.hpp):

@@ -1,7 +1,7 @@
 #pragma once
 // Residual reduction without force plates (docs/model.md §4). In single support the stance foot's
-// centre of pressure (CoP) follows from the whole body's angular balance, and a fore-aft error of
-// about 1 m/s^2 in the HAT's acceleration (2 mm of marker motion at 4 Hz) moves it by about 7 cm.
+// centre of pressure (CoP) follows from the whole body's angular balance, and a small fore-aft
+// error in the HAT's acceleration (marker noise) moves it by centimetres (docs/model.md §4).
 // The foot's own geometry and the stance's timing say where a CoP can be: under the heel at heel
 // strike, progressing under the foot to the toe by the other foot's heel strike (CopPrior). The
 // estimate combines the two: the HAT's fore-aft acceleration gets the correction that best
@@ -21,12 +21,12 @@ struct CopPriorOptions {
   double cop_sd_m = 0.03;        // the prior CoP's uncertainty
   double hat_acc_sd_m_s2 = 1.0;  // the HAT's fore-aft acceleration uncertainty from markers
   // Without a hip path the HAT's acceleration is not measured at all, only what the chain
-  // pinned at the foot implies: its uncertainty is then the signal's own size (Winter's A.3 HAT
-  // fore-aft acceleration has an SD of 1.96 m/s^2 over the stride).
+  // pinned at the foot implies: its uncertainty is then the signal's own size (the SD of
+  // Winter's A.3 HAT fore-aft acceleration over the stride, docs/model.md §4).
   double hat_acc_sd_without_hip_path_m_s2 = 2.0;
   // Double support: the uncertainty of the leading foot's share of the load under a linear
-  // handover. Winter's plate stays within 0.1 of it; the child's runs about 0.2 ahead, its events
-  // taken where its GRF crosses 20 N. Zero leaves the correction interpolated there.
+  // handover, from how far the plates' shares stray from a linear one (docs/model.md §4). Zero
+  // leaves the correction interpolated there.
   double handover_share_sd = 0.1;
 };
 
@@ -41,10 +41,10 @@ double cop_prior_rel_ankle_m(const Foot& foot, double foot_angle_rad, double pro
 // flat; then it rolls on at a steady pace and reaches the toe point as the other foot strikes, the
 // end of the stance foot's roll-over (Hansen & Childress: the ankle-foot rocker runs from heel
 // contact to opposite heel contact). After that the other foot takes the load over (the split's
-// handover). Two plates' worth of evidence: the CoP is 0.28 (Winter), 0.38 and 0.25 (the child's
-// feet) of the way when the foot lands flat and reaches the toe point within 5 % of the cycle
-// before the other heel strike. The heel rising is no milestone: Winter's rises from 21 % of the
-// cycle with the CoP half-way, the child's from 38 % with it 0.8 of the way.
+// handover). The plates' evidence (where their CoP is at foot flat and when it reaches the toe
+// point) is in docs/model.md §4, with how far the prior lies from them. The heel rising is no
+// milestone: on the plates the CoP is anywhere between half-way and most of the way when the
+// heel rises.
 class CopPrior {
  public:
   CopPrior(const Foot& foot, const GaitKinematics& kin);

@@ -4,9 +4,9 @@
 // a minimum of the toe's. Both hips are one point in the model, so the segment angles and the leg
 // geometry are enough (hip -> knee -> ankle -> heel/toe): no hip path and no force plate.
 //
-// On Winter's gait (the shipped default) the heel's forward maximum comes about 2.7 frames
-// (0.04 s) before his force-plate heel contact: the leg retracts in terminal swing. Toe-offs come
-// within one frame. Given events are always the better choice when a force plate saw the stride.
+// On Winter's gait (the shipped default) the heel's forward maximum comes a few frames before his
+// force-plate heel contact (docs/request.md, events): the leg retracts in terminal swing. Toe-offs
+// come within a frame. Given events are always the better choice when a plate saw the stride.
 #include <array>
 #include <optional>
 #include <vector>

@@ -20,9 +20,9 @@ struct SegmentAngles {
   std::vector<double> hip_x_m, hip_y_m;      // right hip
   std::vector<double> hip_l_x_m, hip_l_y_m;  // left hip
   // Optional distances between a thigh's or shank's two markers (m; empty for other segments and
-  // when unknown). Skin markers slide: Winter's knee-ankle distance varies by 3.5 cm over a
-  // stride. With them the links stretch as the markers do, relative to their mean, so the model
-  // accelerates the segments as the data's marker-based ones do (chain_evaluation.hpp).
+  // when unknown). Skin markers slide (docs/validation.md, right_swing). With them the links
+  // stretch as the markers do, relative to their mean, so the model accelerates the segments as
+  // the data's marker-based ones do (chain_evaluation.hpp).
   std::array<std::vector<double>, kSegmentCount> marker_length_m;
 };
 
@@ -43,8 +43,8 @@ struct KinematicSample {
 // What the HAT (a midline body) rides on. Its fore-aft path is the right hip's: Winter's trunk
 // line, which gives the HAT's angle, runs from the right trochanter to the rib cage. Vertically a
 // trochanter also rises and falls with the pelvic list, a frontal-plane tilt the sagittal model
-// does not have (Winter's right trochanter is 1.7 cm below to 1.5 cm above the mean of the two
-// hips), so by default the HAT follows the pelvis centre, the mean of the hips, there.
+// does not have (Winter's right trochanter is above and below the mean of the two hips: see
+// docs/validation.md), so by default the HAT follows the pelvis centre (the hips' mean) there.
 enum class HatPath { kPelvisCentreVertical, kRightHip };
 
 class GaitKinematics {

@@ -1,7 +1,7 @@
 #pragma once
 // The HAT's fore-aft centre of mass from kinematics alone. Winter's table and two skin markers
-// place it only roughly, and top-down stance moments are most sensitive to it (1 cm moves the
-// hip moment by about 0.07 N m/kg). The calibrated value is the fore-aft offset in the HAT frame
+// place it only roughly, and top-down stance moments are most sensitive to it (docs/model.md §4,
+// HAT COM calibration, says how much). The calibrated value is the fore-aft offset in the HAT frame
 // that keeps the predicted centre of pressure of each stance foot between its heel and toe over
 // single support (least squares of the excursion beyond them), nearest the table's value when
 // several do.

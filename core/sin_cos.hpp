@@ -1,6 +1,6 @@
 #pragma once
-// Sines and cosines of a link chain's angles in one call. Half of one EOM evaluation went to
-// scalar sin/cos (glibc's sincos, ~10 ns a pair); SLEEF's vectorised sincos (1.0-ULP accuracy,
+// Sines and cosines of a link chain's angles in one call. Scalar sin/cos (glibc's sincos) was about
+// half of one EOM evaluation (docs/performance.md); SLEEF's vectorised sincos (1.0-ULP accuracy,
 // as glibc's) does four at once with AVX, where the CPU has it (x86-64 CPUs since 2011); without
 // AVX the C library's, one at a time.
 namespace og {

@@ -95,22 +95,22 @@ inline constexpr double kContactReachM = 0.05;
 inline constexpr double kFlatFootToleranceRad = 5.0 * 3.14159265358979323846 / 180.0;
 inline constexpr double kHeelRegionFraction = 0.25;
 // How high above the floor a point of the model's rigid sole (the heel-toe line) can still bear
-// weight: the real foot is not rigid (its heel pad, about 16 mm thick, compresses by a third to a
-// half in walking, and the forefoot bends at the toes). On the plates, the CoP lies on a part of
-// the rigid sole at most 11 mm above the floor over Winter's whole stance and 14 mm over the
-// child's left one (21 mm at the child's right heel strike, from the loading response's first
-// samples).
+// weight: the real foot is not rigid (its heel pad compresses in walking, and the forefoot bends
+// at the toes). On the plates, the CoP lies on a part of the rigid sole within this height
+// wherever a heel is raised, and not much higher over the whole stance (more only in a loading
+// response's first samples); the figures per recording are in docs/model.md §3 (the foot-contact
+// split), and tests/unit/test_support.cpp checks the plates against the contact.
 inline constexpr double kSoleOnFloorM = 0.01;
 
 // Where the root foot can bear weight, as its centre of pressure relative to its ankle (world x).
 // Toes-up by kFlatFootTolerance or more: the heel region. The heel point is the back of the heel
 // (its marker on the floor); the heel bears weight through its pad, which reaches
-// kHeelRegionFraction of the way to the toe. The plates put the CoP that far forward while the
-// foot still rolls on its heel: at 9-11 degrees toes-up Winter's is 0.23 of the way, the child's
-// 0.35 (right) and 0.21 (left). Less toes-up, the whole sole, narrowing linearly to the heel
-// region. Toes-down (the heel raised): the part of the sole within kSoleOnFloorM of the floor,
-// from the whole sole when flat to the toe point as the heel rises; a heel off the floor bears no
-// weight, whether the heel rose in push-off or never came down (toe walking).
+// kHeelRegionFraction of the way to the toe. The plates put the CoP about that far forward while
+// the foot still rolls on its heel (docs/model.md §3 has each foot's figure). Less toes-up, the
+// whole sole, narrowing linearly to the heel region. Toes-down (the heel raised): the part of the
+// sole within kSoleOnFloorM of the floor, from the whole sole when flat to the toe point as the
+// heel rises; a heel off the floor bears no weight, whether the heel rose in push-off or never came
+// down (toe walking).
 std::array<double, 2> contact_interval_rel_ankle_m(const Foot& foot, double foot_angle_rad);
 
 }  // namespace og

@@ -19,7 +19,7 @@ struct ServiceState {
   const std::atomic<bool>& ready;
 };
 
-// Every endpoint of README's table; the handlers keep references into state.
+// Every endpoint of docs/service.md's table; the handlers keep references into state.
 Router make_routes(ServiceState& state);
 
 }  // namespace og::server

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Prints README's orthosis-study tables (markdown) from `build/bin/orthogait analyze`.
+"""Writes docs/study.md's orthosis-study tables (markdown, between its stiffness_table markers) from
+`build/bin/orthogait analyze`, and prints them.
 
 Two subjects: the default gait for the paper's subject (1.65 m, 65 kg, kinematics only), and
 Winter's subject (1.62 m, 56.7 kg) with his own force plate under the right foot (the right leg
@@ -11,6 +12,9 @@ import math
 import os
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from replace_between_markers import replace_between_markers  # noqa: E402
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 CLI = os.path.join(ROOT, "build", "bin", "orthogait")
@@ -64,25 +68,27 @@ def band(b):
 
 
 def main():
-    print("| subject | engagement | rest angle | K* N·m/rad | K* N·m/deg | J falls | 1 % band | 5 % band | "
+    lines = []
+    row = lines.append  # the tables, printed and written into docs/study.md at the end
+    row("| subject | engagement | rest angle | K* N·m/rad | K* N·m/deg | J falls | 1 % band | 5 % band | "
           "interval from the moments | identifiable | verdict |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    row("|---|---|---|---|---|---|---|---|---|---|---|")
     details = []
     for name, base, side in SUBJECTS:
         for engagement in ("bilateral", "dorsiflexion", "plantarflexion"):
             for rest in (0, "optimize"):
                 st = analyze(base, {"side": side, "engagement": engagement, "rest_angle_deg": rest})
-                print(f"| {name} | {engagement} | {f(st['rest_angle_deg'])}° | {f(st['recommended_k_nm_per_rad'])} | "
+                row(f"| {name} | {engagement} | {f(st['rest_angle_deg'])}° | {f(st['recommended_k_nm_per_rad'])} | "
                       f"{f(st['recommended_k_nm_per_deg'], 3)} | {f(st['reduction_pct'], 2)} % | "
                       f"{band(st['within_1pct_k_nm_per_rad'])} | {band(st['within_5pct_k_nm_per_rad'])} | "
                       f"{band(st['interval_nm_per_rad'])} | {str(st['identifiable']).lower()} | {st['verdict']} |")
                 if engagement == "bilateral" and rest == 0:
                     details.append((name, st))
-    print()
-    print("| subject | K*(φ0) at −5 / 0 / +5° (N·m/rad) | dK*/dφ0 at 0° (N·m/rad per deg) | "
+    row("")
+    row("| subject | K*(φ0) at −5 / 0 / +5° (N·m/rad) | dK*/dφ0 at 0° (N·m/rad per deg) | "
           "quasi-stiffness, right ankle: controlled plantarflexion / controlled dorsiflexion / push-off "
           "(N·m/rad, R²) |")
-    print("|---|---|---|---|")
+    row("|---|---|---|---|")
     for name, st in details:
         m = st["rest_angle_map"]
         by_rest = dict(zip([round(x) for x in m["rest_angle_deg"]], m["k_star_nm_per_rad"]))
@@ -90,9 +96,13 @@ def main():
 
         def qs(p):
             return "—" if q[p] is None else f"{q[p]['k_nm_per_rad']:.0f} ({q[p]['r_squared']:.2f})"
-        print(f"| {name} | {f(by_rest[-5])} / {f(by_rest[0])} / {f(by_rest[5])} | "
+        row(f"| {name} | {f(by_rest[-5])} / {f(by_rest[0])} / {f(by_rest[5])} | "
               f"{f(m['dk_star_drest_nm_per_rad_per_deg'], 2)} | {qs('controlled_plantarflexion')} / "
               f"{qs('controlled_dorsiflexion')} / {qs('push_off')} |")
+
+    text = "\n".join(lines)
+    sys.stdout.write(text + "\n")
+    replace_between_markers(os.path.join(ROOT, "docs", "study.md"), "stiffness_table", text)
 
 
 if __name__ == "__main__":

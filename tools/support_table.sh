@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Prints README's support-policy table (markdown) from `orthogait validate`'s "support" figures:
+# Writes docs/validation.md's support-policy table (markdown, between its support_table markers)
+# from `orthogait validate`'s "support" figures, and prints it:
 # every double-support criterion, with and without the CoP-prior residual reduction, on every
 # recording with force plates (foot7; paper6 is in the JSON).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model="${1:-foot7}"
-./build/bin/orthogait validate | jq -r --arg model "$model" '
+table=$(./build/bin/orthogait validate | jq -r --arg model "$model" '
   def cell($s; $r; $set; $interval; $q):
     [.support[] | select(.model == $model and .data_set == $set and .interval == $interval
                          and .quantity == $q and .split == $s and .residual_reduction == $r)]
@@ -24,4 +25,7 @@ model="${1:-foot7}"
     ([cell($s; $r; "td_child"; "single_support"; "ankle_l"), cell($s; $r; "td_child"; "single_support"; "knee_l"), cell($s; $r; "td_child"; "single_support"; "hip_l")] | join(" / ")) + " | " +
     ([cell($s; $r; "winter_a"; "stance"; "ankle_r_peak_ratio"), cell($s; $r; "td_child"; "stance"; "ankle_r_peak_ratio"), cell($s; $r; "td_child"; "stance"; "ankle_l_peak_ratio")] | join(" / ")) + " | " +
     ([([cell($s; $r; "winter_a"; "cycle"; "cop_r_off_foot_max"), cell($s; $r; "winter_a"; "cycle"; "cop_l_off_foot_max")] | join(", ")), ([cell($s; $r; "td_child"; "cycle"; "cop_r_off_foot_max"), cell($s; $r; "td_child"; "cycle"; "cop_l_off_foot_max")] | join(", "))] | join(" / ")) + " | " +
-    ([([cell($s; $r; "winter_a"; "cycle"; "max_rate_ankle"), cell($s; $r; "winter_a"; "cycle"; "max_rate_knee"), cell($s; $r; "winter_a"; "cycle"; "max_rate_hip")] | join(" / ")), ([cell($s; $r; "td_child"; "cycle"; "max_rate_ankle"), cell($s; $r; "td_child"; "cycle"; "max_rate_knee"), cell($s; $r; "td_child"; "cycle"; "max_rate_hip")] | join(" / "))] | join("; ")) + " |" )'
+    ([([cell($s; $r; "winter_a"; "cycle"; "max_rate_ankle"), cell($s; $r; "winter_a"; "cycle"; "max_rate_knee"), cell($s; $r; "winter_a"; "cycle"; "max_rate_hip")] | join(" / ")), ([cell($s; $r; "td_child"; "cycle"; "max_rate_ankle"), cell($s; $r; "td_child"; "cycle"; "max_rate_knee"), cell($s; $r; "td_child"; "cycle"; "max_rate_hip")] | join(" / "))] | join("; ")) + " |" )')
+printf '%s\n' "$table"
+[ "$model" = foot7 ] || exit 0  # the docs show foot7
+printf '%s\n' "$table" | python3 tools/replace_between_markers.py docs/validation.md support_table

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Prints README's moment-uncertainty table (markdown) from `orthogait validate`'s "support" figures:
+# Writes docs/validation.md's moment-uncertainty table (markdown, between its uncertainty_table
+# markers) from `orthogait validate`'s "support" figures, and prints it:
 # per recording and leg, the RMS moment error (N m/kg) per phase of that leg, kinematics only under
 # the default policy and bottom-up from the recording's plates. The analysis reports, per cell, the
 # largest of these (analysis/moment_uncertainty.cpp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model="${1:-foot7}"
-./build/bin/orthogait validate | jq -r --arg model "$model" '
+table=$(./build/bin/orthogait validate | jq -r --arg model "$model" '
   def r2: . * 100 | round / 100 | tostring;
   "| source | leg | SS ankle | SS knee | SS hip | DS ankle | DS knee | DS hip | swing ankle | swing knee | swing hip |",
   "|---|---|---|---|---|---|---|---|---|---|---|",
@@ -25,4 +26,7 @@ model="${1:-foot7}"
         | "| \($p[2]) | **reported (worst leg)** | " +
           ([["single_support", "double_support", "swing"][] as $i | ["ankle", "knee", "hip"][] as $j
             | [$rows[] | select(.interval == $i and (.quantity | startswith($j))) | .value] | max | r2]
-           | join(" | ")) + " |") )'
+           | join(" | ")) + " |") )')
+printf '%s\n' "$table"
+[ "$model" = foot7 ] || exit 0  # the docs show foot7
+printf '%s\n' "$table" | python3 tools/replace_between_markers.py docs/validation.md uncertainty_table

@@ -119,8 +119,8 @@ TEST(MomentRates, TheLimitIsTheFastestLabMomentAndAJumpIsWarnedAbout) {
   EXPECT_TRUE(check_moment_rates(id, mass, 1.0).empty());
 }
 
-// The default analysis (kinematics only) still jumps at the support switches (README: the goal is
-// not reached), and says so.
+// The default analysis (kinematics only) still jumps at the support switches
+// (docs/validation.md: the goal is not reached), and says so.
 TEST(MomentRates, TheDefaultAnalysisSaysWhereItJumps) {
   AnalysisRequest req;
   req.subject.height_m = 1.78;

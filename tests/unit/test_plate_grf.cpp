@@ -138,7 +138,7 @@ json winter_kinematics_at_second_stride() {
   return k;
 }
 
-// README's table: the file against the arrays, for the kinematics forms of the same stride.
+// docs/files.md's table: the file against the arrays, for the kinematics forms of the same stride.
 TEST(PlateGrf, WhatSeparatesTheFileFromTheArrays) {
   const double kg = winter().mass_kg;
   json measured_lengths = request(nullptr);

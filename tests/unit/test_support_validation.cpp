@@ -1,7 +1,7 @@
 // The support policy against every recording with force plates (validation/support_validation): the
 // default (foot contact on the CoP-prior kinematics) against least effort on the kinematics as
 // measured. Thresholds marked "issue" are the acceptance figures; "guard" holds today's measured
-// value (README, support table) where the goal is not reached, so that a regression shows.
+// value (docs/validation.md, support table) where the goal is not reached, so a regression shows.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -116,7 +116,7 @@ TEST_P(BothModels, MomentRatesAgainstTheForcePlates) {
   // The physiological rate is the fastest change the labs' own moments show between neighbouring
   // samples (Winter A and the child: ankle 40, knee 17, hip 40 N m/kg/s). The ankle stays within
   // it on both (34, 34 on foot7); the knee's and hip's fastest changes are 1.2-2.8 times it
-  // (guards, the issue's limit not reached; README).
+  // (guards, the issue's limit not reached; docs/validation.md).
   const auto& m = GetParam();
   const auto measured = [&](const char* j) {
     return std::max(by_default("winter_a", m, "cycle", std::string("measured_max_rate_") + j),

@@ -1,7 +1,7 @@
 // Winter regression: the model against Winter's published moments and force plate (Appendix A).
 // Thresholds marked "issue" are the acceptance figures of the core issue; those marked "guard"
-// hold today's measured value (README's validation table) where the issue's goal is not reached
-// yet, so that a regression shows.
+// hold today's measured value (docs/validation.md's validation table) where the issue's goal is not
+// reached yet, so that a regression shows.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,7 +65,7 @@ TEST_P(BothPresets, EachStanceIdeaBuysWhatReadmeSays) {
   // Both hips (each leg on its own hip, the HAT on the right one) over one hip path for
   // everything, the HAT vertically on the pelvis centre over the right hip, the CoP-on-foot HAT
   // calibration over none: single-support hip moment and vertical force; segments stretching with
-  // their markers over rigid ones: the swing hip (README, validation).
+  // their markers over rigid ones: the swing hip (docs/validation.md).
   const auto m = GetParam();
   const std::string ss = "right_single_support";
   const double one = rms(m, "kinematics_only_one_hip_path", ss, "hip_r");
@@ -96,7 +96,7 @@ TEST(DataBaseline, ReproducesTheDesignNotesFigures) {
 }
 
 TEST(DoubleSupport, SmoothTransitionMatchesWinterBetterThanMinEffort) {
-  // The finding reported in README: Ren-style smooth transition tracks Winter's right-foot
+  // The finding in docs/validation.md: Ren-style smooth transition tracks Winter's right-foot
   // vertical GRF in double support better than least effort (0.14 against 0.28 BW), and least
   // effort with the unloaded foot carrying nothing is within 0.3 BW (0.40 when it could pull).
   for (const char* m : {"paper6", "foot7"}) {
