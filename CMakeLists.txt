@@ -104,7 +104,7 @@ add_library(og_server STATIC
   server/access_log.cpp server/auth.cpp server/compute_pool.cpp server/cors.cpp server/cpu_quota.cpp
   server/error_response.cpp server/http_adapter.cpp server/job_runner.cpp server/job_state.cpp
   server/job_store_factory.cpp server/memory_job_store.cpp server/redis_job_store.cpp
-  server/limits.cpp server/metrics.cpp server/random_id.cpp server/request_id.cpp server/router.cpp
+  server/limits.cpp server/log.cpp server/metrics.cpp server/random_id.cpp server/request_id.cpp server/router.cpp
   server/routes.cpp server/serve_options.cpp server/service.cpp server/static_files.cpp
   ${OPENAPI_OUT})
 target_link_libraries(og_server PUBLIC og_api PkgConfig::HTTPLIB PkgConfig::HIREDIS)

@@ -22,7 +22,7 @@ for threads in 1 2; do
   ./build/bin/orthogait serve --port 0 --threads "$threads" --max-queue 64 > "$work/out" 2> /dev/null &
   pid=$!
   for _ in $(seq 100); do grep -q listening "$work/out" && break; sleep 0.05; done
-  url=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/$|\1|p' "$work/out")
+  url=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/.*|\1|p' "$work/out")
   # Two connections per compute thread keep every thread busy without queueing beyond the limit.
   wrk -t 2 -c $((2 * threads)) -d "${duration}s" --latency -s "$work/post.lua" "$url/api/v1/analyses" > "$work/wrk.$threads"
   kill -TERM "$pid"; wait "$pid" || true

@@ -22,6 +22,6 @@ for r in a b; do
     > "$work/$r.out" 2> /dev/null &
   pids+=($!)
   for _ in $(seq 100); do grep -q listening "$work/$r.out" && break; sleep 0.05; done
-  urls+=("$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/$|\1|p' "$work/$r.out")")
+  urls+=("$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/.*|\1|p' "$work/$r.out")")
 done
 python3 bench/jobs_load.py "$duration" "$clients" "${urls[@]}"

@@ -22,7 +22,7 @@ LUA
 "$bin" serve --port 0 --threads 2 --max-queue 64 > "$work/out" 2> /dev/null &
 pid=$!
 for _ in $(seq 100); do grep -q listening "$work/out" && break; sleep 0.05; done
-url=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/$|\1|p' "$work/out")
+url=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/.*|\1|p' "$work/out")
 rss_kb() { awk '/^VmRSS/ { print $2 }' "/proc/$pid/status"; }
 start_kb=$(rss_kb)
 # A 30 s timeout: on a shared machine an answer can take seconds, which is slow, not lost.

@@ -1,31 +1,15 @@
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <nlohmann/json.hpp>
 
+#include "log.hpp"
 #include "middlewares.hpp"
 
 namespace og::server {
 
-namespace {
-
-std::string utc_now_iso8601() {
-  const auto now = std::chrono::system_clock::now();
-  const std::time_t t = std::chrono::system_clock::to_time_t(now);
-  const long ms =
-      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
-  std::tm utc{};
-  gmtime_r(&t, &utc);
-  char text[32];
-  const std::size_t n = std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
-  std::snprintf(text + n, sizeof text - n, ".%03ldZ", ms);
-  return text;
-}
-
-}  // namespace
-
 std::string access_log_line(const AccessRecord& r) {
   const nlohmann::json line = {{"time", utc_now_iso8601()},
+                               {"level", "info"},
+                               {"event", "request"},
                                {"request_id", r.request_id},
                                {"method", r.method},
                                {"route", r.route},

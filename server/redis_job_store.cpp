@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "log.hpp"
 #include "random_id.hpp"
 
 namespace og::server {
@@ -201,7 +202,8 @@ struct RedisJobStore::Impl {
                         json(out.files).dump()});
     } catch (const JobStoreUnavailable& e) {
       // The lease lapses without renewal, so another replica fails the job with the reason.
-      std::fprintf(stderr, "job %s: cannot record its end: %s\n", id.c_str(), e.what());
+      log_event(stderr, "error", "job_end_not_recorded",
+                "job " + id + ": cannot record its end: " + e.what(), {{"job_id", id}});
     }
     std::lock_guard<std::mutex> lock(mutex);
     local.erase(id);
@@ -223,7 +225,7 @@ struct RedisJobStore::Impl {
           next_sweep = std::chrono::steady_clock::now() + std::chrono::milliseconds(lease_ms);
         }
       } catch (const JobStoreUnavailable& e) {
-        std::fprintf(stderr, "job store: %s\n", e.what());
+        log_event(stderr, "error", "job_store_unavailable", std::string("job store: ") + e.what());
       }
       lock.lock();
       wake.wait_for(lock, period, [this] { return stopping; });

@@ -39,7 +39,8 @@ std::string serve_usage() {
          "         [--api-token-file FILE] [--tls-cert FILE --tls-key FILE] [--deadline-s 30]\n"
          "         [--job-deadline-s 600] [--max-evaluations 2000000] [--job-ttl-s 600]\n"
          "         [--max-jobs 100] [--cors-origin https://clinic.example ...]\n"
-         "         [--job-store memory|redis://host:port[/db]] [--job-lease-s 10]\n";
+         "         [--job-store memory|redis://host:port[/db]] [--job-lease-s 10]\n"
+         "         [--log-format auto|json|text]  (auto: JSON lines, in words on a terminal)\n";
 }
 
 std::optional<std::string> parse_serve_options(const std::vector<std::string>& args,
@@ -106,6 +107,8 @@ std::optional<std::string> parse_serve_options(const std::vector<std::string>& a
     } else if (flag == "--job-lease-s") {
       if (!to_double(v, 0.2, 3600, d)) return bad();
       o.job_lease_s = d;
+    } else if (flag == "--log-format") {
+      if (!parse_log_format(v, o.log_format)) return bad();
     } else if (flag == "--max-jobs") {
       if (!to_long(v, 1, 100000, n)) return bad();
       o.max_jobs = static_cast<std::size_t>(n);

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "log.hpp"
+
 namespace og::server {
 
 struct ServeOptions {
@@ -24,6 +26,7 @@ struct ServeOptions {
   std::vector<std::string> cors_origins;  // --cors-origin, repeatable; none = no CORS headers
   std::string job_store = "memory";       // or redis://host:port[/db], shared by replicas
   double job_lease_s = 10;  // a Redis job's lease: a dead replica's job fails after it
+  LogFormat log_format = LogFormat::kAuto;  // start-up lines in words on a terminal, else JSON
 };
 
 // Parses argv[first..]; returns an error message, or nothing on success.

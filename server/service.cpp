@@ -7,13 +7,13 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
-#include <iostream>
 #include <thread>
 
 #include "compute_pool.hpp"
 #include "cpu_quota.hpp"
 #include "http_adapter.hpp"
 #include "job_store.hpp"
+#include "log.hpp"
 #include "metrics.hpp"
 #include "middlewares.hpp"
 #include "routes.hpp"
@@ -101,9 +101,25 @@ JobStoreOptions job_store_options(const ServeOptions& o) {
   return s;
 }
 
+// The start-up lines: where the service listens (the address a person opens, or a script reads
+// from the JSON's url) and how many analyses it runs at once.
+void log_started(const ServeOptions& o, int port, int threads) {
+  const std::string url = std::string(o.tls_cert.empty() ? "http" : "https") + "://" + o.host +
+                          ":" + std::to_string(port) + "/";
+  log_event(stdout, "info", "listening", "OrthoGait listening on " + url,
+            {{"url", url}, {"host", o.host}, {"port", port}, {"tls", !o.tls_cert.empty()}});
+  log_event(stdout, "info", "compute_threads",
+            std::to_string(threads) + " compute threads" +
+                (o.threads > 0 ? "" : " (the CPUs of the cgroup quota or the affinity mask)"),
+            {{"compute_threads", threads},
+             {"decided_by", o.threads > 0 ? "flag" : "cpu_quota"},
+             {"http_threads", o.http_threads}});
+}
+
 }  // namespace
 
 int serve(const ServeOptions& o) {
+  set_log_format(o.log_format);
   sigset_t signals = block_stop_signals();
   const int threads = o.threads > 0 ? o.threads : default_compute_threads();
   ComputePool pool(threads, o.max_queue);
@@ -111,7 +127,7 @@ int serve(const ServeOptions& o) {
   try {
     store = make_job_store(pool, job_store_options(o));
   } catch (const std::exception& e) {
-    std::cerr << "job store: " << e.what() << "\n";
+    log_event(stderr, "error", "job_store_unavailable", std::string("job store: ") + e.what());
     return 2;
   }
   JobStore& jobs = *store;
@@ -123,19 +139,17 @@ int serve(const ServeOptions& o) {
   std::string error;
   auto http = HttpServer::create(http_config(o), service_hooks(o, router, metrics), error);
   if (!http) {
-    std::cerr << error << "\n";
+    log_event(stderr, "error", "cannot_start", error);
     return 2;
   }
   const int port = http->bind();
   if (port < 0) {
-    std::cerr << "cannot listen on " << o.host << ":" << o.port << "\n";
+    log_event(stderr, "error", "cannot_listen",
+              "cannot listen on " + o.host + ":" + std::to_string(o.port),
+              {{"host", o.host}, {"port", o.port}});
     return 1;
   }
-  std::cout << "OrthoGait listening on " << (o.tls_cert.empty() ? "http" : "https") << "://"
-            << o.host << ":" << port << "/" << std::endl;
-  std::cout << threads << " compute threads"
-            << (o.threads > 0 ? "" : " (the CPUs of the cgroup quota or the affinity mask)")
-            << std::endl;
+  log_started(o, port, threads);
 
   std::thread stopper([&] {
     int sig = 0;
@@ -147,7 +161,7 @@ int serve(const ServeOptions& o) {
   const bool ok = http->run();
   if (ready) pthread_kill(stopper.native_handle(), SIGTERM);  // stopped for another reason
   stopper.join();
-  std::cerr << "OrthoGait stopped\n";
+  log_event(stderr, "info", "stopped", "OrthoGait stopped");
   return ok || !ready ? 0 : 1;
 }
 

@@ -34,6 +34,10 @@ set_tests_properties(api PROPERTIES TIMEOUT 600)
 add_test(NAME api_sigterm_under_load COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/sigterm_under_load.sh $<TARGET_FILE:orthogait>)
 set_tests_properties(api_sigterm_under_load PROPERTIES TIMEOUT 120)
 
+# Every line the server writes (start-up, requests, errors, shutdown) parses as JSON.
+add_test(NAME api_json_logs COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/json_logs.sh $<TARGET_FILE:orthogait>)
+set_tests_properties(api_json_logs PROPERTIES TIMEOUT 120)
+
 # Jobs shared through a real redis-server by two replicas, one killed mid-job.
 add_test(NAME api_redis_jobs COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/redis_jobs.sh $<TARGET_FILE:orthogait>)
 set_tests_properties(api_redis_jobs PROPERTIES TIMEOUT 300)

@@ -29,7 +29,7 @@ start_replica() {
   local pid=$!
   pids+=("$pid")
   for _ in $(seq 100); do
-    base=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/$|\1|p' "$work/$name.out")
+    base=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/.*|\1|p' "$work/$name.out")
     [ -n "$base" ] && break
     sleep 0.05
   done

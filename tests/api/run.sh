@@ -12,7 +12,7 @@ start_server() {
   PID=$!
   pids+=("$PID")
   for _ in $(seq 100); do
-    BASE=$(sed -n 's|.*listening on \(https\?://[0-9.]*:[0-9]*\)/$|\1|p' "$work/$name.out")
+    BASE=$(sed -n 's|.*listening on \(https\?://[0-9.]*:[0-9]*\)/.*|\1|p' "$work/$name.out")
     [ -n "$BASE" ] && return 0
     sleep 0.05
   done
@@ -316,12 +316,12 @@ check "metrics by route and status" grep -q 'orthogait_http_requests_total{route
 check "metrics latency histogram" grep -q 'orthogait_http_request_duration_seconds_bucket' "$work/body"
 check "metrics analyses by method" grep -q 'orthogait_analyses_total{method="local"}' "$work/body"
 # The timing fields are numbers that may read 1.65 (a duration, a time of day): not patient data.
-check "logs hold no patient data" bash -c "! grep -v '^OrthoGait' '$work/main.err' | jq -c 'del(.time, .duration_ms)' | grep -Eq '1\\.65|mass|height|angles'"
+check "logs hold no patient data" bash -c "! jq -c 'del(.time, .duration_ms)' '$work/main.err' | grep -Eq '1\\.65|mass|height|angles'"
 # One JSON log line per request on stderr, with the fields, and no body content.
-grep -v '^OrthoGait' "$work/main.err" > "$work/log.jsonl"
+cp "$work/main.err" "$work/log.jsonl"
 log_has() { jq -e -s "$@" "$work/log.jsonl" > /dev/null; }
 check "every log line is one JSON object" log_has 'length > 100 and all(type == "object")'
-check "every log line has the fields" log_has 'all(has("time") and (.request_id | type == "string") and (.method | type == "string")
+check "every request's log line has the fields" log_has 'map(select(.event == "request")) | length > 100 and all(has("time") and (.request_id | type == "string") and (.method | type == "string")
   and (.route | type == "string") and (.status | type == "number") and (.duration_ms | type == "number")
   and (.request_bytes | type == "number") and (.response_bytes | type == "number"))'
 check "the client's request id is in its log line" log_has 'any(.request_id == "client-id.42_x" and .route == "/healthz" and .status == 200)'

@@ -10,7 +10,7 @@ source "$(dirname "$0")/common.sh" "$@"
 pid=$!
 pids+=("$pid")
 for _ in $(seq 100); do grep -q listening "$work/out" && break; sleep 0.05; done
-url=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/$|\1|p' "$work/out")
+url=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/.*|\1|p' "$work/out")
 [ -n "$url" ] || { echo "FAIL: the server did not start"; exit 1; }
 echo '{"subject": {"height_m": 1.65, "mass_kg": 65}}' > "$work/default.json"
 # One analysis's time on this build (a sanitizer build is several times slower): the stop may take
