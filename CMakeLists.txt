@@ -75,7 +75,7 @@ add_library(og_api_objects OBJECT
   formats/text_table.cpp formats/trc_text.cpp
   validation/force_plate_sets.cpp validation/recordings.cpp validation/support_validation.cpp
   validation/table_derivation.cpp
-  api/json_mapping.cpp)
+  api/request_json.cpp api/response_json.cpp)
 target_link_libraries(og_api_objects PUBLIC og_core nlohmann_json::nlohmann_json)
 
 add_executable(write_validated_tables tools/write_validated_tables.cpp

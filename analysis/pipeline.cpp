@@ -114,7 +114,7 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
     c.angles = from_zero(recorded);
     c.origin.start_s = t0;
     if (k.events) {
-      const GaitEvents& e = *k.events;  // the first sample is its heel strike (json_mapping)
+      const GaitEvents& e = *k.events;  // the first sample is its heel strike (api/request_json)
       c.events = {0.0, e.toe_off_l_s - t0, e.heel_strike_l_s - t0, e.toe_off_r_s - t0,
                   k.time_s.back() - t0};
       return c;

@@ -1,6 +1,6 @@
 #pragma once
-// Request and response types of the analysis, in native units (SI inside; the JSON mapping in
-// json_mapping.cpp converts degrees and names every field with its unit).
+// Request and response types of the analysis, in native units (SI inside; api/request_json and
+// api/response_json convert degrees and name every field with its unit).
 #include <array>
 #include <chrono>
 #include <map>

@@ -12,7 +12,8 @@
 
 #include "analysis/pipeline.hpp"
 #include "analysis/summary.hpp"
-#include "api/json_mapping.hpp"
+#include "api/request_json.hpp"
+#include "api/response_json.hpp"
 #include "formats/base64.hpp"
 #include "formats/csv_export.hpp"
 #include "formats/sto_export.hpp"
@@ -196,7 +197,7 @@ int summary(const std::vector<std::string>& args) {
   try {
     for (std::size_t i = 0; i < args.size(); i += 2) {
       if (i + 1 >= args.size()) return fail({"invalid_flag", "", args[i] + " needs a value"});
-      // The ranges of subject.height_m and subject.mass_kg in a request (api/json_mapping.cpp).
+      // The ranges of subject.height_m and subject.mass_kg in a request (api/request_json.cpp).
       if (args[i] == "--height-m")
         req.subject.height_m = flag_value(args[i + 1], "subject.height_m", 0.5, 2.5);
       else if (args[i] == "--mass-kg")

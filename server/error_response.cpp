@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/json_mapping.hpp"
+#include "api/response_json.hpp"
 
 namespace og::server {
 

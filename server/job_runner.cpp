@@ -1,7 +1,7 @@
 #include "job_runner.hpp"
 
 #include "analysis/pipeline.hpp"
-#include "api/json_mapping.hpp"
+#include "api/response_json.hpp"
 #include "formats/csv_export.hpp"
 #include "formats/sto_export.hpp"
 

@@ -9,7 +9,8 @@
 
 #include "analysis/names.hpp"
 #include "analysis/pipeline.hpp"
-#include "api/json_mapping.hpp"
+#include "api/request_json.hpp"
+#include "api/response_json.hpp"
 #include "error_response.hpp"
 #include "server/embedded_openapi.hpp"
 

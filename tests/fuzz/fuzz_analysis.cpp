@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/pipeline.hpp"
-#include "api/json_mapping.hpp"
+#include "api/request_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto body = nlohmann::json::parse(data, data + size, nullptr, false);

@@ -8,7 +8,7 @@
 
 #include "analysis/default_gait.hpp"
 #include "analysis/pipeline.hpp"
-#include "api/json_mapping.hpp"
+#include "api/request_json.hpp"
 #include "formats/base64.hpp"
 
 namespace og::test {

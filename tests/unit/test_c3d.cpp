@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "analysis/default_gait.hpp"
+#include "api/response_json.hpp"
 #include "c3d_writer.hpp"
 #include "formats/c3d_file.hpp"
 #include "formats/c3d_input.hpp"

@@ -7,7 +7,8 @@
 #include <cmath>
 
 #include "analysis/pipeline.hpp"
-#include "api/json_mapping.hpp"
+#include "api/request_json.hpp"
+#include "api/response_json.hpp"
 #include "request_helpers.hpp"
 #include "validation/force_plate_sets.hpp"
 

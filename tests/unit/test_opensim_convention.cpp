@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "analysis/pipeline.hpp"
-#include "api/json_mapping.hpp"
+#include "api/response_json.hpp"
 #include "request_helpers.hpp"
 
 namespace {

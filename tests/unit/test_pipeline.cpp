@@ -8,7 +8,8 @@
 
 #include "analysis/default_gait.hpp"
 #include "analysis/pipeline.hpp"
-#include "api/json_mapping.hpp"
+#include "api/request_json.hpp"
+#include "api/response_json.hpp"
 #include "core/vec2.hpp"
 
 namespace {

@@ -12,7 +12,7 @@
 
 #include "analysis/default_gait.hpp"
 #include "analysis/pipeline.hpp"
-#include "api/json_mapping.hpp"
+#include "api/response_json.hpp"
 #include "formats/grf_text.hpp"
 #include "request_helpers.hpp"
 

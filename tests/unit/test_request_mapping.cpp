@@ -1,7 +1,8 @@
 // Bad requests get an error naming the field; good ones map to native types.
 #include <gtest/gtest.h>
 
-#include "api/json_mapping.hpp"
+#include "api/request_json.hpp"
+#include "api/response_json.hpp"
 
 namespace {
 

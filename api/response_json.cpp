@@ -1,0 +1,628 @@
+#include "response_json.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "analysis/default_gait.hpp"
+#include "analysis/moment_uncertainty.hpp"
+#include "analysis/names.hpp"
+#include "analysis/validated_tables.hpp"
+#include "core/anthropometry.hpp"
+#include "core/model.hpp"
+#include "core/moment_fit.hpp"
+#include "core/vec2.hpp"
+
+namespace og::api {
+namespace {
+
+using nlohmann::json;
+
+json series_or_null(const std::vector<double>& v, double scale = 1.0) {
+  json a = json::array();
+  for (double x : v) a.push_back(std::isfinite(x) ? json(x * scale) : json(nullptr));
+  return a;
+}
+
+json force_json(const ForceSeries& f, double bw) {
+  return {{"fx_n", series_or_null(f.fx_n)},
+          {"fy_n", series_or_null(f.fy_n)},
+          {"fx_bw", series_or_null(f.fx_n, 1 / bw)},
+          {"fy_bw", series_or_null(f.fy_n, 1 / bw)},
+          {"cop_x_m", series_or_null(f.cop_rel_ankle_x_m)}};
+}
+
+// Which foot each loaded interval of a force plate went to.
+json plates_json(const std::vector<PlateAssignment>& plates) {
+  json out = json::array();
+  for (const auto& p : plates)
+    out.push_back({{"plate", p.plate},
+                   {"foot", p.foot ? (*p.foot == Side::kRight ? "right" : "left") : "none"},
+                   {"decided_by", p.decided_by},
+                   {"start_s", p.start_s},
+                   {"end_s", p.end_s},
+                   {"mean_distance_from_foot_m", p.mean_distance_m}});
+  return out;
+}
+
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json interval_json(const KInterval& i) { return {finite_or_null(i.lo), finite_or_null(i.hi)}; }
+
+std::string verdict_code(Verdict v) {
+  switch (v) {
+    case Verdict::kIdentifiable:
+      return "identifiable";
+    case Verdict::kNoBenefit:
+      return "no_benefit";
+    case Verdict::kAtBound:
+      return "at_bound";
+    case Verdict::kMechanicalStop:
+      return "mechanical_stop";
+    case Verdict::kFlatOptimum:
+      return "flat_optimum";
+    case Verdict::kUncertainMoments:
+      return "uncertain_moments";
+  }
+  return "?";
+}
+
+std::string verdict_reason(const AnalysisResult& r) {
+  const StiffnessStudy& st = r.stiffness;
+  const auto k = [](double v) {
+    std::ostringstream o;
+    o << std::setprecision(3) << v;
+    return std::isfinite(v) ? o.str() : std::string("infinity");
+  };
+  switch (r.verdict) {
+    case Verdict::kIdentifiable:
+      return "J rises 1 % within " + k(st.within_1pct.lo) + "-" + k(st.within_1pct.hi) +
+             " N m/rad and the moments' uncertainty moves K* within " +
+             k(r.k_interval_from_moments.lo) + "-" + k(r.k_interval_from_moments.hi) +
+             " N m/rad: both within a factor of 2 of K*";
+    case Verdict::kNoBenefit:
+      return "J is lowest without the orthosis: no stiffness of this element reduces the effort";
+    case Verdict::kAtBound:
+      return "the optimum lies on the search bound you set; the data's own optimum is beyond it";
+    case Verdict::kMechanicalStop:
+      return "the best element deflects at most " + k(deg(st.max_deflection_rad)) +
+             " deg over the cycle: the design is a mechanical stop at " +
+             k(deg(st.rest_angle_rad)) +
+             " deg, and its K only reflects how abruptly the gait "
+             "meets that angle";
+    case Verdict::kFlatOptimum:
+      return "J stays within 1 % of its minimum from " + k(st.within_1pct.lo) + " to " +
+             k(st.within_1pct.hi) +
+             " N m/rad, wider than a factor of 2 around K* = " + k(st.k_opt_nm_per_rad) +
+             ": the gait does not determine K";
+    case Verdict::kUncertainMoments:
+      return "the moments' validated uncertainty moves K* from " + k(r.k_interval_from_moments.lo) +
+             " to " + k(r.k_interval_from_moments.hi) +
+             " N m/rad, wider than a factor of 2 around K*";
+  }
+  return "";
+}
+
+json quasi_stiffness_json(const StanceQuasiStiffness& q, double stride_s, double mass_kg) {
+  const auto phase = [&](const QuasiStiffness& p) -> json {
+    if (!p.valid) return nullptr;
+    return {{"k_nm_per_rad", p.k_nm_per_rad},
+            {"k_nm_per_deg", p.k_nm_per_rad * kPi / 180},
+            {"k_nm_per_rad_per_kg", p.k_nm_per_rad / mass_kg},
+            {"r_squared", p.r_squared},
+            {"start_pct", 100 * p.start_s / stride_s},
+            {"end_pct", 100 * p.end_s / stride_s},
+            {"samples", p.samples}};
+  };
+  return {{"controlled_plantarflexion", phase(q.controlled_plantarflexion)},
+          {"controlled_dorsiflexion", phase(q.controlled_dorsiflexion)},
+          {"push_off", phase(q.push_off)}};
+}
+
+json rest_angle_map_json(const RestAngleMap& m, double slope) {
+  json rest = json::array(), j = json::array();
+  for (double v : m.rest_rad) rest.push_back(deg(v));
+  for (const auto& row : m.j_nm_s) j.push_back(row);
+  return {{"rest_angle_deg", rest},
+          {"k_nm_per_rad", m.k_nm_per_rad},
+          {"j_nm_s", j},
+          {"k_star_nm_per_rad", m.k_star_nm_per_rad},
+          {"j_star_nm_s", m.j_star_nm_s},
+          {"dk_star_drest_nm_per_rad_per_deg", slope * kPi / 180}};
+}
+
+json ankle_quasi_stiffness_json(const AnalysisResult& r) {
+  json q = quasi_stiffness_json(r.quasi_stiffness[0], r.events.stride_time_s, r.body_mass_kg);
+  q["side"] = "right";
+  q["left"] = quasi_stiffness_json(r.quasi_stiffness[1], r.events.stride_time_s, r.body_mass_kg);
+  q["method"] =
+      "slope of the least-squares line of ankle moment against ankle angle (after Shamaei, "
+      "Sawicki and Dollar 2013): controlled plantarflexion from heel strike to the loading "
+      "response's largest plantarflexion, controlled dorsiflexion from there to the stance's "
+      "largest dorsiflexion, push-off from there until the moment falls below 10 % of its "
+      "peak";
+  q["regression_prediction"] = nullptr;
+  q["regression_note"] =
+      "Shamaei et al.'s regression on weight, height and speed is not computed: its "
+      "coefficients are not in the sources this service was built from";
+  return q;
+}
+
+// The fast path's J against a full refit of the moments at a few K.
+json refit_json(const std::vector<AnalysisResult::Refit>& refit) {
+  json rows = json::array();
+  double worst = 0;
+  for (const auto& x : refit) {
+    const double diff = 100 * (x.j_refit_nm_s - x.j_fast_nm_s) / x.j_fast_nm_s;
+    worst = std::max(worst, std::abs(diff));
+    json per_joint = json::object();
+    for (int j = 0; j < kJointCount; ++j) per_joint[kJointNames[j]] = x.j_refit_per_joint_nm_s[j];
+    rows.push_back({{"k_nm_per_rad", x.k_nm_per_rad},
+                    {"j_fast_nm_s", x.j_fast_nm_s},
+                    {"j_refit_nm_s", x.j_refit_nm_s},
+                    {"j_refit_per_joint_nm_s", per_joint},
+                    {"difference_pct", diff}});
+  }
+  return {{"points", rows}, {"max_abs_difference_pct", worst}};
+}
+
+json reference_ranges_json() {
+  return {{"commercial_afo",
+           {{"range", {0.58, 3.66}},
+            {"source",
+             "13 carbon-composite AFOs, sagittal plane (Shuman and Russell Esposito 2021, J "
+             "Biomech Eng 144:011004)"}}},
+          {"passive_ankle",
+           {{"range", {0.1, 0.3}},
+            {"source",
+             "passive ankle stiffness the source paper compares its K with (its reference: "
+             "Nomura et al., EMBC 2016)"}}}};
+}
+
+const char* angle_zero_note(const AnalysisResult& r, bool ankle) {
+  if (!ankle) return "the request's (or the default gait's) clinical joint angle: flexion +";
+  if (r.default_gait)
+    return "Winter's published ankle angle (Appendix A.4, heel-MT5 against fibula-malleolus), "
+           "frame by frame; the model's foot - shank differs from it by "
+           "ankle_angle_offset_deg on average";
+  return "the request's ankle angle (foot - shank), dorsiflexion +";
+}
+
+json stiffness_json(const AnalysisResult& r) {
+  const StiffnessStudy& st = r.stiffness;
+  const StiffnessOptions& so = r.stiffness_options;
+  const JointKind joint = so.element.joint;
+  json per_joint = json::object(), per_joint0 = json::object();
+  for (int j = 0; j < kJointCount; ++j) {
+    per_joint[kJointNames[j]] = st.j_per_joint_at_opt[j];
+    per_joint0[kJointNames[j]] = st.j_per_joint_without[j];
+  }
+  const auto optional_number = [](const std::optional<double>& v) {
+    return v ? json(*v) : json(nullptr);
+  };
+  const char* at_bound[] = {nullptr, "lower", "upper"};
+  const bool ankle = joint == JointKind::kAnkle;
+  json stiffness = {
+      {"joint", orthosis_joint_name(joint)},
+      {"recommended_k_nm_per_rad", st.k_opt_nm_per_rad},
+      {"recommended_k_nm_per_deg", st.k_opt_nm_per_rad * kPi / 180},
+      {"recommended_k_nm_per_rad_per_kg", st.k_opt_nm_per_rad / r.body_mass_kg},
+      {"design",
+       st.mechanical_stop ? "mechanical_stop" : (st.k_opt_nm_per_rad > 0 ? "spring" : "none")},
+      {"j_min_nm_s", st.j_min_nm_s},
+      {"j_without_orthosis_nm_s", st.j_without_nm_s},
+      {"reduction_pct",
+       st.j_without_nm_s > 0 ? 100 * (1 - st.j_min_nm_s / st.j_without_nm_s) : 0.0},
+      {"at_bound", at_bound[static_cast<int>(st.at_bound)]
+                       ? json(at_bound[static_cast<int>(st.at_bound)])
+                       : json(nullptr)},
+      {"search_k_nm_per_rad",
+       {optional_number(so.k_min_nm_per_rad), optional_number(so.k_max_nm_per_rad)}},
+      {"within_1pct_k_nm_per_rad", interval_json(st.within_1pct)},
+      {"within_5pct_k_nm_per_rad", interval_json(st.within_5pct)},
+      {"interval_nm_per_rad", interval_json(r.k_interval_from_moments)},
+      {"interval_method",
+       "K* when the moments carry Winter's measured residual patterns (model - force plate, each "
+       "normalised per phase), shifted around the cycle in 5 % steps, both signs, scaled to this "
+       "request's per-phase uncertainty (moments.uncertainty_nm_per_kg)"},
+      {"identifiable", r.verdict == Verdict::kIdentifiable},
+      {"verdict", verdict_code(r.verdict)},
+      {"identifiable_reason", verdict_reason(r)},
+      {"max_deflection_deg", deg(st.max_deflection_rad)},
+      {"j_per_joint_nm_s", per_joint},
+      {"j_per_joint_without_orthosis_nm_s", per_joint0},
+      {"rest_angle_deg", deg(st.rest_angle_rad)},
+      {"rest_angle_optimized", so.optimise_rest_angle},
+      {"angle_zero", angle_zero_note(r, ankle)},
+      {"ankle_angle_offset_deg", deg(r.ankle_angle_offset_rad)},
+      {"rest_angle_map", rest_angle_map_json(st.rest_map, st.dk_drest_nm_per_rad2)},
+      {"engagement", engagement_name(so.element.engagement, joint)},
+      {"side", spring_side_name(so.element.side)},
+      {"reference_ranges_nm_per_deg", reference_ranges_json()},
+      {"method",
+       "exact minimiser: J(K) is convex piecewise linear in K for prescribed kinematics "
+       "(weighted median), over K >= 0 unless the request bounds it; rest angle, when optimised: "
+       "grid + golden section"},
+      {"curve", {{"k_nm_per_rad", st.k_nm_per_rad}, {"j_nm_s", st.j_nm_s}}}};
+  if (st.mechanical_stop)
+    stiffness["stop"] = {{"angle_deg", deg(st.rest_angle_rad)},
+                         {"max_deflection_deg", deg(st.max_deflection_rad)}};
+  if (ankle) stiffness["quasi_stiffness"] = ankle_quasi_stiffness_json(r);
+  if (!r.refit.empty()) stiffness["refit"] = refit_json(r.refit);
+  return stiffness;
+}
+
+// Suspicious input, and the limits of the method that the answer must carry with it.
+json warnings_json(const AnalysisResult& r) {
+  json w = json::array();
+  for (const auto& x : r.warnings)
+    w.push_back({{"code", x.code}, {"message", x.message}, {"field", x.field}});
+  const auto add = [&](const char* code, const std::string& message, const char* field) {
+    w.push_back({{"code", code}, {"message", message}, {"field", field}});
+  };
+  if (r.stiffness.at_bound == KBound::kUpper)
+    add("k_at_bound",
+        "the optimum lies on k_max_nm_per_rad: remove the bound to see the data's own",
+        "options.stiffness.k_max_nm_per_rad");
+  if (r.stiffness.at_bound == KBound::kLower)
+    add("k_at_bound",
+        "the optimum lies on k_min_nm_per_rad: remove the bound to see the data's own",
+        "options.stiffness.k_min_nm_per_rad");
+  if (r.verdict != Verdict::kIdentifiable)
+    add("k_not_identifiable", verdict_reason(r), "stiffness");
+  if (r.default_gait)
+    add("default_gait",
+        "no kinematics were given: the result is Winter's normal gait scaled to the subject's "
+        "height and mass, not the subject's own gait",
+        "kinematics");
+  return w;
+}
+
+json events_json(const AnalysisResult& r) {
+  json events = {{"heel_strike_r_s", r.events.heel_strike_r_s},
+                 {"toe_off_l_s", r.events.toe_off_l_s},
+                 {"heel_strike_l_s", r.events.heel_strike_l_s},
+                 {"toe_off_r_s", r.events.toe_off_r_s},
+                 {"stride_time_s", r.events.stride_time_s}};
+  const EventsSource events_source = r.stride.events;
+  events["source"] = events_source == EventsSource::kGiven      ? "given"
+                     : events_source == EventsSource::kDetected ? "detected"
+                                                                : "default_gait";
+  events["stride_start_s"] = r.stride.start_s;
+  if (r.stride.index) {
+    events["stride_index"] = *r.stride.index;
+    events["complete_strides"] = r.stride.complete_strides;
+  }
+  if (events_source == EventsSource::kDetected)
+    events["note"] =
+        "detected from the kinematics (Zeni et al. 2008: heel strike at the heel's most forward "
+        "position relative to the hip, toe-off at the toe's most backward); on Winter's gait the "
+        "heel strikes come 0.04 s before his force plate's, the toe-offs within 0.01 s";
+  return events;
+}
+
+json phases_json(const AnalysisResult& r) {
+  json phases = json::array();
+  for (const auto& p : r.phases) {
+    const bool ds = p.kind == PhaseKind::kDoubleSupport;
+    phases.push_back({{"name", ds ? "double_support" : "single_support"},
+                      {"start_pct", p.start_pct},
+                      {"end_pct", p.end_pct},
+                      {ds ? "leading" : "stance", p.leading == Side::kRight ? "right" : "left"}});
+  }
+  return phases;
+}
+
+// Per joint of each leg (ankle, knee, hip), the table's figure for each source and phase.
+json uncertainty_by_phase_json(Preset model) {
+  const UncertaintyTable& table = validated_uncertainty(model);
+  const char* joints[3] = {"ankle", "knee", "hip"};
+  const char* sources[2] = {"kinematics_only", "bottom_up"};
+  const char* phase_names[3] = {"single_support", "double_support", "swing"};
+  json by_phase;
+  for (int src = 0; src < 2; ++src)
+    for (int ph = 0; ph < 3; ++ph)
+      for (int j = 0; j < 3; ++j)
+        by_phase[sources[src]][phase_names[ph]][joints[j]] = table[src][ph][j];
+  const PhaseRms& without = validated_tables().patterns[static_cast<int>(model)].without_cop_prior;
+  for (int ph = 0; ph < 3; ++ph)
+    for (int j = 0; j < 3; ++j)
+      by_phase["kinematics_only_without_cop_prior"][phase_names[ph]][joints[j]] = without[ph][j];
+  return by_phase;
+}
+
+json moments_json(const AnalysisResult& r) {
+  json id, id_kg, source, stance, per_sample;
+  for (int j = 0; j < kJointCount; ++j) {
+    id[kJointNames[j]] = series_or_null(r.moments_nm[j]);
+    id_kg[kJointNames[j]] = series_or_null(r.moments_nm[j], 1 / r.body_mass_kg);
+    json a = json::array();
+    for (const auto& u : r.moment_uncertainty_nm_per_kg) a.push_back(u[j]);
+    per_sample[kJointNames[j]] = a;
+  }
+  for (int side = 0; side < 2; ++side) {
+    json s = json::array();
+    for (bool b : r.bottom_up[side]) s.push_back(b ? "measured_grf" : "kinematics_only");
+    source[side == 0 ? "right_leg" : "left_leg"] = s;
+  }
+  const char* stance_joints[3] = {"ankle", "knee", "hip"};
+  for (int j = 0; j < 3; ++j) stance[stance_joints[j]] = r.stance_uncertainty_nm_per_kg[j];
+  return {{"inverse_dynamics", id},
+          {"inverse_dynamics_nm_per_kg", id_kg},
+          {"source", source},
+          {"uncertainty_nm_per_kg", per_sample},
+          {"uncertainty_by_phase_nm_per_kg", uncertainty_by_phase_json(r.model)},
+          {"kinematics_only_stance_rms_error_nm_per_kg", stance},
+          {"note",
+           "uncertainty_nm_per_kg: per sample, the RMS error of this kind of moment (kinematics "
+           "only, or bottom-up where that leg's force plate was given) in that leg's phase, the "
+           "worst leg on the recordings with the lab's own inverse dynamics (Winter's subject, a "
+           "typically developing child: `orthogait validate`); for a leg whose foot never lands "
+           "flat (warning foot_never_flat) its stance takes the larger of that and "
+           "kinematics_only_without_cop_prior; "
+           "kinematics_only_stance_rms_error_nm_per_kg: its RMS over both legs' stance in this "
+           "request."}};
+}
+
+json kinematics_json(const AnalysisResult& r) {
+  json reference_angles;
+  for (int s = 0; s < kSegmentCount; ++s) {
+    json a = json::array();
+    for (double v : r.reference_angle_rad[s]) a.push_back(deg(v));
+    reference_angles[kSegmentNames[s]] = a;
+  }
+  json k = {{"reference", reference_angles}};
+  if (!r.stride.ignored_columns.empty()) k["ignored_columns"] = r.stride.ignored_columns;
+  if (!r.stride.lab_axes.empty()) k["lab_axes"] = r.stride.lab_axes;
+  if (!r.stride.convention_used.empty()) {
+    k["convention_used"] = r.stride.convention_used;
+    k["convention_decided_by"] = r.stride.convention_decided_by;
+    k["convention_evidence"] = r.stride.convention_evidence;
+  }
+  return k;
+}
+
+json fitted_moments_json(const FitResult& f, double mass_kg, bool per_kg) {
+  json m;
+  for (int j = 0; j < kJointCount; ++j) {
+    json a = json::array();
+    for (const auto& s : f.samples) a.push_back(per_kg ? s.moment_nm[j] / mass_kg : s.moment_nm[j]);
+    m[kJointNames[j]] = a;
+  }
+  return m;
+}
+
+json simulated_angles_json(const FitResult& f) {
+  json sim;
+  for (int s = 0; s < kSegmentCount; ++s) {
+    json a = json::array();
+    for (const auto& smp : f.samples)
+      a.push_back(std::isfinite(smp.q_sim[s]) ? json(deg(smp.q_sim[s])) : json(nullptr));
+    sim[kSegmentNames[s]] = a;
+  }
+  return sim;
+}
+
+json tracking_json(const FitResult& f) {
+  json per_segment;
+  for (int s = 0; s < kSegmentCount; ++s)
+    if (std::isfinite(f.rms_angle_deg_per_segment[s]))
+      per_segment[kSegmentNames[s]] = {{"rms_angle_deg", f.rms_angle_deg_per_segment[s]},
+                                       {"rms_velocity_deg_s", f.rms_velocity_deg_s_per_segment[s]}};
+  return {{"rms_angle_deg", f.rms_angle_deg},
+          {"rms_velocity_deg_s", f.rms_velocity_deg_s},
+          {"per_segment", per_segment},
+          {"max_constraint_drift_m", f.max_constraint_drift_m},
+          {"note", "forward simulation from each sample to the next with the fitted moments"}};
+}
+
+json fitted_grf_json(const FitResult& f, double bw) {
+  ForceSeries fr, fl, ft;
+  for (const auto& s : f.samples)
+    for (auto [series, v] :
+         {std::pair{&fr, s.grf_n[0]}, std::pair{&fl, s.grf_n[1]}, std::pair{&ft, s.total_grf_n}}) {
+      series->fx_n.push_back(v.x());
+      series->fy_n.push_back(v.y());
+    }
+  const auto forces = [bw](const ForceSeries& s) {
+    return json{{"fx_n", series_or_null(s.fx_n)},
+                {"fy_n", series_or_null(s.fy_n)},
+                {"fx_bw", series_or_null(s.fx_n, 1 / bw)},
+                {"fy_bw", series_or_null(s.fy_n, 1 / bw)}};
+  };
+  return {{"right", forces(fr)},
+          {"left", forces(fl)},
+          {"total", forces(ft)},
+          {"note",
+           "from the fitted forward simulation: the trailing foot's force is the Lagrange "
+           "multiplier of eq. 14"}};
+}
+
+json fit_json(const AnalysisResult& r) {
+  json fit = {{"method", fit_method_name(r.fit_options.method)},
+              {"deadline_hit", r.deadline_hit},
+              {"evaluation_cap_hit", r.evaluation_cap_hit}};
+  if (!r.fit) return fit;
+  fit["evaluations"] = r.fit->evaluations;
+  fit["wall_time_ms"] = r.fit->wall_time_ms;
+  fit["converged"] = r.fit->converged;
+  fit["seed"] = r.fit_options.seed;
+  fit["ga_algorithm"] = global_name(r.fit_options.global);
+  fit["local_algorithm"] = local_name(r.fit_options.local);
+  fit["step_s"] = r.fit_options.step_s;
+  fit["effort_weight"] = r.fit_options.effort_weight;
+  fit["max_evaluations"] = r.fit_options.max_evaluations;
+  return fit;
+}
+
+json model_json(const AnalysisResult& r) {
+  json model = {{"preset", preset_name(r.model)},
+                {"double_support", split_name(r.double_support)},
+                {"subject", {{"height_m", r.height_m}, {"mass_kg", r.body_mass_kg}}},
+                {"kinematics", r.default_gait ? "winter_default_gait" : "request"},
+                {"segment_lengths", r.segments_follow_markers ? "markers" : "rigid"}};
+  if (r.hat_com) {
+    model["hat_com_calibration"] = {
+        {"method",
+         "cop_on_foot: the HAT's fore-aft COM that keeps the predicted single-support "
+         "CoP between heel and toe"},
+        {"offset_x_m", r.hat_com->offset_x_m},
+        {"cop_excursion_rms_before_m", r.hat_com->excursion_rms_before_m},
+        {"cop_excursion_rms_after_m", r.hat_com->excursion_rms_after_m}};
+  }
+  model["residual_reduction"] =
+      r.hat_correction
+          ? json{{"method",
+                  "cop_prior: the HAT's fore-aft acceleration corrected so that each "
+                  "single-support CoP agrees with a typical roll-over (heel at heel strike, a "
+                  "quarter of the way to the toe at foot flat, the toe at the other heel "
+                  "strike; never under a heel raised more than 1 cm, as in toe walking), "
+                  "weighted by their uncertainties (0.03 m, 1 m/s^2); in double "
+                  "support, the body's CoP "
+                  "with a linear load handover between the trailing toe and the leading foot's "
+                  "prior CoP (share uncertainty 0.1), which the foot-contact split holds"},
+                 {"hat_acceleration_correction_rms_m_s2", r.hat_correction->rms_m_s2},
+                 {"cop_shift_rms_m", r.hat_correction->cop_shift_rms_m}}
+          : json{{"method", "none"}};
+  return model;
+}
+
+json winter_reference_json(const ReferenceOut& ref) {
+  return {
+      {"source", "Winter (2009) Appendix A, one subject (56.7 kg), right side measured"},
+      {"moments_nm_per_kg",
+       {{"ankle_r", series_or_null(ref.moments_nm_per_kg[0])},
+        {"knee_r", series_or_null(ref.moments_nm_per_kg[1])},
+        {"hip_r", series_or_null(ref.moments_nm_per_kg[2])}}},
+      {"grf_right_bw",
+       {{"fx", series_or_null(ref.grf_right_fx_bw)}, {"fy", series_or_null(ref.grf_right_fy_bw)}}},
+      {"cop_right_x_m", series_or_null(ref.cop_right_rel_ankle_x_m)}};
+}
+
+json units_json() {
+  return {{"angles", "deg"},
+          {"moments",
+           "net internal joint moment: ankle plantarflexor +, knee extensor +, hip extensor +; N m "
+           "(_nm_per_kg: divided by body mass)"},
+          {"grf", "ground on foot, N (_bw: body weights); x forward, y up"},
+          {"cop_x_m",
+           "m, centre of pressure forward of that foot's ankle joint centre (null: foot unloaded)"},
+          {"time_s", "s from the right heel strike"},
+          {"percent_gait_cycle", "% of the stride, 0 = right heel strike"}};
+}
+
+}  // namespace
+
+// The response, section by section (README: the response).
+json to_json(const AnalysisResult& r) {
+  const double bw = r.body_mass_kg * kGravity;
+  json out;
+  out["percent_gait_cycle"] = r.percent_gait_cycle;
+  out["time_s"] = r.time_s;
+  out["events"] = events_json(r);
+  out["phases"] = phases_json(r);
+  out["moments"] = moments_json(r);
+  out["kinematics"] = kinematics_json(r);
+  if (r.fit) {
+    out["moments"]["fitted"] = fitted_moments_json(*r.fit, r.body_mass_kg, false);
+    out["moments"]["fitted_nm_per_kg"] = fitted_moments_json(*r.fit, r.body_mass_kg, true);
+    out["kinematics"]["simulated"] = simulated_angles_json(*r.fit);
+    out["kinematics"]["tracking"] = tracking_json(*r.fit);
+    out["grf_fitted"] = fitted_grf_json(*r.fit, bw);
+  }
+  out["fit"] = fit_json(r);
+  out["stiffness"] = stiffness_json(r);
+  out["warnings"] = warnings_json(r);
+  out["grf"] = {{"right", force_json(r.grf_right, bw)},
+                {"left", force_json(r.grf_left, bw)},
+                {"total", force_json(r.grf_total, bw)}};
+  if (!r.plates.empty()) out["grf"]["plates"] = plates_json(r.plates);
+  out["model"] = model_json(r);
+  if (r.reference) out["reference"] = winter_reference_json(*r.reference);
+  out["units"] = units_json();
+  return out;
+}
+
+json to_json(const std::vector<ValidationFigure>& figures,
+             const std::vector<SupportFigure>& support) {
+  json support_rows = json::array();
+  for (const auto& f : support)
+    support_rows.push_back({{"data_set", f.data_set},
+                            {"model", f.model},
+                            {"split", f.split},
+                            {"residual_reduction", f.residual_reduction},
+                            {"interval", f.interval},
+                            {"quantity", f.quantity},
+                            {"value", std::isfinite(f.value) ? json(f.value) : json(nullptr)},
+                            {"unit", f.unit},
+                            {"samples", f.samples}});
+  json rows = json::array();
+  for (const auto& f : figures)
+    rows.push_back({{"model", f.model},
+                    {"method", f.method},
+                    {"interval", f.interval},
+                    {"quantity", f.quantity},
+                    {"rms", f.rms},
+                    {"unit", f.unit},
+                    {"samples", f.samples}});
+  return {{"source",
+           "Winter (2009) Appendix A, subject 1.62 m / 56.7 kg, segment lengths from his markers, "
+           "6 Hz cutoff; left side = right shifted half a stride"},
+          {"figures", rows},
+          {"support_source",
+           "every recording with force plates: Winter (2009) Appendix A (right foot), Winter "
+           "(1991) group mean (both feet), a typically developing child (Falisse et al. 2020, "
+           "both feet and the lab's inverse dynamics)"},
+          {"support", support_rows}};
+}
+
+json reference_json() {
+  const DefaultGait& g = default_gait();
+  json angles, marker_lengths;
+  for (int s = 0; s < kSegmentCount; ++s) {
+    json a = json::array();
+    for (double v : g.angles.angle_rad[s]) a.push_back(deg(v));
+    angles[kSegmentNames[s]] = a;
+    if (!g.angles.marker_length_m[s].empty())
+      marker_lengths[kSegmentNames[s]] = g.angles.marker_length_m[s];
+  }
+  const double bw = g.mass_kg * kGravity;
+  json pct = json::array();
+  for (double t : g.angles.time_s) pct.push_back(100 * t / g.events.stride_time_s);
+  return {
+      {"source",
+       "Winter (2009) Appendix A, frames 28-97 (one stride from right heel contact); "
+       "left side = right side shifted by half a stride"},
+      {"subject", {{"height_m", g.height_m}, {"mass_kg", g.mass_kg}}},
+      {"time_s", g.angles.time_s},
+      {"percent_gait_cycle", pct},
+      {"events",
+       {{"heel_strike_r_s", g.events.heel_strike_r_s},
+        {"toe_off_l_s", g.events.toe_off_l_s},
+        {"heel_strike_l_s", g.events.heel_strike_l_s},
+        {"toe_off_r_s", g.events.toe_off_r_s},
+        {"stride_time_s", g.events.stride_time_s}}},
+      {"segment_angles_deg", angles},
+      {"hip_position_m", {{"x", g.angles.hip_x_m}, {"y", g.angles.hip_y_m}}},
+      {"left_hip_position_m", {{"x", g.angles.hip_l_x_m}, {"y", g.angles.hip_l_y_m}}},
+      {"marker_lengths_m", marker_lengths},
+      {"moments_nm_per_kg",
+       {{"ankle_r", series_or_null(g.ref_moment_nm[0], 1 / g.mass_kg)},
+        {"knee_r", series_or_null(g.ref_moment_nm[1], 1 / g.mass_kg)},
+        {"hip_r", series_or_null(g.ref_moment_nm[2], 1 / g.mass_kg)}}},
+      {"grf_right_bw",
+       {{"fx", series_or_null(g.ref_fx_n, 1 / bw)}, {"fy", series_or_null(g.ref_fy_n, 1 / bw)}}},
+      {"cop_right_x_m", series_or_null(g.ref_cop_x_m)},
+      {"units",
+       {{"moments", "ankle plantarflexor +, knee and hip extensor +; N m/kg"},
+        {"grf", "ground on the right foot, body weights"},
+        {"cop_right_x_m", "m, forward of the right ankle"}}}};
+}
+
+json error_json(const RequestError& e) {
+  return {{"error", {{"code", e.code}, {"message", e.what()}, {"field", e.field}}}};
+}
+
+}  // namespace og::api
