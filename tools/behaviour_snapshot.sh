@@ -109,7 +109,7 @@ if [ -x "$bindir/orthogait-serve" ] && command -v curl > /dev/null; then
   trap 'kill "$pid" 2> /dev/null || true; rm -rf "$work"' EXIT
   base=""
   for _ in $(seq 100); do
-    base=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/$|\1|p' "$work/serve.out")
+    base=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/.*|\1|p' "$work/serve.out")
     [ -n "$base" ] && break
     sleep 0.05
   done
