@@ -1,5 +1,5 @@
 #pragma once
-// A short human summary of an analysis (the README's main command prints it).
+// A short human summary of an analysis (`orthogait summary` prints it).
 #include <string>
 
 #include "types.hpp"

@@ -515,7 +515,7 @@ json units_json() {
 
 }  // namespace
 
-// The response, section by section (README: the response).
+// The response, section by section (server/openapi.json describes every field).
 json to_json(const AnalysisResult& r) {
   const double bw = r.body_mass_kg * kGravity;
   json out;
