@@ -362,6 +362,7 @@ KinematicsInput parse_kinematics_c3d(const json& j, std::optional<C3dTrial>& tri
   KinematicsInput k = kinematics_from_markers(m.markers, true, field).kinematics;
   k.ignored_columns = std::move(m.ignored_labels);
   k.lab_axes = m.axes.text();
+  k.warnings.insert(k.warnings.end(), m.warnings.begin(), m.warnings.end());
   trial = C3dTrial{std::move(file), m.axes};
   return k;
 }
@@ -432,8 +433,26 @@ GrfInput parse_grf_side(const json& j, const std::string& path) {
   return g;
 }
 
+// grf.plate_to_foot: which plate is whose (none: not used).
+std::map<std::string, std::optional<Side>> parse_plate_to_foot(const json& g) {
+  std::map<std::string, std::optional<Side>> out;
+  if (!g.contains("plate_to_foot")) return out;
+  const json& m = object_at(g["plate_to_foot"], "grf.plate_to_foot");
+  for (const auto& [plate, foot] : m.items()) {
+    const std::string field = join("grf.plate_to_foot", plate);
+    const std::string f = text(foot, field);
+    if (f != "right" && f != "left" && f != "none")
+      fail(field, quoted(field) + " must be right, left or none");
+    out[plate] = f == "none"    ? std::nullopt
+                 : f == "right" ? std::optional<Side>(Side::kRight)
+                                : std::optional<Side>(Side::kLeft);
+  }
+  return out;
+}
+
 // A force-plate file: OpenSim external loads (formats/grf_text), or the plates of the kinematics'
-// C3D file (formats/c3d_input); and optionally which plate is whose.
+// C3D file (formats/c3d_input: only the plates mapped to a foot need to be readable); and
+// optionally which plate is whose.
 PlateGrfInput parse_grf_file(const json& g, const std::optional<C3dTrial>& c3d) {
   const std::string format = text(g["format"], "grf.format");
   PlateGrfInput p;
@@ -447,7 +466,10 @@ PlateGrfInput parse_grf_file(const json& g, const std::optional<C3dTrial>& c3d) 
       fail("grf.format",
            "grf.format c3d takes the force plates of the kinematics' C3D file: give "
            "kinematics.format c3d with kinematics.data_base64");
-    p = plates_from_c3d(c3d->file, c3d->axes, "kinematics.data_base64");
+    std::set<std::string> unused;
+    for (const auto& [plate, foot] : parse_plate_to_foot(g))
+      if (!foot) unused.insert(plate);
+    p = plates_from_c3d(c3d->file, c3d->axes, "kinematics.data_base64", unused);
   } else {
     only_keys(g, "grf", {"format", "text", "plate_to_foot"});
     if (format != "mot" && format != "sto")
@@ -458,18 +480,7 @@ PlateGrfInput parse_grf_file(const json& g, const std::optional<C3dTrial>& c3d) 
            "missing_field");
     p = parse_grf_mot(text(g["text"], "grf.text"));
   }
-  if (g.contains("plate_to_foot")) {
-    const json& m = object_at(g["plate_to_foot"], "grf.plate_to_foot");
-    for (const auto& [plate, foot] : m.items()) {
-      const std::string field = join("grf.plate_to_foot", plate);
-      const std::string f = text(foot, field);
-      if (f != "right" && f != "left" && f != "none")
-        fail(field, quoted(field) + " must be right, left or none");
-      p.plate_to_foot[plate] = f == "none"    ? std::nullopt
-                               : f == "right" ? std::optional<Side>(Side::kRight)
-                                              : std::optional<Side>(Side::kLeft);
-    }
-  }
+  p.plate_to_foot = parse_plate_to_foot(g);
   return p;
 }
 

@@ -1,9 +1,11 @@
 #include "c3d_file.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include "analysis/types.hpp"
 
@@ -76,10 +78,11 @@ class Bytes {
 std::string at(std::size_t pos) { return "byte " + std::to_string(pos); }
 
 // The parameter section: groups (negative id) and parameters (positive id: their group's).
-void read_parameters(const Bytes& b, std::size_t start, std::size_t end, C3dFile& f) {
+// Returns the byte after the last record read.
+std::size_t read_parameters(const Bytes& b, std::size_t start, std::size_t end, C3dFile& f) {
   std::map<int, std::string> groups;
   std::vector<std::pair<int, std::pair<std::string, C3dParameter>>> params;
-  std::size_t pos = start;
+  std::size_t pos = start, reached = start;
   while (pos + 2 <= end) {
     const int length = b.i8(pos), id = b.i8(pos + 1);
     if (length == 0 || id == 0) break;  // the section's end
@@ -111,17 +114,16 @@ void read_parameters(const Bytes& b, std::size_t start, std::size_t end, C3dFile
       const std::size_t ndims = b.u8(content + 1);
       if (content + 2 + ndims > end) b.fail(where + ": its dimensions run past the section's end");
       // An element is as wide as its type (a character 1 byte, a float 4), and the values must
-      // fit in what is left of the section after the dimensions; checked per dimension so the
-      // product cannot overflow.
+      // fit in what is left of the section after the dimensions. The product saturates (it
+      // cannot overflow), and a zero dimension anywhere makes it 0: Vicon writes empty
+      // DESCRIPTIONS as 80 x 0.
       const std::size_t width = static_cast<std::size_t>(std::abs(p.type));
       const std::size_t data = content + 2 + ndims;
+      constexpr std::uint64_t kSaturated = std::uint64_t{1} << 40;
       std::uint64_t count = 1;
       for (std::size_t d = 0; d < ndims; ++d) {
         p.dims.push_back(b.u8(content + 2 + d));
-        count *= static_cast<std::uint64_t>(p.dims.back());
-        if (count * width > end - data)
-          b.fail(where + ": its dimensions (" + std::to_string(count * width) +
-                 " bytes of values) run past the parameter section's end (" + at(end) + ")");
+        count = std::min(kSaturated, count * static_cast<std::uint64_t>(p.dims.back()));
       }
       if (data + count * width > end)
         b.fail(where + ": its " + std::to_string(count) +
@@ -137,8 +139,10 @@ void read_parameters(const Bytes& b, std::size_t start, std::size_t end, C3dFile
           p.numbers.push_back(p.type == 1 ? b.i8(q) : p.type == 2 ? b.i16(q) : b.f32(q));
         }
       }
+      reached = std::max(reached, data + count * width);
       params.push_back({id, {name, std::move(p)}});
     }
+    reached = std::max(reached, content);
     if (offset == 0) break;  // the last record
     if (offset < 0)
       b.fail(at(pos + 2 + n) + ": a parameter record points backwards (" + std::to_string(offset) +
@@ -150,6 +154,7 @@ void read_parameters(const Bytes& b, std::size_t start, std::size_t end, C3dFile
     if (g == groups.end()) continue;  // a parameter of no group: unreachable by name
     f.parameters[g->second + ":" + named.first] = std::move(named.second);
   }
+  return reached;
 }
 
 // A count stored as a 16-bit integer: files past 32767 store it unsigned. Anything else (a float
@@ -171,38 +176,52 @@ std::optional<double> scalar(const C3dFile& f, const std::string& key, const Byt
   return p->numbers[0];
 }
 
-// LABELS, then LABELS2, LABELS3, ... (a parameter holds at most 255 names).
-std::vector<std::string> labels(const C3dFile& f, const std::string& group,
-                                const std::string& name) {
-  std::vector<std::string> out;
+// `name`, then `name`2, `name`3, ... concatenated: a parameter holds at most 255 values per
+// dimension, so files with more points or channels continue in LABELS2, SCALE2, ...
+template <class T>
+std::vector<T> continued(const C3dFile& f, const std::string& group, const std::string& name,
+                         std::vector<T> C3dParameter::*values) {
+  std::vector<T> out;
   for (int i = 1;; ++i) {
     const C3dParameter* p = f.parameter(group + ":" + name + (i == 1 ? "" : std::to_string(i)));
     if (!p) break;
-    out.insert(out.end(), p->strings.begin(), p->strings.end());
+    out.insert(out.end(), (p->*values).begin(), (p->*values).end());
   }
   return out;
 }
 
-// A per-channel numeric parameter (ANALOG:SCALE, ANALOG:OFFSET), `fallback` when absent.
-std::vector<double> per_channel(const C3dFile& f, const std::string& key, std::size_t channels,
+std::vector<std::string> labels(const C3dFile& f, const std::string& group,
+                                const std::string& name) {
+  return continued(f, group, name, &C3dParameter::strings);
+}
+
+// A per-channel numeric parameter (ANALOG:SCALE, ANALOG:OFFSET and their continuations),
+// `fallback` when absent.
+std::vector<double> per_channel(const C3dFile& f, const std::string& name, std::size_t channels,
                                 double fallback, const Bytes& b) {
-  const C3dParameter* p = f.parameter(key);
-  if (!p) return std::vector<double>(channels, fallback);
-  if (p->numbers.size() < channels)
-    b.fail("parameter " + key + " has " + std::to_string(p->numbers.size()) + " values for " +
-           std::to_string(channels) + " analog channels (ANALOG:USED)");
+  if (!f.parameter("ANALOG:" + name)) return std::vector<double>(channels, fallback);
+  const std::vector<double> v = continued(f, "ANALOG", name, &C3dParameter::numbers);
+  if (v.size() < channels)
+    b.fail("parameter ANALOG:" + name + " (with " + name + "2, ...) has " +
+           std::to_string(v.size()) + " values for " + std::to_string(channels) +
+           " analog channels (ANALOG:USED)");
   for (std::size_t c = 0; c < channels; ++c)
-    if (!std::isfinite(p->numbers[c]))
-      b.fail("parameter " + key + " value " + std::to_string(c + 1) + " is not a finite number");
-  return {p->numbers.begin(), p->numbers.begin() + static_cast<std::ptrdiff_t>(channels)};
+    if (!std::isfinite(v[c]))
+      b.fail("parameter ANALOG:" + name + " value " + std::to_string(c + 1) +
+             " is not a finite number");
+  return {v.begin(), v.begin() + static_cast<std::ptrdiff_t>(channels)};
 }
 
 struct ParameterSection {
   std::size_t first_block = 0, blocks = 0;
+  std::size_t start = 0, declared_end = 0, end = 0;  // bytes: the records are read in [start, end)
+  std::size_t header_data_block = 0;                 // header word 9
 };
 
 // Header byte 1 locates the parameter section; its fourth byte names the processor, which sets
-// how every later number is read.
+// how every later number is read. The records run to the data section (header word 9) as ezc3d
+// reads them, whatever block count the section's third byte declares: writers that miscount it
+// either way are common, and the records' own offsets say where each one ends.
 ParameterSection parameter_section(Bytes& b) {
   b.need(0, kBlock, "the header block");
   ParameterSection s;
@@ -223,9 +242,19 @@ ParameterSection parameter_section(Bytes& b) {
                   : processor == 85 ? Processor::kDec
                                     : Processor::kMips);
   s.blocks = b.u8(pstart + 2);
-  if (s.blocks == 0) b.fail(at(pstart + 2) + ": the parameter section has 0 blocks");
-  b.need(pstart, s.blocks * kBlock,
-         "the parameter section (" + std::to_string(s.blocks) + " blocks from " + at(pstart) + ")");
+  s.start = pstart + 4;
+  s.declared_end = pstart + s.blocks * kBlock;
+  s.header_data_block = static_cast<std::size_t>(b.u16(16));
+  if (s.header_data_block > s.first_block)
+    s.end = std::min((s.header_data_block - 1) * kBlock, b.size());
+  else if (s.blocks == 0)
+    b.fail(at(pstart + 2) + ": the parameter section has 0 blocks and the header's data start " +
+           "(bytes 17-18, block " + std::to_string(s.header_data_block) + ") does not follow it");
+  else
+    s.end = std::min(s.declared_end, b.size());
+  if (s.end < s.start + 2)
+    b.fail("the parameter section (from " + at(pstart) + ") runs past the end of the file (" +
+           std::to_string(b.size()) + " bytes): truncated?");
   return s;
 }
 
@@ -239,17 +268,124 @@ struct DataLayout {
   std::size_t width() const { return floats() ? 4 : 2; }
 };
 
-// Header words 2-12 and the parameters that repeat them (the parameters take precedence where
-// both say a thing): counts, rates and frames into `f`, and the data section's layout.
-DataLayout data_layout(const Bytes& b, const ParameterSection& section, C3dFile& f) {
-  const std::size_t header_points = static_cast<std::size_t>(b.u16(2));
+void warn(C3dFile& f, const std::string& code, const std::string& message) {
+  f.warnings.push_back({code, "C3D file: " + message, ""});
+}
+
+// TRIAL:ACTUAL_START_FIELD / ACTUAL_END_FIELD: a frame number as two unsigned 16-bit words (low,
+// high), which Vicon writes because the header's 16-bit frame numbers stop at 65535.
+std::optional<std::uint64_t> trial_field(const C3dFile& f, const std::string& name) {
+  const C3dParameter* p = f.parameter("TRIAL:" + name);
+  if (!p || p->numbers.size() < 2) return std::nullopt;
+  const auto word = [](double v) { return static_cast<std::uint64_t>(v < 0 ? v + 65536 : v); };
+  if (!(p->numbers[0] >= -32768 && p->numbers[0] < 65536 && p->numbers[1] >= -32768 &&
+        p->numbers[1] < 65536))
+    return std::nullopt;
+  return word(p->numbers[0]) + 65536 * word(p->numbers[1]);
+}
+
+// The frames: the header's first and last frame (16-bit, 1-based; a first frame of 0, which some
+// writers put, is taken as frame 1 with the count as ezc3d takes it), overridden by
+// TRIAL:ACTUAL_START/END_FIELD or else POINT:FRAMES (integer or float) where the file has them,
+// with a warning where they disagree with the header.
+void frame_range(const Bytes& b, C3dFile& f) {
   const int first = b.u16(6), last = b.u16(8);
+  if (last < first)
+    b.fail("the header's last frame (" + std::to_string(last) + ") is before its first (" +
+           std::to_string(first) + ")");
+  const std::uint64_t header_first = first == 0 ? 1 : static_cast<std::uint64_t>(first);
+  const std::uint64_t header_frames = static_cast<std::uint64_t>(last - first) + 1;
+  std::uint64_t first_frame = header_first, frames = header_frames;
+  std::string source;
+  const auto start = trial_field(f, "ACTUAL_START_FIELD"), end = trial_field(f, "ACTUAL_END_FIELD");
+  if (start && end && *start >= 1 && *end >= *start) {
+    first_frame = *start, frames = *end - *start + 1;
+    source = "TRIAL:ACTUAL_START_FIELD/ACTUAL_END_FIELD (frames " + std::to_string(*start) +
+             " to " + std::to_string(*end) + ")";
+  } else if (const auto n = scalar(f, "POINT:FRAMES", b)) {
+    const double v = *n < 0 && f.parameter("POINT:FRAMES")->type == 2 ? *n + 65536 : *n;
+    if (!(v >= 0 && v <= 1e9) || v != std::floor(v))
+      b.fail("parameter POINT:FRAMES is " + std::to_string(*n) + ", not a count of frames");
+    if (v > 0) frames = static_cast<std::uint64_t>(v);
+    source = "POINT:FRAMES (" + std::to_string(frames) + ")";
+  }
+  if (frames != header_frames || first_frame != header_first)
+    warn(f, "c3d_frame_count",
+         "the header counts " + std::to_string(header_frames) + " frames from frame " +
+             std::to_string(first) + " (bytes 7-10, 16-bit); " + source + " read instead");
+  f.first_frame = static_cast<long>(first_frame);
+  f.frames = static_cast<std::size_t>(frames);
+}
+
+// Analog channels (ANALOG:USED) and samples per frame: ANALOG:RATE / POINT:RATE, as ezc3d takes
+// them, where the parameters give them; the header's analog values per frame (word 3) only
+// without ANALOG:RATE. A header that disagrees is warned about.
+void analog_layout(const Bytes& b, DataLayout& d, C3dFile& f) {
+  const std::size_t header_total = static_cast<std::size_t>(b.u16(4));
+  d.channels =
+      f.parameter("ANALOG:USED") ? as_count(*scalar(f, "ANALOG:USED", b), "ANALOG:USED", b) : 0;
+  if (d.channels == 0) {
+    if (header_total != 0)
+      b.fail("the header (bytes 5-6) has " + std::to_string(header_total) +
+             " analog values per frame but ANALOG:USED is 0 or absent");
+    return;
+  }
+  const std::optional<double> rate = scalar(f, "ANALOG:RATE", b);
+  if (rate && *rate > 0) {
+    const double ratio = *rate / f.point_rate_hz;
+    if (!(ratio >= 0.5 && ratio <= 65535) || std::abs(ratio - std::round(ratio)) > 1e-3 * ratio)
+      b.fail("ANALOG:RATE (" + std::to_string(*rate) + " Hz) is not a whole multiple of the " +
+             "frame rate (" + std::to_string(f.point_rate_hz) + " Hz)");
+    f.analog_per_frame = static_cast<std::size_t>(std::round(ratio));
+  } else {
+    if (header_total % d.channels != 0)
+      b.fail("the header's " + std::to_string(header_total) +
+             " analog values per frame (bytes 5-6) are not a whole number of samples of the " +
+             std::to_string(d.channels) + " channels of ANALOG:USED");
+    f.analog_per_frame = header_total / d.channels;
+  }
+  d.analog_total = d.channels * f.analog_per_frame;
+  if (d.analog_total != header_total)
+    warn(f, "c3d_analog_layout",
+         "the header has " + std::to_string(header_total) +
+             " analog values per frame (bytes 5-6); ANALOG:USED (" + std::to_string(d.channels) +
+             ") x ANALOG:RATE / POINT:RATE (" + std::to_string(f.analog_per_frame) +
+             ") = " + std::to_string(d.analog_total) + " read");
+  f.analog_rate_hz = f.point_rate_hz * static_cast<double>(f.analog_per_frame);
+}
+
+// The data section's first block: the header's (word 9), as ezc3d takes it; POINT:DATA_START
+// where the header's is unusable. Either must lie after the last parameter record read.
+std::size_t data_block(const Bytes& b, const ParameterSection& section, std::size_t reached,
+                       C3dFile& f) {
+  const std::size_t header = section.header_data_block;
+  const std::optional<double> param = scalar(f, "POINT:DATA_START", b);
+  const std::size_t from_param = param ? as_count(*param, "POINT:DATA_START", b) : 0;
+  const auto usable = [&](std::size_t block) {
+    return block > section.first_block && (block - 1) * kBlock >= reached;
+  };
+  std::size_t block = usable(header) ? header : from_param;
+  if (!usable(block))
+    b.fail("the data section starts in block " + std::to_string(block) +
+           " (header bytes 17-18, POINT:DATA_START), inside the header or the parameters " +
+           "(blocks 1 to " + std::to_string((reached + kBlock - 1) / kBlock) + ")");
+  if (param && from_param != block)
+    warn(f, "c3d_data_start",
+         "POINT:DATA_START (block " + std::to_string(from_param) + ") and the header (bytes " +
+             "17-18, block " + std::to_string(header) + ") disagree; block " +
+             std::to_string(block) + " read");
+  return block;
+}
+
+// Header words 2-12 and the parameters that repeat them (the parameters take precedence where
+// both say a thing, as ezc3d has it): counts, rates and frames into `f`, and the data section's
+// layout.
+DataLayout data_layout(const Bytes& b, const ParameterSection& section, std::size_t reached,
+                       C3dFile& f) {
+  const std::size_t header_points = static_cast<std::size_t>(b.u16(2));
   const double header_scale = b.f32(12);
-  const std::size_t header_data_block = static_cast<std::size_t>(b.u16(16));
   const double header_rate = b.f32(20);
   DataLayout d;
-  d.analog_total = static_cast<std::size_t>(b.u16(4));
-
   d.points = f.parameter("POINT:USED") ? as_count(*scalar(f, "POINT:USED", b), "POINT:USED", b)
                                        : header_points;
   if (d.points != header_points)
@@ -265,36 +401,10 @@ DataLayout data_layout(const Bytes& b, const ParameterSection& section, C3dFile&
   if (!(f.point_rate_hz > 0 && f.point_rate_hz <= 1e5))
     b.fail("the frame rate (POINT:RATE, header bytes 21-24) is " + std::to_string(f.point_rate_hz) +
            " Hz; expected more than 0 and at most 100000");
-  if (last < first)
-    b.fail("the header's last frame (" + std::to_string(last) + ") is before its first (" +
-           std::to_string(first) + ")");
-  f.first_frame = first;
-  f.frames = static_cast<std::size_t>(last - first + 1);
-
-  d.channels =
-      f.parameter("ANALOG:USED") ? as_count(*scalar(f, "ANALOG:USED", b), "ANALOG:USED", b) : 0;
-  if (d.channels == 0 && d.analog_total != 0)
-    b.fail("the header (bytes 5-6) has " + std::to_string(d.analog_total) +
-           " analog values per frame but ANALOG:USED is 0 or absent");
-  if (d.channels > 0 && d.analog_total % d.channels != 0)
-    b.fail("the header's " + std::to_string(d.analog_total) +
-           " analog values per frame (bytes 5-6) are not a whole number of samples of the " +
-           std::to_string(d.channels) + " channels of ANALOG:USED");
-  f.analog_per_frame = d.channels ? d.analog_total / d.channels : 0;
-  f.analog_rate_hz = f.point_rate_hz * static_cast<double>(f.analog_per_frame);
-
-  const std::size_t data_block =
-      f.parameter("POINT:DATA_START")
-          ? as_count(*scalar(f, "POINT:DATA_START", b), "POINT:DATA_START", b)
-          : header_data_block;
-  const std::size_t after_parameters = section.first_block + section.blocks;
-  if (data_block < after_parameters)
-    b.fail("the data section starts in block " + std::to_string(data_block) +
-           " (POINT:DATA_START, header bytes 17-18), inside the header or the parameters "
-           "(blocks 1 to " +
-           std::to_string(after_parameters - 1) + ")");
+  frame_range(b, f);
+  analog_layout(b, d, f);
   d.frame_bytes = (std::uint64_t{d.points} * 4 + d.analog_total) * d.width();
-  d.start = (data_block - 1) * kBlock;
+  d.start = (data_block(b, section, reached, f) - 1) * kBlock;
   b.need(d.start, d.frame_bytes * f.frames,
          "the data section: " + std::to_string(f.frames) + " frames of " +
              std::to_string(d.points) + " points and " + std::to_string(d.analog_total) +
@@ -322,8 +432,8 @@ struct AnalogScaling {
 
 AnalogScaling analog_scaling(const Bytes& b, const DataLayout& d, const C3dFile& f) {
   AnalogScaling a;
-  a.scale = per_channel(f, "ANALOG:SCALE", d.channels, 1.0, b);
-  a.offset = per_channel(f, "ANALOG:OFFSET", d.channels, 0.0, b);
+  a.scale = per_channel(f, "SCALE", d.channels, 1.0, b);
+  a.offset = per_channel(f, "OFFSET", d.channels, 0.0, b);
   a.gen_scale = scalar(f, "ANALOG:GEN_SCALE", b).value_or(1.0);
   if (!std::isfinite(a.gen_scale)) b.fail("parameter ANALOG:GEN_SCALE is not a finite number");
   if (const C3dParameter* fmt = f.parameter("ANALOG:FORMAT"); fmt && !fmt->strings.empty())
@@ -371,11 +481,16 @@ C3dFile read_c3d(std::string_view bytes, const std::string& field) {
   Bytes b(bytes, field);
   const ParameterSection section = parameter_section(b);
   C3dFile f;
-  const std::size_t pstart = (section.first_block - 1) * kBlock;
-  read_parameters(b, pstart + 4, pstart + section.blocks * kBlock, f);
-  const DataLayout layout = data_layout(b, section, f);
+  const std::size_t reached = read_parameters(b, section.start, section.end, f);
+  if (reached > section.declared_end)
+    warn(f, "c3d_parameter_blocks",
+         "the parameter records run to " + at(reached) + ", past the " +
+             std::to_string(section.blocks) + " blocks the section's third byte declares; read " +
+             "to their end");
+  const DataLayout layout = data_layout(b, section, reached, f);
   read_labels(layout, f);
   read_frames(b, layout, analog_scaling(b, layout, f), f);
+  for (Warning& w : f.warnings) w.field = field;
   return f;
 }
 

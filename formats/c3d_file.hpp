@@ -5,11 +5,16 @@
 // (scaled) or floating-point data. Nothing is assumed about the file: every count is checked
 // against the bytes there are before anything is allocated, and every fault is a RequestError
 // (422) on `field` whose message names the byte offset, the parameter, the frame or the channel.
+// Where the header and the parameters disagree the parameters are read, as ezc3d reads them
+// (frames from TRIAL:ACTUAL_START/END_FIELD or POINT:FRAMES, analog samples per frame from
+// ANALOG:RATE / POINT:RATE), and `warnings` says so.
 #include <array>
 #include <map>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "analysis/types.hpp"
 
 namespace og::api {
 
@@ -22,7 +27,7 @@ struct C3dParameter {
 
 struct C3dFile {
   std::map<std::string, C3dParameter> parameters;  // "GROUP:NAME", upper case
-  int first_frame = 1;                             // 1-based, as the header counts
+  long first_frame = 1;  // 1-based, as the header counts (a header's 0 read as 1)
   double point_rate_hz = 0, analog_rate_hz = 0;
   std::string point_units = "mm";
   std::vector<std::string> point_labels;  // POINT:LABELS (+ LABELS2, ...), "" where unnamed
@@ -34,6 +39,7 @@ struct C3dFile {
   // analogs[sample * analog_labels.size() + channel], sample = frame * analog_per_frame + subframe:
   // (raw - ANALOG:OFFSET) * ANALOG:SCALE * ANALOG:GEN_SCALE, in the channel's ANALOG:UNITS.
   std::vector<double> analogs;
+  std::vector<Warning> warnings;  // the header and the parameters disagreeing, and how it was read
 
   const C3dParameter* parameter(const std::string& group_colon_name) const;
 };

@@ -1,6 +1,7 @@
 #include "c3d_input.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "marker_set.hpp"
@@ -126,70 +127,99 @@ PlateParameters plate_parameters(const C3dFile& f, const std::string& field) {
   pp.channels_per_plate = channel.dims.empty() ? channel.numbers.size() : channel.dims[0];
   if (pp.channels_per_plate < 6)
     fail(field, "FORCE_PLATFORM:CHANNEL lists " + std::to_string(pp.channels_per_plate) +
-                    " channels per plate; types 2 and 4 have 6");
+                    " channels per plate; plate types 1, 2 and 4 have 6, type 3 has 8");
   pp.channel = plate_values(f, "CHANNEL", pp.channels_per_plate, pp.count, field);
   return pp;
 }
 
-// One plate's reading of the analog data: its six channels, their scaling to N and N·m, and the
+// One plate's reading of the analog data: its channels, their scaling to N, N·m and m, and the
 // plate's placement in the lab (point units converted to m).
+//   type 1: Fx, Fy, Fz, CoPx, CoPy, Tz (the centre of pressure measured, plate axes);
+//   type 2: Fx, Fy, Fz, Mx, My, Mz; type 4: the same through its CAL_MATRIX;
+//   type 3 (Kistler): Fx12, Fx34, Fy14, Fy23, Fz1, Fz2, Fz3, Fz4, its sensors at (±a, ±b) from
+//   ORIGIN (a, b, az0), the centre of pressure corrected by FORCE_PLATFORM:FPCOPPOLY when given.
 struct PlateReader {
   std::string name, of;  // "plate_1"; " of plate_1 (FORCE_PLATFORM entry 1)" for messages
-  std::size_t channel[6] = {};
+  int type = 2;
+  std::vector<std::size_t> channel;  // 0-based analog channels
   Eigen::Matrix<double, 6, 6> calibration = Eigen::Matrix<double, 6, 6>::Identity();
-  double moment_to_nm = 1;
-  Eigen::Matrix3d rotation;  // plate axes -> lab axes
+  double moment_to_nm = 1, cop_to_m = 1, to_m = 1;
+  std::string moment_units;      // as the file labels them ("" unstated)
+  std::vector<double> cop_poly;  // type 3: 12 FPCOPPOLY coefficients (point units), or empty
+  Eigen::Matrix3d rotation;      // plate axes -> lab axes
   Eigen::Vector3d centre, origin;
+  Eigen::Vector2d half_size;  // the surface's half length and width along its axes, m
 };
 
-// Forces in N; moments in N·m (ANALOG:UNITS; unstated: N times the point unit).
-void read_channels(const C3dFile& f, const PlateParameters& pp, std::size_t k, double to_m,
+bool unit_is(const std::string& u, std::initializer_list<const char*> names) {
+  std::string l = u;
+  for (char& c : l)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return std::any_of(names.begin(), names.end(), [&](const char* n) { return l == n; });
+}
+
+// A channel's ANALOG:UNITS as a factor to N, N·m or m ("" unstated: N, N times the point unit
+// and the point unit); 0 when the label is none of the ones read.
+double unit_factor(const std::string& u, char kind, double to_m) {
+  if (u.empty()) return kind == 'F' ? 1 : to_m;
+  if (kind == 'F') return unit_is(u, {"n", "nt", "newton", "newtons"}) ? 1 : 0;
+  if (kind == 'M') {
+    if (unit_is(u, {"nmm", "n.mm", "n*mm", "n-mm", "n mm", "ntmm", "nt.mm"})) return 1e-3;
+    if (unit_is(u, {"nm", "n.m", "n*m", "n-m", "n m", "ntm", "nt.m"})) return 1;
+    return 0;
+  }
+  return unit_is(u, {"mm"}) ? 1e-3 : unit_is(u, {"cm"}) ? 1e-2 : unit_is(u, {"m"}) ? 1 : 0;
+}
+
+void read_channels(const C3dFile& f, const PlateParameters& pp, std::size_t k,
                    const std::string& field, PlateReader& r) {
-  const std::size_t channels = f.analog_labels.size();
-  for (int c = 0; c < 6; ++c) {
+  const std::size_t channels = f.analog_labels.size(), n = r.type == 3 ? 8 : 6;
+  if (pp.channels_per_plate < n)
+    fail(field, "FORCE_PLATFORM:CHANNEL lists " + std::to_string(pp.channels_per_plate) +
+                    " channels per plate; type 3" + r.of + " has 8");
+  // What each channel holds: F force, M moment, P position (type 1's centre of pressure).
+  const std::string kinds = r.type == 3 ? "FFFFFFFF" : r.type == 1 ? "FFFPPM" : "FFFMMM";
+  r.moment_to_nm = r.cop_to_m = -1;
+  for (std::size_t c = 0; c < n; ++c) {
     const double v = pp.channel[pp.channels_per_plate * k + c];
     if (v < 1 || v > static_cast<double>(channels) || v != std::floor(v))
       fail(field, "FORCE_PLATFORM:CHANNEL" + r.of + " names analog channel " + text::num(v) +
                       "; the file has channels 1 to " + std::to_string(channels));
-    r.channel[c] = static_cast<std::size_t>(v) - 1;
-  }
-  r.moment_to_nm = to_m;
-  for (int c = 0; c < 6; ++c) {
-    const std::string u = f.analog_units[r.channel[c]];
-    const std::string label = "analog channel " + std::to_string(r.channel[c] + 1) + " ('" +
-                              f.analog_labels[r.channel[c]] + "')" + r.of;
-    if (c < 3 && !u.empty() && u != "N")
-      fail(field, label + " is in '" + u + "'; a force channel in N is read");
-    if (c >= 3 && !u.empty()) {
-      if (u == "Nmm" || u == "N.mm" || u == "N*mm")
-        r.moment_to_nm = 1e-3;
-      else if (u == "Nm" || u == "N.m" || u == "N*m")
-        r.moment_to_nm = 1.0;
-      else
-        fail(field, label + " is in '" + u + "'; a moment channel in Nmm or Nm is read");
-    }
+    const std::size_t ch = static_cast<std::size_t>(v) - 1;
+    r.channel.push_back(ch);
+    const std::string& u = f.analog_units[ch];
+    const double factor = unit_factor(u, kinds[c], r.to_m);
+    const char* what = kinds[c] == 'F'   ? "a force channel in N"
+                       : kinds[c] == 'M' ? "a moment channel in N·mm or N·m"
+                                         : "a centre-of-pressure channel in mm, cm or m";
+    if (factor == 0)
+      fail(field, "analog channel " + std::to_string(ch + 1) + " ('" + f.analog_labels[ch] + "')" +
+                      r.of + " is in '" + u + "'; " + what + " is read");
+    if (kinds[c] == 'M') r.moment_to_nm = factor, r.moment_units = u;
+    if (kinds[c] == 'P') r.cop_to_m = factor;
   }
 }
 
 // The plate's axes from its corners (numbered +x+y, -x+y, -x-y, +x-y in its own frame).
-void read_placement(const PlateParameters& pp, std::size_t k, double to_m, const std::string& field,
+void read_placement(const PlateParameters& pp, std::size_t k, const std::string& field,
                     PlateReader& r) {
   Eigen::Vector3d c[4];
   for (int i = 0; i < 4; ++i)
     c[i] = Eigen::Vector3d(pp.corners[12 * k + 3 * i], pp.corners[12 * k + 3 * i + 1],
                            pp.corners[12 * k + 3 * i + 2]) *
-           to_m;
+           r.to_m;
   Eigen::Vector3d x = c[0] - c[1], y = c[0] - c[3];
   Eigen::Vector3d z = x.cross(y);
   if (!(x.norm() > 1e-3 && y.norm() > 1e-3 && z.norm() > 1e-6))
     fail(field, "FORCE_PLATFORM:CORNERS" + r.of + " do not span a plate");
+  r.half_size = {x.norm() / 2, y.norm() / 2};
   z.normalize();
   x.normalize();
   y = z.cross(x);
   r.rotation << x, y, z;
   r.centre = (c[0] + c[1] + c[2] + c[3]) / 4;
   r.origin = Eigen::Vector3d(pp.origins[3 * k], pp.origins[3 * k + 1], pp.origins[3 * k + 2]);
-  r.origin *= to_m;
+  r.origin *= r.to_m;
   if (r.origin.z() > 0) r.origin = -r.origin;
 }
 
@@ -199,53 +229,143 @@ PlateReader plate_reader(const C3dFile& f, const PlateParameters& pp, std::size_
   r.name = "plate_" + std::to_string(k + 1);
   r.of = " of " + r.name + " (FORCE_PLATFORM entry " + std::to_string(k + 1) + ")";
   const double type = pp.type[k];
-  if (type != 2 && type != 4)
+  if (type != 1 && type != 2 && type != 3 && type != 4)
     fail(field, "FORCE_PLATFORM:TYPE" + r.of + " is " + text::num(type) +
-                    "; types 2 and 4 (Fx, Fy, Fz, Mx, My, Mz) are read");
-  if (type == 4) {
+                    "; types 1 to 4 are read (types 5 to 7, 11, 12 and 21 are not)");
+  r.type = static_cast<int>(type);
+  if (r.type == 4) {
     const auto& m = plate_values(f, "CAL_MATRIX", 36, pp.count, field);
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) r.calibration(i, j) = m[36 * k + 6 * j + i];
   }
-  const double to_m = metres_per_unit(f.point_units, field);
-  read_channels(f, pp, k, to_m, field, r);
-  read_placement(pp, k, to_m, field, r);
+  if (const C3dParameter* poly = f.parameter("FORCE_PLATFORM:FPCOPPOLY");
+      r.type == 3 && poly && poly->numbers.size() >= 12 * (k + 1))
+    r.cop_poly.assign(poly->numbers.begin() + static_cast<long>(12 * k),
+                      poly->numbers.begin() + static_cast<long>(12 * k + 12));
+  r.to_m = metres_per_unit(f.point_units, field);
+  read_channels(f, pp, k, field, r);
+  read_placement(pp, k, field, r);
   return r;
+}
+
+// One analog sample of a plate in its own axes: the force pressing on it (N) and the centre of
+// pressure relative to its surface centre (m; zero while unloaded, where it is undefined).
+struct PlateSample {
+  Eigen::Vector3d force, cop;
+};
+
+// Type 3's centre-of-pressure correction (Kistler's polynomial, as ezc3d applies it), in the
+// point units its coefficients are given in.
+Eigen::Vector3d kistler_corrected(const PlateReader& r, Eigen::Vector3d cop) {
+  if (r.cop_poly.empty()) return cop;
+  const double x = cop.x() / r.to_m, y = cop.y() / r.to_m;
+  const auto& p = r.cop_poly;
+  const double dx = (p[0] * std::pow(y, 4) + p[1] * y * y + p[2]) * std::pow(x, 3) +
+                    (p[3] * std::pow(y, 4) + p[4] * y * y + p[5]) * x;
+  const double dy = (p[6] * std::pow(x, 4) + p[7] * x * x + p[8]) * std::pow(y, 3) +
+                    (p[9] * std::pow(x, 4) + p[10] * x * x + p[11]) * y;
+  return {(x - dx) * r.to_m, (y - dy) * r.to_m, 0};
+}
+
+PlateSample plate_sample(const C3dFile& f, const PlateReader& r, std::size_t s, double moment_to_nm,
+                         const std::string& field) {
+  const std::size_t channels = f.analog_labels.size();
+  double ch[8] = {};
+  for (std::size_t i = 0; i < r.channel.size(); ++i) {
+    ch[i] = f.analogs[s * channels + r.channel[i]];
+    if (!std::isfinite(ch[i]))
+      fail(field, "analog channel " + std::to_string(r.channel[i] + 1) + " ('" +
+                      f.analog_labels[r.channel[i]] + "')" + r.of + " is not a number at sample " +
+                      std::to_string(s + 1));
+  }
+  PlateSample p;
+  if (r.type == 1) {
+    p.force = {ch[0], ch[1], ch[2]};
+    p.cop = Eigen::Vector3d(ch[3], ch[4], 0) * r.cop_to_m;
+    return p;
+  }
+  Eigen::Vector3d moment;
+  if (r.type == 3) {
+    const double a = r.origin.x(), b = r.origin.y();
+    p.force = {ch[0] + ch[1], ch[2] + ch[3], ch[4] + ch[5] + ch[6] + ch[7]};
+    moment = {b * (ch[4] + ch[5] - ch[6] - ch[7]), a * (ch[5] + ch[6] - ch[4] - ch[7]),
+              b * (ch[1] - ch[0]) + a * (ch[2] - ch[3])};
+    moment += p.force.cross(Eigen::Vector3d(0, 0, r.origin.z()));
+  } else {
+    Eigen::Matrix<double, 6, 1> raw;
+    for (int i = 0; i < 6; ++i) raw[i] = ch[i];
+    raw = r.calibration * raw;
+    p.force = raw.head<3>();
+    moment = raw.tail<3>() * moment_to_nm + p.force.cross(r.origin);
+  }
+  p.cop = std::abs(p.force.z()) > 1.0
+              ? Eigen::Vector3d(-moment.y() / p.force.z(), moment.x() / p.force.z(), 0)
+              : Eigen::Vector3d::Zero();
+  if (r.type == 3 && std::abs(p.force.z()) > 1.0) p.cop = kistler_corrected(r, p.cop);
+  return p;
+}
+
+constexpr double kCopCheckN = 100;      // a foot's load, well above the plates' noise
+constexpr double kCopOffPlateM = 0.05;  // how far past its edge a CoP may fall (noise, the sole)
+
+// How far the centre of pressure falls outside the plate's surface at its worst loaded sample
+// (m), and that sample: 0 when it stays on the plate.
+std::pair<double, std::size_t> worst_off_plate(const C3dFile& f, const PlateReader& r,
+                                               double moment_to_nm, const std::string& field) {
+  std::pair<double, std::size_t> worst{0, 0};
+  const std::size_t samples = f.frames * f.analog_per_frame;
+  for (std::size_t s = 0; s < samples; ++s) {
+    const PlateSample p = plate_sample(f, r, s, moment_to_nm, field);
+    if (std::abs(p.force.z()) < kCopCheckN) continue;
+    const double off =
+        std::max(std::abs(p.cop.x()) - r.half_size.x(), std::abs(p.cop.y()) - r.half_size.y());
+    if (off > worst.first) worst = {off, s};
+  }
+  return worst;
+}
+
+// The moments' unit, checked by where they put the centre of pressure: a plate whose moments are
+// labelled N·m but hold N·mm (Vicon 370 and early Nexus files) puts it metres off the plate,
+// where N·mm puts it on; that is read as N·mm, with a warning. A CoP off the plate either way is
+// refused, naming the plate, the sample and the parameters that place it.
+double checked_moment_unit(const C3dFile& f, const PlateReader& r, const std::string& field,
+                           std::vector<Warning>& warnings) {
+  const auto [off, s] = worst_off_plate(f, r, r.moment_to_nm, field);
+  if (off <= kCopOffPlateM) return r.moment_to_nm;
+  const std::string where = r.name + "'s centre of pressure lies " + text::num(off) +
+                            " m outside the plate at analog sample " + std::to_string(s + 1);
+  if (r.type != 1 && r.type != 3 && r.moment_to_nm == 1 &&
+      worst_off_plate(f, r, 1e-3, field).first <= kCopOffPlateM) {
+    warnings.push_back({"plate_moment_units",
+                        where + " with its moments in N·m as labelled ('" + r.moment_units +
+                            "'); read as N·mm it stays on the plate, so they were read as N·mm",
+                        field});
+    return 1e-3;
+  }
+  fail(field, where + " (a load of more than " + text::num(kCopCheckN) +
+                  " N): check FORCE_PLATFORM:CORNERS and ORIGIN" + r.of +
+                  " and its moment channels' ANALOG:UNITS" +
+                  (r.moment_units.empty() ? "" : " ('" + r.moment_units + "')"));
 }
 
 // The plate's force on the body and its CoP, projected on the sagittal axes, at every analog
 // sample; a plate pulling down throughout its loaded samples is reversed, with a warning.
 PlateSeries plate_series(const C3dFile& f, const PlateReader& r, const LabAxes& axes,
                          const std::string& field, std::vector<Warning>& warnings) {
+  const double moment_to_nm = checked_moment_unit(f, r, field, warnings);
   const Eigen::Vector3d fwd = axes.forward_sign * Eigen::Vector3d::Unit(axes.forward);
   const Eigen::Vector3d up = axes.up_sign * Eigen::Vector3d::Unit(axes.up);
-  const std::size_t channels = f.analog_labels.size();
   const std::size_t samples = f.frames * f.analog_per_frame;
   PlateSeries p{r.name, {}, {}, {}, {}};
   double vertical_sum = 0;
   for (std::size_t s = 0; s < samples; ++s) {
-    Eigen::Matrix<double, 6, 1> raw;
-    for (int i = 0; i < 6; ++i) {
-      raw[i] = f.analogs[s * channels + r.channel[i]];
-      if (!std::isfinite(raw[i]))
-        fail(field, "analog channel " + std::to_string(r.channel[i] + 1) + " ('" +
-                        f.analog_labels[r.channel[i]] + "')" + r.of +
-                        " is not a number at sample " + std::to_string(s + 1));
-    }
-    raw = r.calibration * raw;
-    const Eigen::Vector3d force = raw.head<3>();
-    const Eigen::Vector3d moment = raw.tail<3>() * r.moment_to_nm + force.cross(r.origin);
-    if (force.cwiseAbs().maxCoeff() > kMaxForceN)
+    const PlateSample ps = plate_sample(f, r, s, moment_to_nm, field);
+    if (ps.force.cwiseAbs().maxCoeff() > kMaxForceN)
       fail(field, "analog sample " + std::to_string(s + 1) + r.of + ": a force of " +
-                      text::num(force.cwiseAbs().maxCoeff()) +
+                      text::num(ps.force.cwiseAbs().maxCoeff()) +
                       " N (beyond 100 kN): check ANALOG:SCALE and ANALOG:OFFSET");
-    // Unloaded, the CoP is undefined; the plate's centre stands in (its weight there is ~0).
-    const Eigen::Vector3d cop_plate =
-        std::abs(force.z()) > 1.0
-            ? Eigen::Vector3d(-moment.y() / force.z(), moment.x() / force.z(), 0)
-            : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d on_body = -(r.rotation * force);
-    const Eigen::Vector3d cop = r.rotation * cop_plate + r.centre;
+    const Eigen::Vector3d on_body = -(r.rotation * ps.force);
+    const Eigen::Vector3d cop = r.rotation * ps.cop + r.centre;
     p.fx_n.push_back(on_body.dot(fwd));
     p.fy_n.push_back(on_body.dot(up));
     const bool far = cop.cwiseAbs().maxCoeff() > kMaxPositionM;
@@ -264,6 +384,18 @@ PlateSeries plate_series(const C3dFile& f, const PlateReader& r, const LabAxes& 
          field});
   }
   return p;
+}
+
+// A plate the request maps to no foot and that cannot be read: kept unloaded under its name, so
+// the mapping still names it, with a warning saying why it was not read.
+PlateSeries unread_plate(std::size_t k, std::size_t samples, const RequestError& why,
+                         const std::string& field, std::vector<Warning>& warnings) {
+  const std::string name = "plate_" + std::to_string(k + 1);
+  warnings.push_back({"plate_not_read",
+                      name + " (mapped to none in grf.plate_to_foot) was not read: " + why.what(),
+                      field});
+  return {name, std::vector<double>(samples, 0.0), std::vector<double>(samples, 0.0),
+          std::vector<double>(samples, 0.0), std::vector<double>(samples, 0.0)};
 }
 
 }  // namespace
@@ -290,6 +422,7 @@ C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field) {
           break;
         }
   C3dMarkers out;
+  out.warnings = f.warnings;
   for (std::size_t p = 0; p < taken.size(); ++p)
     if (!taken[p]) out.ignored_labels.push_back(f.point_labels[p]);
   if (f.frames < kMinFrames)
@@ -325,7 +458,8 @@ C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field) {
   return out;
 }
 
-PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::string& field) {
+PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::string& field,
+                              const std::set<std::string>& unused) {
   const PlateParameters pp = plate_parameters(f, field);
   const std::size_t samples = f.frames * f.analog_per_frame;
   if (samples < kMinFrames)
@@ -336,17 +470,41 @@ PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::
   PlateGrfInput g;
   g.field = field;
   for (std::size_t s = 0; s < samples; ++s)
-    g.time_s.push_back((f.first_frame - 1) / f.point_rate_hz +
+    g.time_s.push_back(static_cast<double>(f.first_frame - 1) / f.point_rate_hz +
                        static_cast<double>(s) / f.analog_rate_hz);
   std::vector<bool> used_channel(f.analog_labels.size(), false);
   for (std::size_t k = 0; k < pp.count; ++k) {
-    const PlateReader reader = plate_reader(f, pp, k, field);
-    for (std::size_t c : reader.channel) used_channel[c] = true;
-    g.plates.push_back(plate_series(f, reader, axes, field, g.warnings));
+    try {
+      const PlateReader reader = plate_reader(f, pp, k, field);
+      g.plates.push_back(plate_series(f, reader, axes, field, g.warnings));
+      for (std::size_t c : reader.channel) used_channel[c] = true;
+    } catch (const RequestError& e) {
+      if (!unused.contains("plate_" + std::to_string(k + 1))) throw;
+      g.plates.push_back(unread_plate(k, samples, e, field, g.warnings));
+    }
   }
   for (std::size_t c = 0; c < used_channel.size(); ++c)
     if (!used_channel[c]) g.ignored_columns.push_back(f.analog_labels[c]);
   return g;
+}
+
+std::vector<PlateInLab> plates_in_lab(const C3dFile& f, const std::string& field) {
+  const PlateParameters pp = plate_parameters(f, field);
+  std::vector<PlateInLab> out;
+  std::vector<Warning> unused;
+  for (std::size_t k = 0; k < pp.count; ++k) {
+    const PlateReader r = plate_reader(f, pp, k, field);
+    const double moment_to_nm = checked_moment_unit(f, r, field, unused);
+    PlateInLab p{r.name, {}, {}};
+    for (std::size_t s = 0; s < f.frames * f.analog_per_frame; ++s) {
+      const PlateSample ps = plate_sample(f, r, s, moment_to_nm, field);
+      const Eigen::Vector3d force = r.rotation * ps.force, cop = r.rotation * ps.cop + r.centre;
+      p.force_n.push_back({force.x(), force.y(), force.z()});
+      p.cop_m.push_back({cop.x(), cop.y(), cop.z()});
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
 }
 
 }  // namespace og::api

@@ -7,6 +7,8 @@
 // sagittal plane is found from the markers: up is the lab axis along which the hip lies above the
 // heel, forward the other axis along which the forefoot lies ahead of the heel (both averaged
 // over the trial). Markers and plates are projected onto those two axes; the lateral one is unused.
+#include <array>
+#include <set>
 #include <string>
 
 #include "analysis/types.hpp"
@@ -25,6 +27,7 @@ struct C3dMarkers {
   MarkerTrajectories markers;  // the landmarks' markers only, (forward, up) in m
   LabAxes axes;
   std::vector<std::string> ignored_labels;  // the file's other points
+  std::vector<Warning> warnings;            // the reader's (C3dFile::warnings)
 };
 
 // The markers the marker set names, the first of each landmark's names that the file has (a
@@ -32,14 +35,30 @@ struct C3dMarkers {
 // is an error naming the marker and the frame. Time: (first frame - 1 + i) / POINT:RATE.
 C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field);
 
-// FORCE_PLATFORM: types 2 and 4 (six channels Fx, Fy, Fz, Mx, My, Mz in the plate's axes;
-// type 4 through its CAL_MATRIX), CORNERS (lab frame, point units) and ORIGIN (the transducer's
-// offset from the surface centre, plate axes; sign as ezc3d and most readers take it: z made
-// negative, below the surface). The centre of pressure is (-My, Mx) / Fz about the surface centre;
-// the force on the body is minus the plate's (a plate measures what presses on it), and a plate
-// whose vertical force points down throughout is taken as already reversed (a warning says so).
-// Plates are named plate_1, plate_2, ... in FORCE_PLATFORM order; the series is at the analog
-// rate, on the markers' clock. Errors name `field` and the parameter, plate or channel.
-PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::string& field);
+// FORCE_PLATFORM: types 1 (Fx, Fy, Fz, CoPx, CoPy, Tz), 2 (Fx, Fy, Fz, Mx, My, Mz in the plate's
+// axes), 3 (Kistler's eight channels, ORIGIN the sensors' offsets) and 4 (type 2 through its
+// CAL_MATRIX), with CORNERS (lab frame, point units) and ORIGIN (the transducer's offset from the
+// surface centre, plate axes; sign as ezc3d and most readers take it: z made negative, below the
+// surface). Channel units N ('N', 'nt'), N·mm ('Nmm', 'ntmm', ...) or N·m; unstated: N and N
+// times the point unit. The centre of pressure is (-My, Mx) / Fz about the surface centre; it must
+// lie on the plate under a foot's load: moments labelled N·m that put it there only as N·mm are
+// read as N·mm with a warning, a CoP off the plate either way is refused naming the plate. The
+// force on the body is minus the plate's (a plate measures what presses on it), and a plate whose
+// vertical force points down throughout is taken as already reversed (a warning says so). Plates
+// are named plate_1, plate_2, ... in FORCE_PLATFORM order; the series is at the analog rate, on
+// the markers' clock. A plate named in `unused` (mapped to no foot) that cannot be read is kept
+// unloaded with a warning; any other plate's fault is an error naming `field` and the parameter,
+// plate or channel.
+PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::string& field,
+                              const std::set<std::string>& unused = {});
+
+// Every plate as it measures, in the lab frame: the force pressing on it (N) and its centre of
+// pressure (m; the plate's centre while unloaded), per analog sample, for the comparison with
+// another reader (tests/oracle).
+struct PlateInLab {
+  std::string name;
+  std::vector<std::array<double, 3>> force_n, cop_m;
+};
+std::vector<PlateInLab> plates_in_lab(const C3dFile& f, const std::string& field);
 
 }  // namespace og::api

@@ -2,6 +2,7 @@
 // A C3D writer for the tests: any of the three processor formats, floating-point or scaled
 // integer data, several analog samples per frame, type-2 or type-4 force platforms. Written from
 // the format's description, like tools/c3d_write.py (which makes the shipped sample).
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -18,7 +19,7 @@ struct C3dPlate {
   int type = 2;
   std::array<std::array<double, 3>, 4> corners{};  // point units
   std::array<double, 3> origin{0, 0, 40};
-  std::array<int, 6> channels{};   // 1-based
+  std::vector<int> channels;       // 1-based: 6 (types 1, 2, 4) or 8 (type 3)
   std::vector<double> cal_matrix;  // type 4: 36 values, column-major
 };
 
@@ -45,7 +46,8 @@ struct C3dTrial {
   std::vector<std::string> analog_labels, analog_units;
   std::vector<std::vector<double>> analogs;  // [sample][channel], physical units
   int analog_per_frame = 1;
-  double analog_scale = 1;  // integer data: physical units per count (ANALOG:SCALE)
+  double analog_scale = 1;            // integer data: physical units per count (ANALOG:SCALE)
+  std::vector<double> analog_scales;  // per channel instead, when given
   std::vector<C3dPlate> plates;
   // More parameters, written after the standard ones: group 1 POINT, 2 ANALOG, 3 FORCE_PLATFORM,
   // 4 onwards the extra_groups in order.
@@ -89,6 +91,14 @@ class C3dBytes {
   C3dProcessor p_;
 };
 
+// More points, up to `total`: "P<k>" standing at (k, 2, 3) in every frame.
+inline void add_points(C3dTrial& t, int total) {
+  for (int k = static_cast<int>(t.point_labels.size()); k < total; ++k) {
+    t.point_labels.push_back(std::string("P").append(std::to_string(k)));
+    for (auto& frame : t.frames) frame.push_back(std::array<double, 3>{1.0 * k, 2, 3});
+  }
+}
+
 inline std::string c3d_file(const C3dTrial& t) {
   const int points = static_cast<int>(t.point_labels.size());
   const int channels = static_cast<int>(t.analog_labels.size());
@@ -110,18 +120,29 @@ inline std::string c3d_file(const C3dTrial& t) {
       {"GEN_SCALE", 2, 4, {}, {1.0}, {}},
       {"RATE", 2, 4, {}, {t.rate_hz * t.analog_per_frame}, {}},
   };
-  if (channels) {
-    params.push_back(chars("LABELS", 2, t.analog_labels));
-    params.push_back(chars("UNITS", 2, t.analog_units));
-    params.push_back(
-        {"SCALE", 2, 4, {channels}, std::vector<double>(channels, t.analog_scale), {}});
-    params.push_back({"OFFSET", 2, 2, {channels}, std::vector<double>(channels, 0.0), {}});
+  // A dimension holds at most 255: more channels continue in LABELS2, SCALE2, ...
+  for (int from = 0, part = 1; from < channels; from += 255, ++part) {
+    const int n = std::min(255, channels - from);
+    const std::string suffix = part == 1 ? "" : std::to_string(part);
+    const auto slice = [&](const std::vector<std::string>& v) {
+      return std::vector<std::string>(v.begin() + from, v.begin() + from + n);
+    };
+    params.push_back(chars("LABELS" + suffix, 2, slice(t.analog_labels)));
+    params.push_back(chars("UNITS" + suffix, 2, slice(t.analog_units)));
+    std::vector<double> scale(n, t.analog_scale);
+    if (!t.analog_scales.empty())
+      scale.assign(t.analog_scales.begin() + from, t.analog_scales.begin() + from + n);
+    params.push_back({"SCALE" + suffix, 2, 4, {n}, scale, {}});
+    params.push_back({"OFFSET" + suffix, 2, 2, {n}, std::vector<double>(n, 0.0), {}});
   }
   const int n = static_cast<int>(t.plates.size());
   params.push_back({"USED", 3, 2, {}, {static_cast<double>(n)}, {}});
   if (n) {
+    std::size_t width = 6;
+    for (const auto& p : t.plates) width = std::max(width, p.channels.size());
     C3dParam type{"TYPE", 3, 2, {n}, {}, {}}, corners{"CORNERS", 3, 4, {3, 4, n}, {}, {}},
-        origin{"ORIGIN", 3, 4, {3, n}, {}, {}}, channel{"CHANNEL", 3, 2, {6, n}, {}, {}},
+        origin{"ORIGIN", 3, 4, {3, n}, {}, {}},
+        channel{"CHANNEL", 3, 2, {static_cast<int>(width), n}, {}, {}},
         cal{"CAL_MATRIX", 3, 4, {6, 6, n}, {}, {}};
     for (const auto& p : t.plates) {
       type.numbers.push_back(p.type);
@@ -129,6 +150,7 @@ inline std::string c3d_file(const C3dTrial& t) {
         corners.numbers.insert(corners.numbers.end(), c.begin(), c.end());
       origin.numbers.insert(origin.numbers.end(), p.origin.begin(), p.origin.end());
       channel.numbers.insert(channel.numbers.end(), p.channels.begin(), p.channels.end());
+      channel.numbers.resize(channel.numbers.size() + (width - p.channels.size()), 0.0);
       if (p.cal_matrix.size() == 36)
         cal.numbers.insert(cal.numbers.end(), p.cal_matrix.begin(), p.cal_matrix.end());
       else
@@ -172,8 +194,9 @@ inline std::string c3d_file(const C3dTrial& t) {
   C3dBytes f(t.processor);
   // Header.
   f.u8(2), f.u8(0x50);
+  // The header's frame numbers are 16-bit: a longer trial's last frame stops at 65535 there.
   f.i16(points), f.i16(channels * t.analog_per_frame), f.i16(t.first_frame),
-      f.i16(t.first_frame + frames - 1), f.i16(0);
+      f.i16(std::min(t.first_frame + frames - 1, 65535)), f.i16(0);
   f.f32(scale);
   f.i16(2 + blocks), f.i16(t.analog_per_frame);
   f.f32(t.rate_hz);
@@ -192,8 +215,8 @@ inline std::string c3d_file(const C3dTrial& t) {
     for (int s = i * t.analog_per_frame; s < (i + 1) * t.analog_per_frame; ++s)
       for (int c = 0; c < channels; ++c) {
         const double v = t.analogs[s][c];
-        t.floats ? f.f32(v / t.analog_scale)
-                 : f.i16(static_cast<int>(std::lround(v / t.analog_scale)));
+        const double scale = t.analog_scales.empty() ? t.analog_scale : t.analog_scales[c];
+        t.floats ? f.f32(v / scale) : f.i16(static_cast<int>(std::lround(v / scale)));
       }
   }
   f.pad();
@@ -228,6 +251,42 @@ inline std::vector<double> plate_channels(const std::array<double, 3>& on_body,
   const V o{-p.origin[0], -p.origin[1], -p.origin[2]};
   const V fo = cross(fp, o);
   return {fp[0], fp[1], fp[2], ms[0] - fo[0], ms[1] - fo[1], ms[2] - fo[2]};
+}
+
+// The same load as a type-1 plate's channels: Fx, Fy, Fz (N, plate axes), the centre of
+// pressure's x and y relative to the surface centre (point units, plate axes) and Tz (0).
+inline std::vector<double> plate_channels_type1(const std::array<double, 3>& on_body,
+                                                const std::array<double, 3>& cop,
+                                                const C3dPlate& p) {
+  const std::vector<double> t2 = plate_channels(on_body, cop, p);
+  // Back to the moments about the surface centre (plate_channels moved them by F x -origin),
+  // whose (-My, Mx) / Fz is the centre of pressure.
+  const double ox = -p.origin[0], oy = -p.origin[1], oz = -p.origin[2];
+  const double mx = t2[3] + (t2[1] * oz - t2[2] * oy), my = t2[4] + (t2[2] * ox - t2[0] * oz);
+  return {t2[0], t2[1], t2[2], -my / t2[2], mx / t2[2], 0};
+}
+
+// The same load as a type-3 (Kistler) plate's eight channels: Fx12, Fx34, Fy14, Fy23, Fz1..Fz4,
+// its sensors at (+-a, +-b) with ORIGIN (a, b, az0), the forces split evenly where the moments
+// leave them free.
+inline std::vector<double> plate_channels_type3(const std::array<double, 3>& on_body,
+                                                const std::array<double, 3>& cop,
+                                                const C3dPlate& p) {
+  const std::vector<double> t1 = plate_channels_type1(on_body, cop, p);
+  const double fx = t1[0], fy = t1[1], fz = t1[2], cx = t1[3], cy = t1[4];
+  // ORIGIN as the readers take it: negated when its z is positive.
+  const double flip = p.origin[2] > 0 ? -1 : 1;
+  const double a = flip * p.origin[0], b = flip * p.origin[1], z = flip * p.origin[2];
+  // Mx = b (fz1 + fz2 - fz3 - fz4) + Fy z = cy Fz; My = a (fz2 + fz3 - fz1 - fz4) - Fx z = -cx Fz.
+  const double pp = (cy * fz - fy * z) / b, q = (-cx * fz + fx * z) / a;
+  return {fx / 2,
+          fx / 2,
+          fy / 2,
+          fy / 2,
+          (fz + pp - q) / 4,
+          (fz + pp + q) / 4,
+          (fz - pp + q) / 4,
+          (fz - pp - q) / 4};
 }
 
 }  // namespace og::test

@@ -97,13 +97,12 @@ TEST(C3d, EveryProcessorAndNumberFormatReadsTheSameTrial) {
 // they would not fit at 4 bytes an element.
 TEST(C3d, LongCharacterParametersAreReadByTheByte) {
   C3dTrial t = small_trial(C3dProcessor::kIntel, true);
-  for (int k = 3; k < 40; ++k) {
-    t.point_labels.push_back("P" + std::to_string(k));
-    for (auto& frame : t.frames) frame.push_back(std::array<double, 3>{1.0 * k, 2, 3});
-  }
+  og::test::add_points(t, 40);
   std::vector<std::string> descriptions;
   for (int k = 0; k < 40; ++k) descriptions.push_back("description of point " + std::to_string(k));
   t.extra.push_back({"DESCRIPTIONS", 1, -1, {32, 40}, {}, descriptions});
+  // An empty one, 255 x 255 x 0 characters (Vicon writes 80 x 0): no values at all.
+  t.extra.push_back({"EMPTY", 1, -1, {255, 255, 0}, {}, {}});
   const std::string bytes = og::test::c3d_file(t);
   ASSERT_LT(static_cast<std::size_t>(static_cast<unsigned char>(bytes[512 + 2])) * 512,
             32u * 40 * 4);  // the case: 4 bytes an element would overrun the section
@@ -111,6 +110,8 @@ TEST(C3d, LongCharacterParametersAreReadByTheByte) {
   const auto* d = f.parameter("POINT:DESCRIPTIONS");
   ASSERT_NE(d, nullptr);
   EXPECT_EQ(d->strings, descriptions);
+  ASSERT_NE(f.parameter("POINT:EMPTY"), nullptr);
+  EXPECT_TRUE(f.parameter("POINT:EMPTY")->strings.empty());
   EXPECT_EQ(f.point_labels.size(), 40u);
   EXPECT_NEAR(f.points[25 * 40 - 1][0], 39.0, 1e-6);  // the last frame's last point
   // A character parameter whose values do overrun the section is still refused.
@@ -261,7 +262,8 @@ TEST(C3d, BadFilesAreRefusedNamingWhatIsWrong) {
   p.bytes[0] = 5;  // the parameter section in a data block
   expect(refused(p.bytes), "wrong parameter block?");
   p = {good};
-  p.put_u16(8, 65535);  // the last frame: 65535 frames announced
+  p.put_u16(8, 65535);  // the last frame: 65535 frames announced, by POINT:FRAMES too
+  p.put_u16(p.bytes.find("FRAMES") + 10, 65535);
   expect(refused(p.bytes), "65535 frames");
   p = {good};
   p.put_u16(2, 60000);  // the header's point count against POINT:USED
