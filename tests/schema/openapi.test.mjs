@@ -351,53 +351,47 @@ test("every real answer matches the OpenAPI document, every field described and 
   assert.deepEqual(failures, []);
 });
 
-test("the real answers reach every field the analysis response describes", () => {
+// Every schema node a documented response can hold, once each, by its JSON pointer in the form the
+// walk records (through $ref and single-entry allOf, as resolve() does).
+function responseSchemaNodes() {
+  const nodes = new Map();
+  const visit = (node, at) => {
+    [node, at] = resolve(node, at);
+    if (!node || typeof node !== "object" || nodes.has(at)) return;
+    nodes.set(at, node);
+    for (const [k, v] of Object.entries(node.properties ?? {})) visit(v, `${at}/properties/${pointer(k).slice(1)}`);
+    for (const k of ["items", "additionalProperties"]) if (typeof node[k] === "object") visit(node[k], `${at}/${k}`);
+    for (const k of ["oneOf", "anyOf"]) (node[k] ?? []).forEach((v, i) => visit(v, `${at}/${k}/${i}`));
+  };
+  for (const [path, ops] of Object.entries(doc.paths))
+    for (const [method, op] of Object.entries(ops)) if (method !== "parameters")
+      for (const [status, r] of Object.entries(op.responses))
+        for (const type of Object.keys((r.$ref ? deref(r.$ref) : r).content ?? {})) {
+          const s = responseSchema(path, method, status, type);
+          visit(s.node, s.at);
+        }
+  return nodes;
+}
+
+test("the real answers reach every field a response schema describes", () => {
   const notReached = [];
-  const base = "/components/schemas/";
-  (function collect(node, at) {
-    if (!node || typeof node !== "object") return;
-    if (node.properties)
-      for (const [k, v] of Object.entries(node.properties)) {
-        const propAt = `${at}/properties/${k}`;
-        if (!covered.has(propAt)) notReached.push(propAt);
-        collect(v, propAt);
-      }
-    for (const k of ["items", "additionalProperties"]) if (typeof node[k] === "object") collect(node[k], `${at}/${k}`);
-    if (node.allOf?.length === 1) collect(node.allOf[0], `${at}/allOf/0`);
-  })(doc.components.schemas.AnalysisResponse, base + "AnalysisResponse");
-  for (const name of Object.keys(doc.components.schemas))
-    if (!/Request|Subject|Events|Kinematics|GrfSide|GrfFile|Options/.test(name) && name !== "AnalysisResponse")
-      (function collect(node, at) {
-        if (node?.properties)
-          for (const k of Object.keys(node.properties)) {
-            const propAt = `${at}/properties/${k}`;
-            if (!covered.has(propAt)) notReached.push(propAt);
-          }
-      })(doc.components.schemas[name], base + name);
+  for (const [at, node] of responseSchemaNodes())
+    for (const k of Object.keys(node.properties ?? {})) {
+      const propAt = `${at}/properties/${pointer(k).slice(1)}`;
+      if (!covered.has(propAt)) notReached.push(propAt);
+    }
   assert.deepEqual(notReached, [], "schema properties no real answer reached (an option this test misses, or a field the service no longer writes)");
 });
 
 test("every object a response can hold says which fields it allows", () => {
   const open = [];
-  const visited = new Set();
-  (function check(node, at) {
-    if (!node || typeof node !== "object" || visited.has(at)) return;
-    visited.add(at);
-    if (node.$ref) return check(deref(node.$ref), node.$ref.slice(1));
-    if (node.type === "object" || node.properties) {
-      const ap = node.additionalProperties;
-      // The OpenAPI document's own parts are described by the OpenAPI specification.
-      if (ap === undefined || (ap === true && !at.includes("/api/v1/openapi.json get 200")))
-        open.push(`${at}: additionalProperties must be false (or a schema, for a map)`);
-    }
-    for (const k of ["properties"]) if (node[k]) for (const [n, v] of Object.entries(node[k])) check(v, `${at}/${k}/${n}`);
-    for (const k of ["items", "additionalProperties"]) if (typeof node[k] === "object") check(node[k], `${at}/${k}`);
-    for (const k of ["allOf", "oneOf", "anyOf"]) (node[k] ?? []).forEach((v, i) => check(v, `${at}/${k}/${i}`));
-  })({ properties: Object.fromEntries(Object.entries(doc.paths).flatMap(([p, ops]) => Object.entries(ops)
-      .filter(([m]) => m !== "parameters").flatMap(([m, op]) => Object.entries(op.responses).flatMap(([s, r]) => {
-        const resp = r.$ref ? deref(r.$ref) : r;
-        return Object.entries(resp.content ?? {}).map(([t, c]) => [`${p} ${m} ${s} ${t}`, c.schema]);
-      })))), additionalProperties: false }, "#responses");
+  for (const [at, node] of responseSchemaNodes()) {
+    if (node.type !== "object" && !node.properties) continue;
+    const ap = node.additionalProperties;
+    // The OpenAPI document's own parts are described by the OpenAPI specification.
+    if (ap === undefined || (ap === true && !at.startsWith("/paths/~1api~1v1~1openapi.json/")))
+      open.push(`${at}: additionalProperties must be false (or a schema, for a map)`);
+  }
   assert.deepEqual(open, []);
 });
 
