@@ -1,10 +1,11 @@
 # OrthoGait service image. Build: buildah bud -t orthogait . (or docker build -t orthogait .)
-# Stage 1 builds with the same set-up script as README's commands; stage 2 is Debian 12 slim with
-# only the runtime libraries, the binary and the page.
+# Stage 1 builds the service with the same set-up script as README's run command (tools/setup.sh
+# service: no tests); stage 2 is Debian 12 slim with only the runtime libraries, the binary and the
+# page.
 FROM debian:12 AS build
 WORKDIR /src
 COPY . .
-RUN bash tools/setup.sh \
+RUN bash tools/setup.sh service \
  && strip build/bin/orthogait build/bin/orthogait-serve
 
 FROM debian:12-slim

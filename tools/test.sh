@@ -4,7 +4,7 @@
 # suite (unit, API, browser) on the release build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/setup.sh
+bash tools/setup.sh all
 # Test-only packages: Debian's Chromium (browser tests, driven by playwright-core from npm) and
 # clang with its sanitizer/fuzzer runtime; redis-server (with redis-cli) for the shared job store's
 # test.
