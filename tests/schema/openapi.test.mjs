@@ -69,7 +69,16 @@ function resolve(node, at) {
 function walk(value, node, at, path, out) {
   [node, at] = resolve(node, at);
   if (!node || value === null) return;
-  if (node.oneOf || node.anyOf) return;  // Ajv checks the alternatives; none in the responses' objects
+  const alternatives = node.oneOf ?? node.anyOf;
+  if (alternatives) {  // the alternative that describes the most of the value (Ajv checks which matches)
+    const tries = alternatives.map((alt, i) => {
+      const o = [];
+      walk(value, alt, `${at}/${node.oneOf ? "oneOf" : "anyOf"}/${i}`, path, o);
+      return o;
+    });
+    out.push(...tries.reduce((best, o) => (o.length < best.length ? o : best)));
+    return;
+  }
   if (Array.isArray(value)) {
     if (node.items) value.forEach((v, i) => walk(v, node.items, at + "/items", `${path}/${i}`, out));
     return;
@@ -438,6 +447,11 @@ test("deliberately wrong answers fail the same validation, naming the field", ()
   const out = [];
   walk({ a: 1, b: { c: 2 } }, { type: "object", properties: { b: { type: "object", properties: {} } } }, "#test", "", out);
   assert.deepEqual(out, ["/a: not described in server/openapi.json (#test)", "/b/c: not described in server/openapi.json (#test/properties/b)"]);
+  const either = [];
+  walk({ x: 1, y: 2 }, { oneOf: [{ type: "object", properties: { x: {} } }, { type: "object", properties: { x: {}, y: {} } }] }, "#or", "", either);
+  assert.deepEqual(either, [], "an alternative that describes every field is taken");
+  walk({ z: 1 }, { oneOf: [{ type: "object", properties: { x: {} } }] }, "#or", "", either);
+  assert.deepEqual(either, ["/z: not described in server/openapi.json (#or/oneOf/0)"]);
   const wrongK = structuredClone(real);
   wrongK.stiffness.recommended_k_nm_per_rad = "seven";
   assert.match(errorsOf("/api/v1/analyses", "post", 200, wrongK).join(), /recommended_k_nm_per_rad: must be number/);
