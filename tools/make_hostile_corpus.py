@@ -9,6 +9,8 @@ import os
 import struct
 
 OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests", "api", "hostile")
+# Requests the server must answer 200 with the warning each file is named for.
+READABLE_OUT = os.path.join(os.path.dirname(OUT), "readable_c3d")
 BASE = {"subject": {"height_m": 1.65, "mass_kg": 65.0}}
 KIN = {"format": "segment_angles", "time_s": [i / 49 for i in range(50)],
        "angles_deg": {s: [1.0] * 50 for s in ["trunk", "thigh_r", "shank_r", "foot_r", "thigh_l", "shank_l", "foot_l"]},
@@ -37,7 +39,7 @@ def small_mot(labels, row, rows=25, header="Coordinates\ninDegrees=yes\n"):
         "%.3f\t%s\n" % (0.01 * i, row) for i in range(rows))
 
 
-def file_cases():
+def file_cases(readable=None):
     """Hostile files: OpenSim kinematics conventions and force-plate (external loads) files."""
     kin_mot = {"format": "mot", "text": sample("winter_gait.mot")}
     plates = sample("winter_gait_grf.mot")
@@ -113,13 +115,15 @@ def file_cases():
     out.append(req({"format": "trc", "text": "\n".join(back)}))
     out.append(req({"format": "trc", "text": trc, "stride_time_s": 1.0}))
     out.append(req({"format": "trc", "text": trc.replace("\tRGT\t", "\t\tRGT", 1)}))
-    out += c3d_cases(req, kin_mot)
+    out += c3d_cases(req, kin_mot, readable)
     return out
 
 
-def c3d_cases(req, kin_mot):
+def c3d_cases(req, kin_mot, readable=None):
     """Hostile C3D trials (kinematics.data_base64, grf.format c3d): cut short, a wrong parameter
-    block, absurd counts, NaN in a marker and in a force plate's channel, bad base64."""
+    block, absurd counts, NaN in a marker and in a force plate's channel, bad base64. With
+    `readable` (a dict), it also receives the header/parameter disagreements that real writers
+    make and the field's readers read (the parameters win), by the warning each must carry."""
     with open(os.path.join(SAMPLES, "winter_gait.c3d"), "rb") as f:
         good = f.read()
     data_start = (struct.unpack_from("<H", good, 16)[0] - 1) * 512
@@ -155,6 +159,11 @@ def c3d_cases(req, kin_mot):
         return next(v for (g, n), v in params.items() if groups[g] == group and n == name)
 
     nan = math.nan
+    if readable is not None:
+        readable["c3d_parameter_blocks"] = c3d(patched(512 + 2, "<B", 255))  # 255 blocks declared
+        readable["c3d_frame_count"] = c3d(patched(8, "<H", 65535))  # header: 65535 frames
+        readable["c3d_analog_layout"] = c3d(patched(4, "<H", 65535))  # header: 65535 analog values
+        readable["c3d_data_start"] = c3d(patched(parameter_data("POINT:DATA_START"), "<h", 2))
     return [
         c3d(good[: len(good) // 2]),                           # truncated in the data
         c3d(good[:300]),                                       # truncated in the header
@@ -163,16 +172,12 @@ def c3d_cases(req, kin_mot):
         c3d(patched(0, "<B", 5)),                              # the parameters in a data block
         c3d(patched(0, "<B", 1)),                              # the parameters in the header
         c3d(patched(0, "<B", 200)),                            # the parameters past the end
-        c3d(patched(512 + 2, "<B", 255)),                      # 255 parameter blocks
         c3d(patched(512 + 3, "<B", 90)),                       # an unknown processor
         c3d(patched(512 + 52, "<b", 7)),                       # POINT:USED of type 7
         c3d(patched(512 + 11, "<h", 30000)),                   # a record pointing past the section
         c3d(patched(512 + 11, "<h", -40)),                     # a record pointing backwards
-        c3d(patched(8, "<H", 65535)),                          # 65535 frames announced
         c3d(patched(2, "<H", 60000)),                          # 60000 points in the header
-        c3d(patched(4, "<H", 65535)),                          # 65535 analog values a frame
         c3d(patched(6, "<H", 200)),                            # first frame after the last
-        c3d(patched(parameter_data("POINT:DATA_START"), "<h", 2)),  # data inside the parameters
         c3d(patched(parameter_data("POINT:SCALE"), "<f", 0.0)),     # point scale 0
         c3d(patched(parameter_data("POINT:RATE"), "<f", nan)),      # frame rate NaN
         c3d(patched(parameter_data("POINT:UNITS"), "<2s", b"in")),  # inches
@@ -259,11 +264,21 @@ def main():
     cases.append(json.dumps({"subject": "x" * 100000}))
     while len(cases) < 100:
         cases.append(with_path(["subject", "height_m"], "%d" % len(cases)))
-    cases = cases[:100] + file_cases()
+    readable = {}
+    cases = cases[:100] + file_cases(readable)
+    # A CRS2 population below its simplex (2n + 1), found by the analysis fuzzer.
+    cases.append(json.dumps({"subject": {"height_m": 1.65, "mass_kg": 65.0},
+                             "options": {"fit": {"method": "ga", "ga_algorithm": "crs2_lm", "population": 3}}}))
+    for name in os.listdir(OUT):
+        os.remove(os.path.join(OUT, name))
     for i, c in enumerate(cases):
         with open(os.path.join(OUT, "%03d.json" % i), "w", encoding="utf-8", newline="") as f:
             f.write(c)
-    print("wrote %d requests to %s" % (len(cases), OUT))
+    os.makedirs(READABLE_OUT, exist_ok=True)
+    for code, c in readable.items():
+        with open(os.path.join(READABLE_OUT, code + ".json"), "w", encoding="utf-8", newline="") as f:
+            f.write(c)
+    print("wrote %d requests to %s and %d to %s" % (len(cases), OUT, len(readable), READABLE_OUT))
 
 
 if __name__ == "__main__":

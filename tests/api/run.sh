@@ -309,6 +309,14 @@ for f in "$here"/hostile/*.json; do
 done
 corpus_size=$(ls "$here"/hostile/*.json | wc -l)
 check "hostile corpus: $corpus_ok of $corpus_size answered 4xx + JSON error" [ "$corpus_ok" = "$corpus_size" ]
+# Header/parameter disagreements real writers make: read as the field's readers read them (the
+# parameters win), each with the warning its file is named for.
+for f in "$here"/readable_c3d/*.json; do
+  code=$(basename "$f" .json)
+  post /api/v1/analyses "$f"
+  check "readable C3D variant $code: 200 with warning $code (got $status)" \
+    bash -c '[ "$1" = 200 ] && jq -e --arg c "$2" "any(.warnings[]; .code == \$c)" "$3" > /dev/null' _ "$status" "$code" "$work/body"
+done
 rss_after=$(rss)
 check "memory bounded after the corpus (${rss_before} -> ${rss_after} kB)" [ "$rss_after" -lt $((rss_before + 51200)) ]
 get "$BASE/metrics"
