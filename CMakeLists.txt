@@ -67,7 +67,7 @@ target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads
 # (validation/table_derivation.hpp).
 add_library(og_api_objects OBJECT
   analysis/default_gait.cpp analysis/fit_agreement.cpp analysis/grf_plausibility.cpp
-  analysis/moment_uncertainty.cpp analysis/names.cpp analysis/pipeline.cpp analysis/plate_grf.cpp
+  analysis/measured_feet.cpp analysis/moment_uncertainty.cpp analysis/names.cpp analysis/pipeline.cpp analysis/plate_grf.cpp
   analysis/sampled_series.cpp analysis/summary.cpp
   formats/base64.cpp formats/c3d_file.cpp formats/c3d_input.cpp formats/csv_export.cpp
   formats/grf_text.cpp formats/kinematics_text.cpp formats/marker_kinematics.cpp

@@ -35,76 +35,92 @@ bool in_stance(const GaitEvents& e, Side side, double t) {
 
 }  // namespace
 
-std::vector<Warning> check_measured_grf(const AnalysisRequest& req, const GaitAtSamples& gait,
-                                        const Body& body,
-                                        const std::function<MeasuredGrf(double)>& measured) {
-  std::vector<Warning> out;
-  if (!measured) return out;
-  const double bw = req.subject.mass_kg * kGravity;
+namespace {
+
+// A finding about a foot's series, said in the terms of where they came from.
+std::string about(const MeasuredFoot& foot, const std::string& message) {
+  return foot.origin.empty() ? message : foot.origin + ": " + message;
+}
+
+[[noreturn]] void refuse(const MeasuredFoot& foot, const std::string& field,
+                         const std::string& message) {
+  throw RequestError("implausible_grf", field, about(foot, message) + foot.refusal_hint,
+                     ErrorKind::kUnprocessable);
+}
+
+// One foot's series at the gait's samples against its stance and the body.
+void check_foot(const MeasuredFoot& foot, Side side, const std::vector<MeasuredGrf>& readings,
+                const GaitAtSamples& gait, const Body& body, std::vector<Warning>& out) {
+  const int s = static_cast<int>(side);
+  const double bw = body.mass_kg * kGravity;
   const GaitEvents& e = gait.events;
-  for (Side side : {Side::kRight, Side::kLeft}) {
-    const int s = static_cast<int>(side);
-    if (!req.grf[s]) continue;
-    const std::string field = s == 0 ? "grf.right" : "grf.left";
-    double worst_off = 0, single_fy = 0;
-    int loaded = 0, off = 0, single = 0;
-    std::vector<std::pair<double, double>> stance_fx;  // (time into stance, fx) where loaded
-    for (std::size_t i = 0; i < gait.time_s.size(); ++i) {
-      const double t = gait.time_s[i];
-      const auto m = measured(t)[s];
-      if (!m) continue;
-      if (leg_phase(e, side, t) == LegPhase::kSingleSupport) single_fy += m->force_n.y(), ++single;
-      if (m->force_n.y() < kLoadedBw * bw || !in_stance(e, side, t)) continue;
-      ++loaded;
-      const double d = off_foot_m(body, gait.angle_rad[foot_of(side)][i], m->cop_rel_ankle_m.x());
-      worst_off = std::max(worst_off, d);
-      off += d > kCopOffFootWarnM;
-      const double into = side == Side::kRight
-                              ? t
-                              : std::fmod(t - e.heel_strike_l_s + e.stride_time_s, e.stride_time_s);
-      stance_fx.emplace_back(into, m->force_n.x());
-    }
-    if (worst_off > kCopOffFootRefuseM)
-      throw RequestError("implausible_grf", field + ".cop_rel_ankle_x_m",
-                         "the centre of pressure lies " + fmt(worst_off) +
-                             " m outside the foot (limit " + fmt(kCopOffFootRefuseM) +
-                             " m): give it relative to that ankle's joint centre, not in lab "
-                             "coordinates",
-                         ErrorKind::kUnprocessable);
-    if (off > 0)
-      out.push_back({"cop_off_foot",
-                     "the centre of pressure lies more than " + fmt(kCopOffFootWarnM) +
-                         " m outside the foot at " + std::to_string(off) + " of " +
-                         std::to_string(loaded) + " loaded samples (at most " + fmt(worst_off) +
-                         " m)",
-                     field + ".cop_rel_ankle_x_m"});
-    if (single > 0) {
-      const double ratio = single_fy / single / bw;
-      if (std::abs(ratio - 1) > kSingleSupportFyRefuseBw)
-        throw RequestError("implausible_grf", field + ".fy_n",
-                           "the vertical force in single support averages " + fmt(ratio) +
-                               " body weights; it must carry about one (is it in newtons, and is "
-                               "subject.mass_kg right?)",
-                           ErrorKind::kUnprocessable);
-      if (std::abs(ratio - 1) > kSingleSupportFyWarnBw)
-        out.push_back({"fy_off_body_weight",
-                       "the vertical force in single support averages " + fmt(ratio) +
-                           " body weights, where about 1 is expected",
-                       field + ".fy_n"});
-    }
-    if (stance_fx.size() >= 6) {  // braking in the first half of stance, propulsion in the second
-      std::sort(stance_fx.begin(), stance_fx.end());
-      const std::size_t half = stance_fx.size() / 2;
-      double first = 0, second = 0;
-      for (std::size_t i = 0; i < stance_fx.size(); ++i)
-        (i < half ? first : second) += stance_fx[i].second;
-      if (first > 0 && second < 0)
-        out.push_back({"fx_pattern_reversed",
-                       "the horizontal force propels in early stance and brakes in late stance, "
-                       "the reverse of walking forward (+x): is its sign flipped?",
-                       field + ".fx_n"});
-    }
+  double worst_off = 0, single_fy = 0;
+  int loaded = 0, off = 0, single = 0;
+  std::vector<std::pair<double, double>> stance_fx;  // (time into stance, fx) where loaded
+  for (std::size_t i = 0; i < gait.time_s.size(); ++i) {
+    const double t = gait.time_s[i];
+    const auto& m = readings[i][s];
+    if (!m) continue;
+    if (leg_phase(e, side, t) == LegPhase::kSingleSupport) single_fy += m->force_n.y(), ++single;
+    if (m->force_n.y() < kLoadedBw * bw || !in_stance(e, side, t)) continue;
+    ++loaded;
+    const double d = off_foot_m(body, gait.angle_rad[foot_of(side)][i], m->cop_rel_ankle_m.x());
+    worst_off = std::max(worst_off, d);
+    off += d > kCopOffFootWarnM;
+    const double into = side == Side::kRight
+                            ? t
+                            : std::fmod(t - e.heel_strike_l_s + e.stride_time_s, e.stride_time_s);
+    stance_fx.emplace_back(into, m->force_n.x());
   }
+  if (worst_off > kCopOffFootRefuseM)
+    refuse(foot, foot.cop_field,
+           "the centre of pressure lies " + fmt(worst_off) + " m outside the foot (limit " +
+               fmt(kCopOffFootRefuseM) +
+               " m): give it relative to that ankle's joint centre, not in lab coordinates");
+  if (off > 0)
+    out.push_back({"cop_off_foot",
+                   about(foot, "the centre of pressure lies more than " + fmt(kCopOffFootWarnM) +
+                                   " m outside the foot at " + std::to_string(off) + " of " +
+                                   std::to_string(loaded) + " loaded samples (at most " +
+                                   fmt(worst_off) + " m)"),
+                   foot.cop_field});
+  if (single > 0) {
+    const double ratio = single_fy / single / bw;
+    if (std::abs(ratio - 1) > kSingleSupportFyRefuseBw)
+      refuse(foot, foot.fy_field,
+             "the vertical force in single support averages " + fmt(ratio) +
+                 " body weights; it must carry about one (is it in newtons, and is "
+                 "subject.mass_kg right?)");
+    if (std::abs(ratio - 1) > kSingleSupportFyWarnBw)
+      out.push_back({"fy_off_body_weight",
+                     about(foot, "the vertical force in single support averages " + fmt(ratio) +
+                                     " body weights, where about 1 is expected"),
+                     foot.fy_field});
+  }
+  if (stance_fx.size() >= 6) {  // braking in the first half of stance, propulsion in the second
+    std::sort(stance_fx.begin(), stance_fx.end());
+    const std::size_t half = stance_fx.size() / 2;
+    double first = 0, second = 0;
+    for (std::size_t i = 0; i < stance_fx.size(); ++i)
+      (i < half ? first : second) += stance_fx[i].second;
+    if (first > 0 && second < 0)
+      out.push_back({"fx_pattern_reversed",
+                     about(foot,
+                           "the horizontal force propels in early stance and brakes in late "
+                           "stance, the reverse of walking forward (+x): is its sign flipped?"),
+                     foot.fx_field});
+  }
+}
+
+}  // namespace
+
+std::vector<Warning> check_measured_grf(const MeasuredFeet& feet,
+                                        const std::vector<MeasuredGrf>& readings,
+                                        const GaitAtSamples& gait, const Body& body) {
+  std::vector<Warning> out;
+  for (Side side : {Side::kRight, Side::kLeft})
+    if (const auto& foot = feet.foot[static_cast<int>(side)])
+      check_foot(*foot, side, readings, gait, body, out);
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include "core/anthropometry.hpp"
 #include "core/gait_kinematics.hpp"
 #include "core/inverse_dynamics.hpp"
+#include "measured_feet.hpp"
 #include "types.hpp"
 
 namespace og::api {
@@ -28,9 +29,11 @@ struct GaitAtSamples {
   std::array<std::vector<double>, kSegmentCount> angle_rad;
 };
 
-std::vector<Warning> check_measured_grf(const AnalysisRequest& req, const GaitAtSamples& gait,
-                                        const Body& body,
-                                        const std::function<MeasuredGrf(double)>& measured);
+// readings: feet.at(gait.time_s), the readings inverse dynamics takes too. A finding names the
+// series' own field (MeasuredFoot) and, for a force-plate file, the plates they came from.
+std::vector<Warning> check_measured_grf(const MeasuredFeet& feet,
+                                        const std::vector<MeasuredGrf>& readings,
+                                        const GaitAtSamples& gait, const Body& body);
 
 // The fastest the labs' own joint moments change between neighbouring samples (N m/kg/s; ankle,
 // knee, hip), over every recording with the lab's inverse dynamics (validation/force_plate_sets):

@@ -10,6 +10,7 @@
 #include "default_gait.hpp"
 #include "fit_agreement.hpp"
 #include "grf_plausibility.hpp"
+#include "measured_feet.hpp"
 #include "moment_uncertainty.hpp"
 #include "plate_grf.hpp"
 #include "sampled_series.hpp"
@@ -177,24 +178,6 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
                            " s; a stride takes 0.3 to 5 s",
                        ErrorKind::kUnprocessable);
   return c;
-}
-
-std::function<MeasuredGrf(double)> measured_grf(const AnalysisRequest& req, double stride_s) {
-  if (!req.grf[0] && !req.grf[1]) return {};
-  return [&req, stride_s](double t) {
-    MeasuredGrf m;
-    const double pct = 100.0 * t / stride_s;
-    for (int side = 0; side < 2; ++side) {
-      const auto& g = req.grf[side];
-      if (!g) continue;
-      const double fx = interpolate(g->percent_gait_cycle, g->fx_n, pct);
-      const double fy = interpolate(g->percent_gait_cycle, g->fy_n, pct);
-      const double cx = interpolate(g->percent_gait_cycle, g->cop_rel_ankle_x_m, pct);
-      const double cy = interpolate(g->percent_gait_cycle, g->cop_rel_ankle_y_m, pct);
-      m[side] = plate_reading(Vec2(fx, fy), Vec2(cx, cy));
-    }
-    return m;
-  };
 }
 
 // A gait the model cannot follow (wild angles, a subject far from the anthropometry) must not
@@ -383,22 +366,21 @@ ModelledGait modelled_gait(const AnalysisRequest& req, const Body& table_body,
                            : measured_kin};
 }
 
-// A force-plate file becomes the per-foot series the array form gives: the request as the array
-// form would have it, and the file's and the plates' warnings.
-struct PlatesAsFeet {
-  AnalysisRequest request;
+// The measured feet, once: the request's arrays, or what its force-plate file's plates became
+// (with the file's and the plates' warnings, and the plates' assignments in r).
+struct Measured {
+  MeasuredFeet feet;
   std::vector<Warning> warnings;
 };
 
-std::optional<PlatesAsFeet> plates_as_feet(const AnalysisRequest& req, const GaitKinematics& kin,
-                                           const Body& table_body, AnalysisResult& r) {
-  if (!req.grf_plates) return std::nullopt;
-  FeetFromPlates feet = grf_from_plates(*req.grf_plates, kin, table_body, r.stride.start_s,
-                                        req.options.filter_cutoff_hz);
-  PlatesAsFeet out{req, req.grf_plates->warnings};
-  out.warnings.insert(out.warnings.end(), feet.warnings.begin(), feet.warnings.end());
-  out.request.grf = std::move(feet.grf);
-  r.plates = std::move(feet.contacts);
+Measured measured_feet(const AnalysisRequest& req, const GaitKinematics& kin,
+                       const Body& table_body, AnalysisResult& r) {
+  if (!req.grf_plates) return {feet_from_arrays(req.grf, r.events.stride_time_s), {}};
+  FeetFromPlates plates = grf_from_plates(*req.grf_plates, kin, table_body, r.stride.start_s,
+                                          req.options.filter_cutoff_hz);
+  Measured out{std::move(plates.feet), req.grf_plates->warnings};
+  out.warnings.insert(out.warnings.end(), plates.warnings.begin(), plates.warnings.end());
+  r.plates = std::move(plates.contacts);
   if (const auto w = pelvis_origin_warning(*req.kinematics)) out.warnings.push_back(*w);
   return out;
 }
@@ -502,19 +484,17 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   for (const auto& p : phases(r.events))
     r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
 
-  const std::optional<PlatesAsFeet> plates = plates_as_feet(req, g.kin, table_body, r);
-  const AnalysisRequest& measured_req = plates ? plates->request : req;
+  const Measured measured = measured_feet(req, g.kin, table_body, r);
   InverseDynamicsOptions opt;
   opt.split = req.options.double_support;
-  opt.measured = measured_grf(measured_req, stride);
+  if (measured.feet.any()) opt.measured_at_times = measured.feet.at(r.time_s);
   if (r.hat_correction) opt.cop_prior = r.hat_correction->prior;
   const std::vector<KinematicSample> samples = g.kin.sample(r.time_s);
   record_kinematics(samples, table_body, r);
   const GaitAtSamples gait{r.events, r.time_s, r.reference_angle_rad};
-  r.warnings = plates ? check_plate_grf(measured_req, gait, g.body, opt.measured, r.plates)
-                      : check_measured_grf(req, gait, g.body, opt.measured);
-  if (plates)
-    r.warnings.insert(r.warnings.begin(), plates->warnings.begin(), plates->warnings.end());
+  r.warnings = measured.warnings;
+  for (auto& w : check_measured_grf(measured.feet, opt.measured_at_times, gait, g.body))
+    r.warnings.push_back(std::move(w));
   if (req.kinematics)
     r.warnings.insert(r.warnings.begin(), req.kinematics->warnings.begin(),
                       req.kinematics->warnings.end());

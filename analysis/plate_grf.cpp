@@ -10,7 +10,6 @@
 namespace og::api {
 namespace {
 
-constexpr const char* kField = "grf.text";
 constexpr double kContactN = 20;    // a plate is loaded above this (raw)
 constexpr double kLoadedBw = 0.05;  // a filtered foot force counts from this (grf_plausibility)
 constexpr int kMinGrid = 200, kMaxGrid = 1000;  // filter grid intervals over the stride
@@ -120,10 +119,10 @@ double within(const std::vector<double>& t, const std::vector<double>& x, const 
 }
 
 // One foot's force and first moments of its CoP, summed over its contacts, filtered, then the
-// CoP relative to the model's ankle.
-GrfInput foot_series(const PlateGrfInput& in, const std::vector<Contact>& mine,
-                     const GaitKinematics& kin, const Body& body, Side side, double t0,
-                     double cutoff_hz, int grid) {
+// CoP relative to the model's ankle, on the stride's clock.
+MeasuredFoot foot_series(const PlateGrfInput& in, const std::vector<Contact>& mine,
+                         const GaitKinematics& kin, const Body& body, Side side, double t0,
+                         double cutoff_hz, int grid) {
   const double stride = kin.events().stride_time_s;
   std::array<std::vector<double>, 4> raw;  // fx, fy, fy * px, fy * py
   for (auto& r : raw) r.assign(grid + 1, 0.0);
@@ -140,12 +139,12 @@ GrfInput foot_series(const PlateGrfInput& in, const std::vector<Contact>& mine,
   }
   std::vector<PeriodicSignal> filtered;
   for (const auto& r : raw) filtered.emplace_back(r, stride, cutoff_hz);
-  GrfInput g;
+  MeasuredFoot g;
   const double loaded_n = kLoadedBw * body.mass_kg * kGravity;
   for (int k = 0; k <= grid; ++k) {
     const double t = stride * k / grid;
     const double fy = filtered[1].at(t).value;
-    g.percent_gait_cycle.push_back(100.0 * k / grid);
+    g.time_s.push_back(t);
     if (!(fy > loaded_n)) {
       for (auto* v : {&g.fx_n, &g.fy_n, &g.cop_rel_ankle_x_m, &g.cop_rel_ankle_y_m})
         v->push_back(std::nan(""));
@@ -158,6 +157,25 @@ GrfInput foot_series(const PlateGrfInput& in, const std::vector<Contact>& mine,
     g.cop_rel_ankle_y_m.push_back(filtered[3].at(t).value / fy - ankle.y());
   }
   return g;
+}
+
+// Which plates a foot's series came from, whether the mapping put them there, and so the field a
+// finding about them names: the mapping's, or the file's.
+void name_origin(MeasuredFoot& foot, Side side, const std::vector<PlateAssignment>& contacts,
+                 const std::string& file_field) {
+  std::string plates;
+  bool given = false;
+  for (const auto& c : contacts)
+    if (c.foot == side && plates.find("'" + c.plate + "'") == std::string::npos) {
+      plates += (plates.empty() ? "plate '" : ", '") + c.plate + "'";
+      given = given || c.decided_by == "given";
+    }
+  foot.origin =
+      plates + " (" + side_name(side) + " foot, " + (given ? "given" : "nearest foot") + ")";
+  foot.fx_field = foot.fy_field = foot.cop_field = given ? "grf.plate_to_foot" : file_field;
+  foot.refusal_hint =
+      ". For a force-plate file: are px and py in metres, in the kinematics' lab frame, and is "
+      "the plate under this foot?";
 }
 
 }  // namespace
@@ -212,10 +230,13 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
   std::size_t in_stride = 0;
   for (double t : in.time_s) in_stride += t >= t0 && t <= t1;
   const int grid = std::clamp(static_cast<int>(in_stride), kMinGrid, kMaxGrid);
-  for (Side side : {Side::kRight, Side::kLeft})
-    if (!per_foot[static_cast<int>(side)].empty())
-      out.grf[static_cast<int>(side)] =
-          foot_series(in, per_foot[static_cast<int>(side)], kin, body, side, t0, cutoff_hz, grid);
+  for (Side side : {Side::kRight, Side::kLeft}) {
+    const auto& mine = per_foot[static_cast<int>(side)];
+    if (mine.empty()) continue;
+    MeasuredFoot foot = foot_series(in, mine, kin, body, side, t0, cutoff_hz, grid);
+    name_origin(foot, side, out.contacts, in.field);
+    out.feet.foot[static_cast<int>(side)] = std::move(foot);
+  }
   return out;
 }
 
@@ -228,43 +249,6 @@ std::optional<Warning> pelvis_origin_warning(const KinematicsInput& kinematics) 
                  "shifts the CoP relative to the ankle by as much unless the file's pelvis path is "
                  "the hip's (a CSV with hip_x_m, hip_y_m avoids it)",
                  "grf.text"};
-}
-
-std::vector<Warning> check_plate_grf(const AnalysisRequest& with_series, const GaitAtSamples& gait,
-                                     const Body& body,
-                                     const std::function<MeasuredGrf(double)>& measured,
-                                     const std::vector<PlateAssignment>& contacts) {
-  const std::string file_field = with_series.grf_plates ? with_series.grf_plates->field : kField;
-  // Which plates a foot's series came from, and whether the mapping put them there.
-  const auto origin = [&](const std::string& field) {
-    const Side side = field.starts_with("grf.left") ? Side::kLeft : Side::kRight;
-    std::string plates;
-    bool given = false;
-    for (const auto& c : contacts)
-      if (c.foot == side && plates.find("'" + c.plate + "'") == std::string::npos) {
-        plates += (plates.empty() ? "plate '" : ", '") + c.plate + "'";
-        given = given || c.decided_by == "given";
-      }
-    return std::pair<std::string, std::string>{
-        plates + " (" + side_name(side) + " foot, " + (given ? "given" : "nearest foot") + ")",
-        given ? "grf.plate_to_foot" : file_field};
-  };
-  try {
-    auto warnings = check_measured_grf(with_series, gait, body, measured);
-    for (auto& w : warnings) {
-      const auto [what, field] = origin(w.field);
-      w.message = what + ": " + w.message;
-      w.field = field;
-    }
-    return warnings;
-  } catch (const RequestError& e) {
-    const auto [what, field] = origin(e.field);
-    throw RequestError(e.code, field,
-                       what + ": " + e.what() +
-                           ". For a force-plate file: are px and py in metres, in the kinematics' "
-                           "lab frame, and is the plate under this foot?",
-                       e.kind);
-  }
 }
 
 }  // namespace og::api

@@ -1,10 +1,10 @@
 #pragma once
 // Force plates in the lab frame turned into the per-foot ground reactions the analysis takes
-// (GrfInput: force and CoP relative to that foot's ankle, over the analysed stride). Each loaded
-// interval of a plate (a contact) goes to a foot: the one grf.plate_to_foot names, or the foot
-// whose centre (midway between heel and toe, from the model's forward kinematics of the motion)
-// lies nearest the CoP over the contact. The forces are low-pass filtered as the kinematics are
-// (the same periodic filter and cutoff over the stride), so that measured forces and modelled
+// (MeasuredFeet: force and CoP relative to that foot's ankle, on the analysed stride's clock). Each
+// loaded interval of a plate (a contact) goes to a foot: the one grf.plate_to_foot names, or the
+// foot whose centre (midway between heel and toe, from the model's forward kinematics of the
+// motion) lies nearest the CoP over the contact. The forces are low-pass filtered as the kinematics
+// are (the same periodic filter and cutoff over the stride), so that measured forces and modelled
 // accelerations keep the same frequency content; the CoP is filtered through its first moment
 // (fy times the CoP), which stays defined where the foot is unloaded.
 #include <array>
@@ -13,13 +13,13 @@
 
 #include "core/anthropometry.hpp"
 #include "core/gait_kinematics.hpp"
-#include "grf_plausibility.hpp"
+#include "measured_feet.hpp"
 #include "types.hpp"
 
 namespace og::api {
 
 struct FeetFromPlates {
-  std::array<std::optional<GrfInput>, 2> grf;  // [right, left]; absent: no contact of that foot
+  MeasuredFeet feet;  // a foot without a contact is absent; findings name the plates and field
   std::vector<PlateAssignment> contacts;
   std::vector<Warning> warnings;
 };
@@ -35,13 +35,5 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& plates, const GaitKinematics
 // 7 cm behind and below the pelvis origin: the CoP relative to the ankle then carries that offset.
 // The warning for a force-plate file with such kinematics; nullopt for others.
 std::optional<Warning> pelvis_origin_warning(const KinematicsInput& kinematics);
-
-// check_measured_grf (grf_plausibility.hpp) on the series a force-plate file became, its errors
-// and warnings named for the file (grf.text, or grf.plate_to_foot where the mapping placed the
-// plate): the request has no grf.right or grf.left for them to name.
-std::vector<Warning> check_plate_grf(const AnalysisRequest& with_series, const GaitAtSamples& gait,
-                                     const Body& body,
-                                     const std::function<MeasuredGrf(double)>& measured,
-                                     const std::vector<PlateAssignment>& contacts);
 
 }  // namespace og::api

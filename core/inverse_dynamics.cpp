@@ -128,6 +128,8 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
                                                     const InverseDynamicsOptions& opt) {
   if (samples.size() != times.size())
     throw std::invalid_argument("inverse dynamics: one kinematic sample per time");
+  if (!opt.measured_at_times.empty() && opt.measured_at_times.size() != times.size())
+    throw std::invalid_argument("inverse dynamics: one measured reading per time");
   const auto ph = phases(kin.events());
   std::vector<InverseDynamicsSample> out;
   out.reserve(times.size());
@@ -137,7 +139,9 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
     const double t = times[i];
     const Phase phase = phase_at(ph, t);
     const KinematicSample& ks = samples[i];
-    const MeasuredGrf measured = opt.measured ? opt.measured(t) : MeasuredGrf{};
+    const MeasuredGrf measured = !opt.measured_at_times.empty() ? opt.measured_at_times[i]
+                                 : opt.measured                 ? opt.measured(t)
+                                                                : MeasuredGrf{};
     const SupportChoice support = choose_support(model, ks, phase, t, opt.split, measured, source,
                                                  e, opt.cop_prior ? &*opt.cop_prior : nullptr);
     InverseDynamicsSample r = top_down(model, e, ks, support);

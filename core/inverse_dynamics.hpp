@@ -45,6 +45,9 @@ struct InverseDynamicsSample {
 struct InverseDynamicsOptions {
   DoubleSupportSplit split = DoubleSupportSplit::kMinEffort;
   std::function<MeasuredGrf(double t_s)> measured;  // empty: kinematics only
+  // The same already read at the times inverse dynamics is asked for, one per time (the
+  // analysis reads its plates once for its checks and this); when given, `measured` is not used.
+  std::vector<MeasuredGrf> measured_at_times;
   // The residual reduction's CoP prior, where it was applied: the foot-contact split then holds
   // the leading foot's CoP at it (choose_support).
   std::optional<CopPrior> cop_prior;

@@ -1,0 +1,43 @@
+#include "measured_feet.hpp"
+
+#include "sampled_series.hpp"
+
+namespace og::api {
+
+MeasuredGrf MeasuredFeet::at(double t_s) const {
+  MeasuredGrf m;
+  for (int side = 0; side < 2; ++side) {
+    const auto& f = foot[side];
+    if (!f) continue;
+    const auto value = [&](const std::vector<double>& x) { return interpolate(f->time_s, x, t_s); };
+    m[side] = plate_reading(Vec2(value(f->fx_n), value(f->fy_n)),
+                            Vec2(value(f->cop_rel_ankle_x_m), value(f->cop_rel_ankle_y_m)));
+  }
+  return m;
+}
+
+std::vector<MeasuredGrf> MeasuredFeet::at(const std::vector<double>& times_s) const {
+  std::vector<MeasuredGrf> out;
+  out.reserve(times_s.size());
+  for (double t : times_s) out.push_back(at(t));
+  return out;
+}
+
+MeasuredFeet feet_from_arrays(const std::array<std::optional<GrfInput>, 2>& grf, double stride_s) {
+  MeasuredFeet feet;
+  for (int side = 0; side < 2; ++side) {
+    if (!grf[side]) continue;
+    const GrfInput& g = *grf[side];
+    const std::string field = side == 0 ? "grf.right" : "grf.left";
+    MeasuredFoot f;
+    f.fx_n = g.fx_n, f.fy_n = g.fy_n;
+    f.cop_rel_ankle_x_m = g.cop_rel_ankle_x_m, f.cop_rel_ankle_y_m = g.cop_rel_ankle_y_m;
+    f.fx_field = field + ".fx_n", f.fy_field = field + ".fy_n";
+    f.cop_field = field + ".cop_rel_ankle_x_m";
+    for (double pct : g.percent_gait_cycle) f.time_s.push_back(pct / 100.0 * stride_s);
+    feet.foot[side] = std::move(f);
+  }
+  return feet;
+}
+
+}  // namespace og::api

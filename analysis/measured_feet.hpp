@@ -1,0 +1,41 @@
+#pragma once
+// The measured ground reactions of an analysis, per foot, on the stride's clock (0 = its right
+// heel strike), built once: from the request's per-foot arrays (grf.right, grf.left) or by the
+// plate reader (plate_grf.hpp) from a force-plate file. The plausibility checks and inverse
+// dynamics (whose support the fit keeps) read the same readings, taken once at the analysis's
+// sample times.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/support.hpp"
+#include "types.hpp"
+
+namespace og::api {
+
+// One foot's measured series, and the request fields they came from (for errors and warnings).
+struct MeasuredFoot {
+  std::vector<double> time_s;  // increasing, on the stride's clock
+  std::vector<double> fx_n, fy_n, cop_rel_ankle_x_m, cop_rel_ankle_y_m;  // NaN: not measured
+  // The field a finding about each series names: grf.right.fx_n for the arrays; the file
+  // (grf.text) or the mapping (grf.plate_to_foot) for a force-plate file's.
+  std::string fx_field, fy_field, cop_field;
+  // A force-plate file's: which plates the series came from, in words (empty for the arrays),
+  // put before a finding's message; and what to check, after a refusal's.
+  std::string origin, refusal_hint;
+};
+
+struct MeasuredFeet {
+  std::array<std::optional<MeasuredFoot>, 2> foot;  // [right, left]; absent: not measured
+
+  bool any() const { return foot[0] || foot[1]; }
+  // The plates' readings at t_s (linear between samples; nothing outside a foot's series).
+  MeasuredGrf at(double t_s) const;
+  std::vector<MeasuredGrf> at(const std::vector<double>& times_s) const;
+};
+
+// The request's arrays (grf.right, grf.left, in percent of the cycle) on the stride's clock.
+MeasuredFeet feet_from_arrays(const std::array<std::optional<GrfInput>, 2>& grf, double stride_s);
+
+}  // namespace og::api
