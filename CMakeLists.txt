@@ -62,6 +62,9 @@ set_source_files_properties(core/sin_cos_avx.cpp PROPERTIES COMPILE_OPTIONS -mav
 target_include_directories(og_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core)
 target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads PkgConfig::SLEEF)
 
+# Every reader and writer of formats/: a new format is its reader file, its row in
+# formats/registry.cpp and its test (docs/formats.md), with no list to edit here.
+file(GLOB FORMAT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/formats/*.cpp)
 # Everything above core/ compiled once, as objects: into og_api with the validation's tables
 # compiled in, and into write_validated_tables, which derives those tables
 # (validation/table_derivation.hpp).
@@ -69,10 +72,7 @@ add_library(og_api_objects OBJECT
   analysis/default_gait.cpp analysis/fit_agreement.cpp analysis/grf_plausibility.cpp
   analysis/measured_feet.cpp analysis/moment_uncertainty.cpp analysis/names.cpp analysis/pipeline.cpp analysis/plate_grf.cpp
   analysis/sampled_series.cpp analysis/summary.cpp
-  formats/base64.cpp formats/c3d_file.cpp formats/c3d_input.cpp formats/csv_export.cpp
-  formats/grf_text.cpp formats/kinematics_text.cpp formats/marker_kinematics.cpp
-  formats/marker_set.cpp formats/opensim_convention.cpp formats/sto_export.cpp
-  formats/text_table.cpp formats/trc_text.cpp
+  ${FORMAT_SOURCES}
   validation/force_plate_sets.cpp validation/recordings.cpp validation/support_validation.cpp
   validation/table_derivation.cpp
   api/request_json.cpp api/response_json.cpp)

@@ -5,6 +5,8 @@
 #include <initializer_list>
 #include <iomanip>
 #include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "analysis/names.hpp"
@@ -13,20 +15,12 @@
 #include "core/moment_fit.hpp"
 #include "formats/base64.hpp"
 #include "formats/c3d_input.hpp"
-#include "formats/grf_text.hpp"
-#include "formats/kinematics_text.hpp"
-#include "formats/marker_kinematics.hpp"
+#include "formats/registry.hpp"
 
 namespace og::api {
 namespace {
 
 using nlohmann::json;
-
-// A C3D kinematics file, kept while the request is read: its force plates are grf.format c3d's.
-struct C3dTrial {
-  C3dFile file;
-  LabAxes axes;
-};
 
 [[noreturn]] void fail(const std::string& field, const std::string& message,
                        const std::string& code = "invalid_value") {
@@ -290,7 +284,11 @@ void parse_marker_lengths(const json& j, KinematicsInput& k) {
 // The array forms: time_s or percent_gait_cycle, angles_deg, hip_position_m (one stride).
 KinematicsInput parse_kinematics_arrays(const json& j, const std::string& format) {
   if (j.contains("text"))
-    fail("kinematics.text", "'kinematics.text' goes with format csv or mot, not " + format);
+    fail("kinematics.text", "'kinematics.text' goes with format " +
+                                format_names([](const FileFormat& f) {
+                                  return f.holds_kinematics() && f.content == FileContent::kText;
+                                }) +
+                                ", not " + format);
   KinematicsInput k;
   k.format = format == "segment_angles" ? AngleFormat::kSegmentAngles : AngleFormat::kJointAngles;
   k.time_s = parse_sample_times(j);
@@ -311,63 +309,78 @@ void no_array_keys(const json& j, const std::string& format, const std::string& 
                                         " the file in " + quoted(file_field) + " holds the series");
 }
 
-// A clinic file in "text" (formats/kinematics_text): csv, or OpenSim mot/sto.
-KinematicsInput parse_kinematics_file(const json& j, const std::string& format) {
-  no_array_keys(j, format, "kinematics.text");
+// A text file's content, in "kinematics.text".
+std::string kinematics_text(const json& j, const std::string& format) {
   if (j.contains("data_base64"))
     fail("kinematics.data_base64",
-         "'kinematics.data_base64' goes with format c3d (a binary file); a " + format +
-             " file is text, in 'kinematics.text'");
+         "'kinematics.data_base64' goes with format " + format_names([](const FileFormat& f) {
+           return f.holds_kinematics() && f.content == FileContent::kBinary;
+         }) + " (a binary file); a " +
+             format + " file is text, in 'kinematics.text'");
   if (!j.contains("text"))
     fail("kinematics.text",
          "'kinematics.text' (the file's content) is required with format " + format,
          "missing_field");
-  const std::string content = text(j["text"], "kinematics.text");
-  if (format == "csv") {
-    std::optional<double> stride;
-    if (j.contains("stride_time_s"))
-      stride = number(j["stride_time_s"], "kinematics.stride_time_s", 0.3, 5.0);
-    KinematicsInput k = parse_kinematics_csv(content, stride);
-    if (!k.recording) check_one_stride(k, "kinematics.text");
-    return k;
-  }
-  if (j.contains("stride_time_s"))
-    fail("kinematics.stride_time_s",
-         "'kinematics.stride_time_s' goes with a percent_gait_cycle column, not a ." + format +
-             " file");
-  if (format == "trc") return kinematics_from_markers(parse_trc(content)).kinematics;
-  std::optional<OpenSimConvention> convention;
-  if (j.contains("convention")) {
-    convention = parse_convention(text(j["convention"], "kinematics.convention"));
-    if (!convention)
-      fail("kinematics.convention", "'kinematics.convention' must be gait2392 or rajagopal");
-  }
-  return parse_kinematics_mot(content, convention);
+  return text(j["text"], "kinematics.text");
 }
 
-// A C3D trial (formats/c3d_input): its markers, and the file kept for grf.format c3d (its plates).
-KinematicsInput parse_kinematics_c3d(const json& j, std::optional<C3dTrial>& trial) {
+// A binary file's bytes: given beside the body (the command line's files), or in
+// "kinematics.data_base64".
+std::string kinematics_bytes(const json& j, const FileFormat& f, const RequestFiles& files) {
+  const std::string format = f.name;
   const std::string field = "kinematics.data_base64";
-  no_array_keys(j, "c3d", field);
   for (const char* key : {"text", "stride_time_s"})
     if (j.contains(key))
-      fail(join("kinematics", key), quoted(join("kinematics", key)) +
-                                        " does not go with format c3d: the binary file is in " +
-                                        quoted(field) + " and carries its own frame rate");
+      fail(join("kinematics", key), quoted(join("kinematics", key)) + " does not go with format " +
+                                        format + ": the binary file is in " + quoted(field) +
+                                        " and carries its own frame rate");
+  if (files.kinematics_bytes) {
+    if (j.contains("data_base64"))
+      fail(field, quoted(field) + " is given twice: in the request and beside it");
+    return *files.kinematics_bytes;
+  }
   if (!j.contains("data_base64"))
-    fail(field, quoted(field) + " (the C3D file, base64) is required with format c3d",
+    fail(field,
+         quoted(field) + " (the " + upper_case_name(f) + " file, base64) is required with format " +
+             format,
          "missing_field");
-  C3dFile file = read_c3d(decode_base64(text(j["data_base64"], field), field), field);
-  C3dMarkers m = markers_from_c3d(file, field);
-  KinematicsInput k = kinematics_from_markers(m.markers, true, field).kinematics;
-  k.ignored_columns = std::move(m.ignored_labels);
-  k.lab_axes = m.axes.text();
-  k.warnings.insert(k.warnings.end(), m.warnings.begin(), m.warnings.end());
-  trial = C3dTrial{std::move(file), m.axes};
-  return k;
+  return decode_base64(text(j["data_base64"], field), field);
 }
 
-KinematicsInput parse_kinematics(const json& j, std::optional<C3dTrial>& c3d) {
+// The options a format's reader takes: stride_time_s (a percent_gait_cycle column) and the
+// OpenSim model family.
+KinematicsReadOptions read_options(const json& j, const FileFormat& f, const std::string& field) {
+  KinematicsReadOptions o;
+  o.field = field;
+  if (j.contains("stride_time_s") && f.takes_stride_time)
+    o.stride_time_s = number(j["stride_time_s"], "kinematics.stride_time_s", 0.3, 5.0);
+  else if (j.contains("stride_time_s"))
+    fail("kinematics.stride_time_s",
+         std::string("'kinematics.stride_time_s' goes with a percent_gait_cycle column, not a .") +
+             f.name + " file");
+  if (j.contains("convention")) {
+    o.convention = parse_convention(text(j["convention"], "kinematics.convention"));
+    if (!o.convention)
+      fail("kinematics.convention", "'kinematics.convention' must be gait2392 or rajagopal");
+  }
+  return o;
+}
+
+// A file of the registry's (formats/registry): text in "kinematics.text", or a binary one.
+KinematicsInput parse_kinematics_file(const json& j, const FileFormat& f, const RequestFiles& files,
+                                      std::optional<C3dTrial>& c3d) {
+  const bool binary = f.content == FileContent::kBinary;
+  const std::string field = binary ? "kinematics.data_base64" : "kinematics.text";
+  no_array_keys(j, f.name, field);
+  const std::string content = binary ? kinematics_bytes(j, f, files) : kinematics_text(j, f.name);
+  KinematicsFile file = read_kinematics(f, content, read_options(j, f, field));
+  if (!file.kinematics.recording) check_one_stride(file.kinematics, field);
+  c3d = std::move(file.c3d);
+  return std::move(file.kinematics);
+}
+
+KinematicsInput parse_kinematics(const json& j, const RequestFiles& files,
+                                 std::optional<C3dTrial>& c3d) {
   const std::string path = "kinematics";
   object_at(j, path);
   only_keys(j, path,
@@ -376,20 +389,20 @@ KinematicsInput parse_kinematics(const json& j, std::optional<C3dTrial>& c3d) {
              "data_base64", "stride_index", "convention"});
   const std::string format =
       j.contains("format") ? text(j["format"], "kinematics.format") : "segment_angles";
+  const FileFormat* file_format = find_format(format);
   KinematicsInput k;
-  if (j.contains("convention") && format != "mot" && format != "sto")
+  if (j.contains("convention") && !(file_format && file_format->takes_convention))
     fail("kinematics.convention",
-         "'kinematics.convention' (an OpenSim model family) goes with format mot or sto");
+         "'kinematics.convention' (an OpenSim model family) goes with format " +
+             or_list(format_name_list([](const FileFormat& f) { return f.takes_convention; })));
   if (format == "segment_angles" || format == "joint_angles") {
     k = parse_kinematics_arrays(j, format);
-  } else if (format == "csv" || format == "mot" || format == "sto" || format == "trc") {
-    k = parse_kinematics_file(j, format);
-  } else if (format == "c3d") {
-    k = parse_kinematics_c3d(j, c3d);
+  } else if (file_format && file_format->holds_kinematics()) {
+    k = parse_kinematics_file(j, *file_format, files, c3d);
   } else {
     fail("kinematics.format",
-         "'kinematics.format' must be segment_angles, joint_angles, trc, c3d, csv or mot (or "
-         "sto)");
+         "'kinematics.format' must be segment_angles, joint_angles, " +
+             format_names([](const FileFormat& f) { return f.holds_kinematics(); }));
   }
   if (j.contains("stride_index")) {
     if (!k.recording)
@@ -450,35 +463,53 @@ std::map<std::string, std::optional<Side>> parse_plate_to_foot(const json& g) {
   return out;
 }
 
-// A force-plate file: OpenSim external loads (formats/grf_text), or the plates of the kinematics'
-// C3D file (formats/c3d_input: only the plates mapped to a foot need to be readable); and
-// optionally which plate is whose.
+// The plates of the kinematics' own file (a C3D trial), which holds markers and plates on one
+// clock (formats/c3d_input).
+PlateGrfInput plates_of_kinematics_file(const json& g, const FileFormat& f,
+                                        const std::optional<C3dTrial>& c3d) {
+  const std::string format = f.name;
+  if (g.contains("data_base64") || g.contains("text"))
+    fail(g.contains("text") ? "grf.text" : "grf.data_base64",
+         "with grf.format " + format + " the force plates are read from the kinematics' " +
+             upper_case_name(f) +
+             " file ('kinematics.data_base64'), which holds markers and plates on one clock");
+  only_keys(g, "grf", {"format", "plate_to_foot"});
+  if (!c3d)
+    fail("grf.format", "grf.format " + format + " takes the force plates of the kinematics' " +
+                           upper_case_name(f) + " file: give kinematics.format " + format +
+                           " with kinematics.data_base64");
+  std::set<std::string> unused;  // only the plates mapped to a foot need to be readable
+  for (const auto& [plate, foot] : parse_plate_to_foot(g))
+    if (!foot) unused.insert(plate);
+  return plates_from_c3d(c3d->file, c3d->axes, "kinematics.data_base64", unused);
+}
+
+// The force-plate files' formats, then those whose plates are the kinematics file's own: "mot,
+// sto or c3d".
+std::string grf_format_names() {
+  auto names = format_name_list([](const FileFormat& f) { return f.read_grf != nullptr; });
+  for (const auto& n : format_name_list([](const FileFormat& f) { return f.grf_from_kinematics; }))
+    names.push_back(n);
+  return or_list(names);
+}
+
+// A force-plate file of the registry's (formats/registry): a text file in grf.text (OpenSim
+// external loads), or the plates of the kinematics' C3D file; and optionally which plate is whose.
 PlateGrfInput parse_grf_file(const json& g, const std::optional<C3dTrial>& c3d) {
   const std::string format = text(g["format"], "grf.format");
+  const FileFormat* f = find_format(format);
   PlateGrfInput p;
-  if (format == "c3d") {
-    if (g.contains("data_base64") || g.contains("text"))
-      fail(g.contains("text") ? "grf.text" : "grf.data_base64",
-           "with grf.format c3d the force plates are read from the kinematics' C3D file "
-           "('kinematics.data_base64'), which holds markers and plates on one clock");
-    only_keys(g, "grf", {"format", "plate_to_foot"});
-    if (!c3d)
-      fail("grf.format",
-           "grf.format c3d takes the force plates of the kinematics' C3D file: give "
-           "kinematics.format c3d with kinematics.data_base64");
-    std::set<std::string> unused;
-    for (const auto& [plate, foot] : parse_plate_to_foot(g))
-      if (!foot) unused.insert(plate);
-    p = plates_from_c3d(c3d->file, c3d->axes, "kinematics.data_base64", unused);
+  if (f && f->grf_from_kinematics) {
+    p = plates_of_kinematics_file(g, *f, c3d);
   } else {
     only_keys(g, "grf", {"format", "text", "plate_to_foot"});
-    if (format != "mot" && format != "sto")
-      fail("grf.format",
-           "'grf.format' must be mot, sto or c3d (or leave it out and give grf.right/left)");
+    if (!f || !f->read_grf)
+      fail("grf.format", "'grf.format' must be " + grf_format_names() +
+                             " (or leave it out and give grf.right/left)");
     if (!g.contains("text"))
       fail("grf.text", "'grf.text' (the file's content) is required with grf.format",
            "missing_field");
-    p = parse_grf_mot(text(g["text"], "grf.text"));
+    p = f->read_grf(text(g["text"], "grf.text"));
   }
   p.plate_to_foot = parse_plate_to_foot(g);
   return p;
@@ -641,14 +672,14 @@ AnalysisOptions parse_options(const json& j) {
 
 }  // namespace
 
-AnalysisRequest parse_request(const json& body) {
+AnalysisRequest parse_request(const json& body, const RequestFiles& files) {
   object_at(body, "");
   only_keys(body, "", {"subject", "kinematics", "grf", "options"});
   AnalysisRequest r;
   if (!body.contains("subject")) fail("subject", "'subject' is required", "missing_field");
   r.subject = parse_subject(body["subject"]);
   std::optional<C3dTrial> c3d;  // a C3D kinematics file, whose plates grf.format c3d takes
-  if (body.contains("kinematics")) r.kinematics = parse_kinematics(body["kinematics"], c3d);
+  if (body.contains("kinematics")) r.kinematics = parse_kinematics(body["kinematics"], files, c3d);
   if (body.contains("grf")) {
     const json& g = object_at(body["grf"], "grf");
     if (g.contains("format")) {

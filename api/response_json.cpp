@@ -14,6 +14,7 @@
 #include "core/model.hpp"
 #include "core/moment_fit.hpp"
 #include "core/vec2.hpp"
+#include "formats/registry.hpp"
 
 namespace og::api {
 namespace {
@@ -619,6 +620,25 @@ json reference_json() {
        {{"moments", "ankle plantarflexor +, knee and hip extensor +; N m/kg"},
         {"grf", "ground on the right foot, body weights"},
         {"cop_right_x_m", "m, forward of the right ankle"}}}};
+}
+
+json formats_json() {
+  json rows = json::array();
+  for (const FileFormat& f : file_formats()) {
+    json options = json::array();
+    if (f.takes_stride_time) options.push_back("stride_time_s");
+    if (f.takes_convention) options.push_back("convention");
+    rows.push_back({{"name", f.name},
+                    {"extensions", f.extensions},
+                    {"content", f.content == FileContent::kBinary ? "binary" : "text"},
+                    {"request_field", f.content == FileContent::kBinary ? "data_base64" : "text"},
+                    {"kinematics", f.holds_kinematics()},
+                    {"grf_file", f.read_grf != nullptr},
+                    {"grf_from_kinematics", f.grf_from_kinematics},
+                    {"kinematics_options", options},
+                    {"description", f.description}});
+  }
+  return {{"formats", rows}};
 }
 
 json error_json(const RequestError& e) {

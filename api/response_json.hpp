@@ -16,5 +16,8 @@ nlohmann::json to_json(const std::vector<ValidationFigure>& figures,
 nlohmann::json error_json(const RequestError& error);
 // GET /api/v1/reference: the shipped default gait and Winter's measured moments and GRF.
 nlohmann::json reference_json();
+// GET /api/v1/formats: the file formats of formats/registry (docs/formats.md), from which the page
+// builds its file choices.
+nlohmann::json formats_json();
 
 }  // namespace og::api

@@ -14,8 +14,8 @@
 #include "analysis/summary.hpp"
 #include "api/request_json.hpp"
 #include "api/response_json.hpp"
-#include "formats/base64.hpp"
 #include "formats/csv_export.hpp"
+#include "formats/registry.hpp"
 #include "formats/sto_export.hpp"
 #include "server/cpu_quota.hpp"
 #include "validation/recordings.hpp"
@@ -84,45 +84,84 @@ std::optional<std::string> read_file(const std::string& path) {
 }
 
 // The flags of `analyze --mot FILE ...` as the request a client would send: the same parser then
-// checks them, with the same errors naming the same fields.
+// checks them, with the same errors naming the same fields. A binary file's bytes go beside the
+// request (files), not base64 inside it.
 struct FileFlags {
   nlohmann::json request = {{"subject", nlohmann::json::object()}};
+  api::RequestFiles files;
   std::string format = "json";
 };
+
+// The extensions of the formats `chosen` is true of, as a message lists them: ".csv, .mot".
+std::string extensions_of(bool (*chosen)(const api::FileFormat&)) {
+  std::string out;
+  for (const auto& f : api::file_formats())
+    if (chosen(f))
+      for (const auto& ext : f.extensions) out += (out.empty() ? "." : ", .") + ext;
+  return out;
+}
+
+// --kinematics FILE: its format from its extension (formats/registry).
+std::optional<api::RequestError> kinematics_file_flag(const std::string& path,
+                                                      const std::string& ext, std::string content,
+                                                      FileFlags& out) {
+  const api::FileFormat* f = api::format_for_extension(ext);
+  if (!f || !f->holds_kinematics())
+    return api::RequestError(
+        "invalid_flag", "kinematics.format",
+        "--kinematics takes a file whose extension names its format: " +
+            extensions_of([](const api::FileFormat& x) { return x.holds_kinematics(); }) + " ('" +
+            path + "')");
+  out.request["kinematics"]["format"] = f->name;
+  if (f->content == api::FileContent::kBinary)
+    out.files.kinematics_bytes = std::move(content);
+  else
+    out.request["kinematics"]["text"] = std::move(content);
+  return std::nullopt;
+}
+
+// --grf FILE: a force-plate file, or (a C3D trial) the plates of the --kinematics file itself.
+std::optional<api::RequestError> grf_file_flag(const std::string& path, const std::string& ext,
+                                               std::string content,
+                                               const std::string& kinematics_path, FileFlags& out) {
+  const api::FileFormat* f = api::format_for_extension(ext);
+  if (f && f->grf_from_kinematics) {
+    if (path != kinematics_path)
+      return api::RequestError("invalid_flag", "grf.format",
+                               "--grf with a ." + ext + " takes the force plates of the " +
+                                   "--kinematics " + api::upper_case_name(*f) +
+                                   " trial: give that same file, after --kinematics");
+    out.request["grf"] = {{"format", f->name}};
+    return std::nullopt;
+  }
+  if (!f || !f->read_grf)
+    return api::RequestError(
+        "invalid_flag", "grf.format",
+        "--grf takes a force-plate file whose extension names its format: " +
+            extensions_of([](const api::FileFormat& x) { return x.holds_grf(); }) + " ('" + path +
+            "')");
+  out.request["grf"]["format"] = f->name;
+  out.request["grf"]["text"] = std::move(content);
+  return std::nullopt;
+}
 
 std::optional<api::RequestError> read_file_flags(const std::vector<std::string>& args,
                                                  FileFlags& out) {
   nlohmann::json& req = out.request;
-  std::string c3d_path;  // a --kinematics C3D trial, whose plates --grf may name
+  std::string kinematics_path;  // a --kinematics file, whose plates --grf may name
   for (std::size_t i = 0; i < args.size(); i += 2) {
     const std::string& flag = args[i];
     if (i + 1 >= args.size()) return api::RequestError("invalid_flag", "", flag + " needs a value");
     const std::string& value = args[i + 1];
     const auto file = [&](const char* field) -> std::optional<api::RequestError> {
-      const auto text = read_file(value);
-      if (!text) return api::RequestError("unreadable_file", field, "cannot read '" + value + "'");
+      auto content = read_file(value);
+      if (!content)
+        return api::RequestError("unreadable_file", field, "cannot read '" + value + "'");
       const std::string ext = value.substr(value.find_last_of('.') + 1);
-      const bool kinematics = std::string(field) == "kinematics.text";
-      if (ext == "c3d" && kinematics) {
-        // A binary trial: base64, as a client sends it.
-        req["kinematics"] = {{"format", "c3d"}, {"data_base64", api::encode_base64(*text)}};
-        c3d_path = value;
-        return std::nullopt;
-      }
-      if (ext == "c3d") {  // --grf: the plates of the kinematics' C3D trial
-        if (value != c3d_path)
-          return api::RequestError("invalid_flag", "grf.format",
-                                   "--grf with a .c3d takes the force plates of the --kinematics "
-                                   "C3D trial: give that same file, after --kinematics");
-        req["grf"] = {{"format", "c3d"}};
-        return std::nullopt;
-      }
-      if (kinematics)
-        req["kinematics"]["format"] = ext == "csv" || ext == "trc" || ext == "sto" ? ext : "mot";
-      else
-        req["grf"]["format"] = ext == "sto" ? "sto" : "mot";
-      req[std::string(field).substr(0, std::string(field).find('.'))]["text"] = *text;
-      return std::nullopt;
+      if (std::string(field) == "grf.text")
+        return grf_file_flag(value, ext, std::move(*content), kinematics_path, out);
+      kinematics_path = value;
+      return kinematics_file_flag(value, ext, std::move(*content), out);
     };
     if (flag == "--mot" || flag == "--kinematics") {
       if (auto e = file("kinematics.text")) return e;
@@ -159,7 +198,8 @@ int analyze_files(const std::vector<std::string>& args) {
   FileFlags flags;
   try {
     if (const auto e = read_file_flags(args, flags)) return fail(*e);
-    const api::AnalysisResult r = api::analyze(api::parse_request(flags.request), control());
+    const api::AnalysisResult r =
+        api::analyze(api::parse_request(flags.request, flags.files), control());
     if (flags.format == "sto")
       std::cout << api::inverse_dynamics_sto(r);
     else if (flags.format == "external_loads_sto")

@@ -201,6 +201,7 @@ Router make_routes(ServiceState& s) {
     });
   r.add("DELETE", "/api/v1/jobs/{id}", with_jobs(delete_job));
   r.add("GET", "/api/v1/reference", constant(api::reference_json().dump()));
+  r.add("GET", "/api/v1/formats", constant(api::formats_json().dump()));
   r.add("GET", "/api/v1/openapi.json", constant(std::string(embedded::openapi_json())));
   r.add("GET", "/healthz", constant(R"({"status":"ok"})"));
   r.add("GET", "/readyz", [&s](const HttpRequest&) { return get_ready(s); });

@@ -44,20 +44,44 @@ async function buildRequest() {
   };
   const file = $("kinematics-file").files[0];
   if (file) {
-    const ext = extension(file);
-    request.kinematics = ext === "c3d"
-      ? { format: "c3d", data_base64: base64(await file.arrayBuffer()) }
-      : { format: ext === "csv" || ext === "trc" ? ext : "mot", text: await file.text() };
+    // A file whose extension names no format goes as it is named: the service's error says which
+    // formats there are.
+    const format = formatOf(file, (f) => f.kinematics);
+    request.kinematics = { format: format ? format.name : extension(file) };
+    if (format?.content === "binary") request.kinematics.data_base64 = base64(await file.arrayBuffer());
+    else request.kinematics.text = await file.text();
     const events = eventsEntered();
     if (events) request.kinematics.events = events;
   }
   const grfFile = $("grf-file").files[0];
-  if (grfFile) request.grf = { format: "mot", text: await grfFile.text() };
-  else if (file && extension(file) === "c3d" && $("c3d-plates").checked) request.grf = { format: "c3d" };
+  const platesOf = file && formatOf(file, (f) => f.grf_from_kinematics);
+  if (grfFile) {
+    const format = formatOf(grfFile, (f) => f.grf_file);
+    request.grf = { format: format ? format.name : extension(grfFile), text: await grfFile.text() };
+  } else if (platesOf && $("c3d-plates").checked) {
+    request.grf = { format: platesOf.name };
+  }
   return request;
 }
 
 const extension = (file) => file.name.split(".").pop().toLowerCase();
+
+// The file formats the service reads (GET /api/v1/formats, from its format registry): the file
+// inputs' choices and each file's request format come from there, so that a format the service
+// learns needs no edit here.
+let formats = [];
+const formatOf = (file, holds) => formats.find((f) => holds(f) && f.extensions.includes(extension(file)));
+
+async function loadFormats() {
+  const res = await fetch("api/v1/formats");
+  if (!res.ok) return;
+  formats = (await res.json()).formats;
+  const extensions = (holds) => formats.filter(holds).flatMap((f) => f.extensions.map((e) => "." + e));
+  $("kinematics-file").accept = extensions((f) => f.kinematics).join(",");
+  $("grf-file").accept = extensions((f) => f.grf_file).join(",");
+  $("kinematics-formats").textContent = extensions((f) => f.kinematics).join(", ");
+  $("grf-formats").textContent = extensions((f) => f.grf_file).join(", ");
+}
 
 // A binary file as the base64 text a JSON request carries.
 function base64(buffer) {
@@ -101,7 +125,7 @@ function localErrors(request) {
   } else if (!request.kinematics && eventsEntered()) {
     errors.push({ field: "kinematics.events", message: "events go with a kinematics file: the default gait has its own" });
   }
-  if (request.grf?.format === "mot" && request.kinematics?.format === "c3d" && $("c3d-plates").checked)
+  if (request.grf?.text !== undefined && !$("c3d-plates").disabled && $("c3d-plates").checked)
     errors.push({ field: "grf", message: "choose one: the C3D trial's force plates or a force-plate file" });
   return errors;
 }
@@ -492,10 +516,11 @@ document.addEventListener("DOMContentLoaded", () => {
   $("analysis-form").addEventListener("submit", analyse);
   $("cancel").addEventListener("click", () => { cancelRequested = true; $("status").textContent = "Cancelling…"; });
   $("rest-optimize").addEventListener("change", () => { $("rest-angle").disabled = $("rest-optimize").checked; });
+  loadFormats().catch(() => {});
   // A C3D trial may carry its own force plates: the choice is offered for one.
   $("kinematics-file").addEventListener("change", () => {
     const file = $("kinematics-file").files[0];
-    $("c3d-plates").disabled = !(file && extension(file) === "c3d");
+    $("c3d-plates").disabled = !(file && formatOf(file, (f) => f.grf_from_kinematics));
   });
   $("download-json").addEventListener("click", () => lastResult && download("orthogait.json", "application/json", JSON.stringify(lastResult, null, 1)));
   $("download-csv").addEventListener("click", () => lastResult && download("orthogait.csv", "text/csv", toCsv(lastResult)));

@@ -43,6 +43,8 @@ for evil in '/../outside.txt' '/%2e%2e/outside.txt' '/..%2foutside.txt' '/web/..
 done
 get "$BASE/api/v1/reference"
 check "reference" body_has '.moments_nm_per_kg.ankle_r | length == 70'
+get "$BASE/api/v1/formats"
+check "formats: the registry's, a .sto named sto" body_has '[.formats[] | select(.extensions | index("sto")) | .name] == ["sto"] and ([.formats[] | select(.name == "c3d")][0] | .content == "binary" and .grf_from_kinematics)'
 get "$BASE/api/v1/openapi.json"
 check "openapi document" body_has '.openapi == "3.0.3" and (.paths | has("/api/v1/analyses"))'
 cp "$work/body" "$work/openapi.json"

@@ -289,7 +289,7 @@ before(async () => {
   await waitForJob(long.body.id);
   await call("job 404", "GET", "/api/v1/jobs/no-such-job", "/api/v1/jobs/{id}");
   await call("job cancel 404", "DELETE", "/api/v1/jobs/no-such-job", "/api/v1/jobs/{id}");
-  for (const p of ["/api/v1/reference", "/api/v1/openapi.json", "/healthz", "/readyz", "/metrics"]) {
+  for (const p of ["/api/v1/reference", "/api/v1/formats", "/api/v1/openapi.json", "/healthz", "/readyz", "/metrics"]) {
     await call("get", "GET", p, p);
     await call("options", "OPTIONS", p, p);
   }

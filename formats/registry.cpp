@@ -1,0 +1,134 @@
+#include "registry.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "grf_text.hpp"
+#include "kinematics_text.hpp"
+#include "marker_kinematics.hpp"
+#include "trc_text.hpp"
+
+namespace og::api {
+namespace {
+
+KinematicsFile read_csv(std::string_view text, const KinematicsReadOptions& o) {
+  return {parse_kinematics_csv(text, o.stride_time_s), std::nullopt};
+}
+
+KinematicsFile read_mot(std::string_view text, const KinematicsReadOptions& o) {
+  return {parse_kinematics_mot(text, o.convention), std::nullopt};
+}
+
+KinematicsFile read_trc(std::string_view text, const KinematicsReadOptions&) {
+  return {kinematics_from_markers(parse_trc(text)).kinematics, std::nullopt};
+}
+
+// A C3D trial's markers; the file is kept for its force plates (grf.format c3d).
+KinematicsFile read_c3d_trial(std::string_view bytes, const KinematicsReadOptions& o) {
+  C3dFile file = read_c3d(bytes, o.field);
+  C3dMarkers m = markers_from_c3d(file, o.field);
+  KinematicsFile out{kinematics_from_markers(m.markers, true, o.field).kinematics, std::nullopt};
+  out.kinematics.ignored_columns = std::move(m.ignored_labels);
+  out.kinematics.lab_axes = m.axes.text();
+  out.kinematics.warnings.insert(out.kinematics.warnings.end(), m.warnings.begin(),
+                                 m.warnings.end());
+  out.c3d = C3dTrial{std::move(file), m.axes};
+  return out;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+}  // namespace
+
+const std::vector<FileFormat>& file_formats() {
+  static const std::vector<FileFormat> formats = [] {
+    std::vector<FileFormat> f;
+    f.push_back({.name = "trc",
+                 .extensions = {"trc"},
+                 .content = FileContent::kText,
+                 .description = "marker trajectories (OpenSim's and most labs' text format)",
+                 .read_kinematics = read_trc});
+    f.push_back({.name = "c3d",
+                 .extensions = {"c3d"},
+                 .content = FileContent::kBinary,
+                 .description = "C3D trial: markers, and its force plates for grf.format c3d",
+                 .read_kinematics = read_c3d_trial,
+                 .grf_from_kinematics = true});
+    f.push_back({.name = "csv",
+                 .extensions = {"csv"},
+                 .content = FileContent::kText,
+                 .description = "CSV of segment or joint angles (deg) over time_s or "
+                                "percent_gait_cycle, optionally the hip paths and marker lengths",
+                 .read_kinematics = read_csv,
+                 .takes_stride_time = true});
+    f.push_back({.name = "mot",
+                 .extensions = {"mot"},
+                 .content = FileContent::kText,
+                 .description = "OpenSim motion: inverse-kinematics coordinates (gait2392 or "
+                                "Rajagopal family), or external loads (force plates)",
+                 .read_kinematics = read_mot,
+                 .read_grf = parse_grf_mot,
+                 .takes_convention = true});
+    FileFormat sto = f.back();  // OpenSim's other extension for the same files
+    sto.name = "sto";
+    sto.extensions = {"sto"};
+    sto.description = "OpenSim storage: read as a .mot";
+    sto.alias_of = "mot";
+    f.push_back(sto);
+    return f;
+  }();
+  return formats;
+}
+
+const FileFormat* find_format(std::string_view name) {
+  for (const auto& f : file_formats())
+    if (name == f.name) return &f;
+  return nullptr;
+}
+
+const FileFormat* format_for_extension(std::string_view extension) {
+  const std::string ext = lower(extension);
+  for (const auto& f : file_formats())
+    if (std::ranges::find(f.extensions, ext) != f.extensions.end()) return &f;
+  return nullptr;
+}
+
+KinematicsFile read_kinematics(const FileFormat& format, std::string_view content,
+                               const KinematicsReadOptions& options) {
+  return format.read_kinematics(content, options);
+}
+
+std::string upper_case_name(const FileFormat& format) {
+  std::string out = format.name;
+  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::vector<std::string> format_name_list(bool (*chosen)(const FileFormat&)) {
+  std::vector<std::string> names;
+  for (const auto& f : file_formats())
+    if (chosen(f)) names.push_back(f.name);
+  return names;
+}
+
+std::string or_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return out;
+}
+
+std::string format_names(bool (*chosen)(const FileFormat&)) {
+  std::vector<std::string> names, aliases;
+  for (const auto& f : file_formats())
+    if (chosen(f)) (f.alias_of ? aliases : names).push_back(f.name);
+  std::string out = or_list(names);
+  for (const auto& a : aliases) out += " (or " + a + ")";
+  return out;
+}
+
+}  // namespace og::api
