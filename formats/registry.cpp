@@ -9,6 +9,10 @@
 #include "trc_text.hpp"
 
 namespace og::api {
+
+// The readers of the formats without a header of their own (each documented at its top).
+KinematicsFile read_visual3d(std::string_view content, const KinematicsReadOptions& options);
+
 namespace {
 
 KinematicsFile read_csv(std::string_view text, const KinematicsReadOptions& o) {
@@ -58,6 +62,14 @@ const std::vector<FileFormat>& file_formats() {
                  .description = "C3D trial: markers, and its force plates for grf.format c3d",
                  .read_kinematics = read_c3d_trial,
                  .grf_from_kinematics = true});
+    f.push_back({.name = "visual3d",
+                 .extensions = {"txt"},
+                 .content = FileContent::kText,
+                 .description = "Visual3D's ASCII export (Export_Data_To_ASCII_File) of the hip, "
+                                "knee, ankle and trunk angles, with a TIME signal or as one "
+                                "normalised stride",
+                 .read_kinematics = read_visual3d,
+                 .takes_stride_time = true});
     f.push_back({.name = "csv",
                  .extensions = {"csv"},
                  .content = FileContent::kText,

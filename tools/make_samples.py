@@ -18,6 +18,10 @@ gait's samples), as a recording would:
                    frame: Z up, walking along +Y, right markers 90 mm to +X, left to -X), the
                    plates as AMTI-style type-2 force platforms (six analog channels each, N and
                    N mm, about a transducer 40 mm under the surface), one analog sample a frame.
+  winter_gait_visual3d.txt  the .csv's joint angles and time as Visual3D's ASCII export lays them
+                   out (C-Motion's "Visual3D ASCII Format": five header rows of file, signal name,
+                   type, folder and component, then one row per frame): a TIME signal and the
+                   X, Y, Z components of each joint's angles (Y and Z zero: the gait is planar).
 """
 import math
 import csv
@@ -298,6 +302,33 @@ def write_c3d(path, trc_path, grf_path):
         f.write(data)
 
 
+V3D_SIGNALS = [("Trunk Angle", "trunk"), ("Right Hip Angles", "hip_r"),
+               ("Right Knee Angles", "knee_r"), ("Right Ankle Angles", "ankle_r"),
+               ("Left Hip Angles", "hip_l"), ("Left Knee Angles", "knee_l"),
+               ("Left Ankle Angles", "ankle_l")]
+
+
+def write_visual3d(path, rows):
+    cells = [("TIME", "FRAME_NUMBERS", "ORIGINAL", "X")]
+    for name, _ in V3D_SIGNALS:
+        cells += [(name, "LINK_MODEL_BASED", "PROCESSED", c) for c in "XYZ"]
+    head = [[""] + ["winter_gait.c3d"] * len(cells)]
+    for k in range(3):
+        head.append([""] + [c[k] for c in cells])
+    head.append(["ITEM"] + [c[3] for c in cells])
+    body = []
+    for i, r in enumerate(rows):
+        hr, kr, ar = joint_angles(r, "r")
+        angle = {"trunk": r["trunk_deg"], "hip_r": hr, "knee_r": kr, "ankle_r": ar}
+        angle.update(zip(("hip_l", "knee_l", "ankle_l"), joint_angles(r, "l")))
+        values = [r["time_s"]]
+        for _, ours in V3D_SIGNALS:
+            values += [angle[ours], 0.0, 0.0]
+        body.append([str(i + 1)] + [fmt(v, 6) for v in values])
+    with open(path, "w", newline="\n") as f:
+        f.write("\n".join("\t".join(line) for line in head + body) + "\n")
+
+
 def main():
     meta, rows = read_default_gait(SRC)
     data, period = repeated(rows)
@@ -308,6 +339,7 @@ def main():
     write_trc(os.path.join(OUT, "winter_gait.trc"), meta, rows, period)
     write_c3d(os.path.join(OUT, "winter_gait.c3d"), os.path.join(OUT, "winter_gait.trc"),
               os.path.join(OUT, "winter_gait_grf.mot"))
+    write_visual3d(os.path.join(OUT, "winter_gait_visual3d.txt"), data)
     print(f"wrote {len(data)} samples ({STRIDES} strides) to {OUT}")
 
 
