@@ -35,7 +35,12 @@ TEST(DataRegeneration, ScriptReproducesCommittedFilesByteForByte) {
         << f.path().filename() << " differs from the committed copy";
     ++compared;
   }
-  EXPECT_EQ(compared, 5);
+  // Every committed sample is one the script makes (no hand-made file among them).
+  int committed = 0;
+  for (const auto& f : fs::directory_iterator(root / "data" / "samples"))
+    committed += f.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(compared, committed);
+  EXPECT_GE(compared, 6);
   fs::remove_all(out);
 }
 
@@ -69,7 +74,12 @@ TEST(DataRegeneration, SamplesReproduceByteForByte) {
         << f.path().filename() << " differs from the committed copy";
     ++compared;
   }
-  EXPECT_EQ(compared, 5);
+  // Every committed sample is one the script makes (no hand-made file among them).
+  int committed = 0;
+  for (const auto& f : fs::directory_iterator(root / "data" / "samples"))
+    committed += f.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(compared, committed);
+  EXPECT_GE(compared, 6);
   fs::remove_all(out);
 }
 
