@@ -183,6 +183,7 @@ function analyses(ref) {
     ["sto file, convention given, stride chosen", { subject, kinematics: { format: "sto", text: mot, convention: "gait2392", stride_index: 0 }, options: quick }],
     ["trc file", { subject, kinematics: { format: "trc", text: sample("winter_gait.trc") }, options: quick }],
     ["c3d file", { subject, kinematics: { format: "c3d", data_base64: c3d }, options: quick }],
+    ["visual3d file", { subject, kinematics: { format: "visual3d", text: sample("winter_gait_visual3d.txt") }, options: quick }],
     ["grf mot with mot kinematics", { subject: lab, kinematics: { format: "mot", text: mot }, grf: { format: "mot", text: grfMot }, options: quick }],
     ["grf sto, plates assigned", { subject: lab, kinematics: { format: "mot", text: mot },
       grf: { format: "sto", text: grfMot, plate_to_foot: { "1_ground_force": "right", "2_ground_force": "none" } }, options: quick }],
