@@ -58,6 +58,17 @@ constexpr std::array<std::pair<Engagement, const char*>, 3> kKneeHipEngagements{
     {{Engagement::kBilateral, "bilateral"},
      {Engagement::kPositiveOnly, "flexion"},
      {Engagement::kNegativeOnly, "extension"}}};
+constexpr std::array<std::pair<Verdict, const char*>, 6> kVerdicts{
+    {{Verdict::kIdentifiable, "identifiable"},
+     {Verdict::kNoBenefit, "no_benefit"},
+     {Verdict::kAtBound, "at_bound"},
+     {Verdict::kMechanicalStop, "mechanical_stop"},
+     {Verdict::kFlatOptimum, "flat_optimum"},
+     {Verdict::kUncertainMoments, "uncertain_moments"}}};
+constexpr std::array<std::pair<EventsSource, const char*>, 3> kEventsSources{
+    {{EventsSource::kGiven, "given"},
+     {EventsSource::kDetected, "detected"},
+     {EventsSource::kDefaultGait, "default_gait"}}};
 constexpr std::array<std::pair<JointKind, const char*>, 3> kOrthosisJoints{
     {{JointKind::kAnkle, "ankle"}, {JointKind::kKnee, "knee"}, {JointKind::kHip, "hip"}}};
 constexpr std::array<std::pair<SpringSide, const char*>, 3> kSides{
@@ -78,6 +89,9 @@ std::optional<JointKind> parse_orthosis_joint(const std::string& s) {
 }
 std::string spring_side_name(SpringSide s) { return name_of(kSides, s); }
 std::optional<SpringSide> parse_spring_side(const std::string& s) { return lookup(kSides, s); }
+
+std::string verdict_code(Verdict v) { return name_of(kVerdicts, v); }
+std::string events_source_name(EventsSource s) { return name_of(kEventsSources, s); }
 
 std::string split_name(DoubleSupportSplit s) { return name_of(kSplits, s); }
 std::optional<DoubleSupportSplit> parse_split(const std::string& s) { return lookup(kSplits, s); }

@@ -31,6 +31,28 @@ std::string orthosis_joint_name(JointKind j);
 std::optional<JointKind> parse_orthosis_joint(const std::string& s);
 std::string spring_side_name(SpringSide s);
 std::optional<SpringSide> parse_spring_side(const std::string& s);
+// The verdict's code in the response (stiffness.identifiable_code).
+std::string verdict_code(Verdict v);
+// Where the analysed stride's events came from (events.source).
+std::string events_source_name(EventsSource s);
+
+// A request's bounds that the command line's flags share: subject.height_m and subject.mass_kg.
+struct Bounds {
+  double lo, hi;
+};
+inline constexpr Bounds kHeightBoundsM{0.5, 2.5};
+inline constexpr Bounds kMassBoundsKg{10, 300};
+
+// The two names of a two-way option (the first means true): options.hat_com_calibration,
+// options.residual_reduction and options.segment_lengths.
+struct TwoWayOption {
+  const char* on;
+  const char* off;
+};
+inline constexpr TwoWayOption kHatComCalibration{"cop_on_foot", "none"};
+inline constexpr TwoWayOption kResidualReduction{"cop_prior", "none"};
+inline constexpr TwoWayOption kSegmentLengths{"markers", "rigid"};
+
 // The angle series a kinematics input names, in segment order: the seven segment angles, or the
 // trunk with the six joint angles that define the other segments.
 const std::vector<std::string>& angle_names(AngleFormat format);

@@ -98,8 +98,8 @@ SubjectInput parse_subject(const json& j) {
     fail("subject.height_m", "'subject.height_m' is required", "missing_field");
   if (!j.contains("mass_kg"))
     fail("subject.mass_kg", "'subject.mass_kg' is required", "missing_field");
-  s.height_m = number(j["height_m"], "subject.height_m", 0.5, 2.5);
-  s.mass_kg = number(j["mass_kg"], "subject.mass_kg", 10, 300);
+  s.height_m = number(j["height_m"], "subject.height_m", kHeightBoundsM.lo, kHeightBoundsM.hi);
+  s.mass_kg = number(j["mass_kg"], "subject.mass_kg", kMassBoundsKg.lo, kMassBoundsKg.hi);
   if (j.contains("segment_lengths_m")) {
     const json& l = object_at(j["segment_lengths_m"], "subject.segment_lengths_m");
     only_keys(l, "subject.segment_lengths_m", {"foot", "shank", "thigh", "hat"});
@@ -625,6 +625,14 @@ void require_usable_population(const AnalysisRequest& r) {
              std::to_string(minimum) + " for " + global_name(fit.global) + " on this model");
 }
 
+// A two-way option by its names (analysis/names): true for the first.
+bool two_way(const json& j, const std::string& field, const TwoWayOption& names) {
+  const std::string c = text(j, field);
+  if (c != names.on && c != names.off)
+    fail(field, quoted(field) + " must be " + names.on + " or " + names.off);
+  return c == names.on;
+}
+
 AnalysisOptions parse_options(const json& j) {
   object_at(j, "options");
   only_keys(j, "options",
@@ -645,25 +653,15 @@ AnalysisOptions parse_options(const json& j) {
            "'options.double_support' must be min_effort, smooth_transition or foot_contact");
     o.double_support = *s;
   }
-  if (j.contains("hat_com_calibration")) {
-    const std::string c = text(j["hat_com_calibration"], "options.hat_com_calibration");
-    if (c != "cop_on_foot" && c != "none")
-      fail("options.hat_com_calibration",
-           "'options.hat_com_calibration' must be cop_on_foot or none");
-    o.calibrate_hat_com = c == "cop_on_foot";
-  }
-  if (j.contains("residual_reduction")) {
-    const std::string c = text(j["residual_reduction"], "options.residual_reduction");
-    if (c != "cop_prior" && c != "none")
-      fail("options.residual_reduction", "'options.residual_reduction' must be cop_prior or none");
-    o.cop_prior = c == "cop_prior";
-  }
-  if (j.contains("segment_lengths")) {
-    const std::string c = text(j["segment_lengths"], "options.segment_lengths");
-    if (c != "markers" && c != "rigid")
-      fail("options.segment_lengths", "'options.segment_lengths' must be markers or rigid");
-    o.follow_marker_lengths = c == "markers";
-  }
+  if (j.contains("hat_com_calibration"))
+    o.calibrate_hat_com =
+        two_way(j["hat_com_calibration"], "options.hat_com_calibration", kHatComCalibration);
+  if (j.contains("residual_reduction"))
+    o.cop_prior =
+        two_way(j["residual_reduction"], "options.residual_reduction", kResidualReduction);
+  if (j.contains("segment_lengths"))
+    o.follow_marker_lengths =
+        two_way(j["segment_lengths"], "options.segment_lengths", kSegmentLengths);
   if (j.contains("samples")) o.samples = integer(j["samples"], "options.samples", 11, 1001);
   if (j.contains("fit")) o.fit = parse_fit(j["fit"]);
   if (j.contains("stiffness")) parse_stiffness(j["stiffness"], o);

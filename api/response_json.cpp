@@ -52,24 +52,6 @@ json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 json interval_json(const KInterval& i) { return {finite_or_null(i.lo), finite_or_null(i.hi)}; }
 
-std::string verdict_code(Verdict v) {
-  switch (v) {
-    case Verdict::kIdentifiable:
-      return "identifiable";
-    case Verdict::kNoBenefit:
-      return "no_benefit";
-    case Verdict::kAtBound:
-      return "at_bound";
-    case Verdict::kMechanicalStop:
-      return "mechanical_stop";
-    case Verdict::kFlatOptimum:
-      return "flat_optimum";
-    case Verdict::kUncertainMoments:
-      return "uncertain_moments";
-  }
-  return "?";
-}
-
 std::string verdict_reason(const AnalysisResult& r) {
   const StiffnessStudy& st = r.stiffness;
   const auto k = [](double v) {
@@ -288,9 +270,7 @@ json events_json(const AnalysisResult& r) {
                  {"toe_off_r_s", r.events.toe_off_r_s},
                  {"stride_time_s", r.events.stride_time_s}};
   const EventsSource events_source = r.stride.events;
-  events["source"] = events_source == EventsSource::kGiven      ? "given"
-                     : events_source == EventsSource::kDetected ? "detected"
-                                                                : "default_gait";
+  events["source"] = events_source_name(events_source);
   events["stride_start_s"] = r.stride.start_s;
   if (r.stride.index) {
     events["stride_index"] = *r.stride.index;
@@ -459,16 +439,17 @@ json fit_json(const AnalysisResult& r) {
 }
 
 json model_json(const AnalysisResult& r) {
-  json model = {{"preset", preset_name(r.model)},
-                {"double_support", split_name(r.double_support)},
-                {"subject", {{"height_m", r.height_m}, {"mass_kg", r.body_mass_kg}}},
-                {"kinematics", r.default_gait ? "winter_default_gait" : "request"},
-                {"segment_lengths", r.segments_follow_markers ? "markers" : "rigid"}};
+  json model = {
+      {"preset", preset_name(r.model)},
+      {"double_support", split_name(r.double_support)},
+      {"subject", {{"height_m", r.height_m}, {"mass_kg", r.body_mass_kg}}},
+      {"kinematics", r.default_gait ? "winter_default_gait" : "request"},
+      {"segment_lengths", r.segments_follow_markers ? kSegmentLengths.on : kSegmentLengths.off}};
   if (r.hat_com) {
     model["hat_com_calibration"] = {
-        {"method",
-         "cop_on_foot: the HAT's fore-aft COM that keeps the predicted single-support "
-         "CoP between heel and toe"},
+        {"method", std::string(kHatComCalibration.on) +
+                       ": the HAT's fore-aft COM that keeps the predicted single-support "
+                       "CoP between heel and toe"},
         {"offset_x_m", r.hat_com->offset_x_m},
         {"cop_excursion_rms_before_m", r.hat_com->excursion_rms_before_m},
         {"cop_excursion_rms_after_m", r.hat_com->excursion_rms_after_m}};

@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "analysis/names.hpp"
 #include "analysis/pipeline.hpp"
 #include "analysis/summary.hpp"
 #include "api/request_json.hpp"
@@ -29,7 +30,8 @@ int fail(const api::RequestError& e) {
 }
 
 // A flag's number within [lo, hi], refused with the same error as the same field in a request.
-double flag_value(const std::string& text, const std::string& field, double lo, double hi) {
+double flag_value(const std::string& text, const std::string& field, api::Bounds bounds) {
+  const double lo = bounds.lo, hi = bounds.hi;
   const auto refuse = [&] {
     std::ostringstream message;
     message << "'" << field << "' must be between " << lo << " and " << hi;
@@ -168,9 +170,9 @@ std::optional<api::RequestError> read_file_flags(const std::vector<std::string>&
     } else if (flag == "--grf") {
       if (auto e = file("grf.text")) return e;
     } else if (flag == "--height-m") {
-      req["subject"]["height_m"] = flag_value(value, "subject.height_m", 0.5, 2.5);
+      req["subject"]["height_m"] = flag_value(value, "subject.height_m", api::kHeightBoundsM);
     } else if (flag == "--mass-kg") {
-      req["subject"]["mass_kg"] = flag_value(value, "subject.mass_kg", 10, 300);
+      req["subject"]["mass_kg"] = flag_value(value, "subject.mass_kg", api::kMassBoundsKg);
     } else if (flag == "--convention") {
       req["kinematics"]["convention"] = value;
     } else if (flag == "--fit") {
@@ -218,7 +220,7 @@ int validate(const std::vector<std::string>& args) {
   double cutoff_hz = 6.0;
   try {
     if (args.size() == 2 && args[0] == "--cutoff-hz")
-      cutoff_hz = flag_value(args[1], "cutoff_hz", 1, 30);  // as options.filter_cutoff_hz
+      cutoff_hz = flag_value(args[1], "cutoff_hz", {1, 30});  // as options.filter_cutoff_hz
     else if (!args.empty())
       return fail({"invalid_flag", "", "usage: orthogait validate [--cutoff-hz F]"});
   } catch (const api::RequestError& e) {
@@ -237,11 +239,10 @@ int summary(const std::vector<std::string>& args) {
   try {
     for (std::size_t i = 0; i < args.size(); i += 2) {
       if (i + 1 >= args.size()) return fail({"invalid_flag", "", args[i] + " needs a value"});
-      // The ranges of subject.height_m and subject.mass_kg in a request (api/request_json.cpp).
       if (args[i] == "--height-m")
-        req.subject.height_m = flag_value(args[i + 1], "subject.height_m", 0.5, 2.5);
+        req.subject.height_m = flag_value(args[i + 1], "subject.height_m", api::kHeightBoundsM);
       else if (args[i] == "--mass-kg")
-        req.subject.mass_kg = flag_value(args[i + 1], "subject.mass_kg", 10, 300);
+        req.subject.mass_kg = flag_value(args[i + 1], "subject.mass_kg", api::kMassBoundsKg);
       else
         return fail({"invalid_flag", "", "unknown flag " + args[i]});
     }

@@ -10,13 +10,6 @@
 namespace og {
 namespace {
 
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(b, e - b + 1));
-}
-
 std::vector<std::string> split(std::string_view line) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -46,6 +39,13 @@ double number_or_throw(const std::string& s, const std::string& what) {
 }
 
 }  // namespace
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return std::string(s.substr(b, e - b + 1));
+}
 
 CsvTable parse_csv(std::string_view text) {
   CsvTable t;

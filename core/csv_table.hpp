@@ -20,5 +20,8 @@ struct CsvTable {
 };
 
 CsvTable parse_csv(std::string_view text);
+// The text without its leading and trailing blanks (spaces, tabs, '\r'); the file readers in
+// formats/ use it too.
+std::string trim(std::string_view s);
 
 }  // namespace og

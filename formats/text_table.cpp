@@ -21,13 +21,6 @@ std::vector<Line> lines_of(std::string_view text) {
   return out;
 }
 
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(b, e - b + 1));
-}
-
 std::vector<std::string> split_blanks(const std::string& line) {
   std::vector<std::string> out;
   std::size_t pos = 0;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis/types.hpp"
+#include "core/csv_table.hpp"
 
 namespace og::api::text {
 
@@ -19,7 +20,7 @@ struct Line {
 
 // The text's lines (without '\r'), numbered, and without a leading UTF-8 byte order mark.
 std::vector<Line> lines_of(std::string_view text);
-std::string trim(std::string_view s);
+using og::trim;                                                  // core/csv_table
 std::vector<std::string> split_blanks(const std::string& line);  // tabs or spaces
 std::string num(double v);                                       // shortest text that reads back
 std::string at_line(int line);
