@@ -4,12 +4,28 @@
 
 namespace og::api {
 
+namespace {
+
+// x at q, linear between the samples; before the first or after the last one, between the last
+// and the first a period later when the series wraps.
+double value_at(const MeasuredFoot& f, const std::vector<double>& x, double q) {
+  const std::vector<double>& t = f.time_s;
+  const bool inside = q >= t.front() - 1e-9 && q <= t.back() + 1e-9;
+  if (inside || !(f.wrap_period_s > 0)) return interpolate(t, x, q);
+  const double last = t.back() - f.wrap_period_s;  // the last sample, a cycle earlier
+  const double from = q < t.front() ? last : t.back(), to = from + (t.front() - last);
+  const double u = (q - from) / (to - from);
+  return x.back() + u * (x.front() - x.back());
+}
+
+}  // namespace
+
 MeasuredGrf MeasuredFeet::at(double t_s) const {
   MeasuredGrf m;
   for (int side = 0; side < 2; ++side) {
     const auto& f = foot[side];
     if (!f) continue;
-    const auto value = [&](const std::vector<double>& x) { return interpolate(f->time_s, x, t_s); };
+    const auto value = [&](const std::vector<double>& x) { return value_at(*f, x, t_s); };
     m[side] = plate_reading(Vec2(value(f->fx_n), value(f->fy_n)),
                             Vec2(value(f->cop_rel_ankle_x_m), value(f->cop_rel_ankle_y_m)));
   }
@@ -34,6 +50,7 @@ MeasuredFeet feet_from_arrays(const std::array<std::optional<GrfInput>, 2>& grf,
     f.cop_rel_ankle_x_m = g.cop_rel_ankle_x_m, f.cop_rel_ankle_y_m = g.cop_rel_ankle_y_m;
     f.fx_field = field + ".fx_n", f.fy_field = field + ".fy_n";
     f.cop_field = field + ".cop_rel_ankle_x_m";
+    f.wrap_period_s = stride_s;
     for (double pct : g.percent_gait_cycle) f.time_s.push_back(pct / 100.0 * stride_s);
     feet.foot[side] = std::move(f);
   }

@@ -17,6 +17,10 @@ namespace og::api {
 // One foot's measured series, and the request fields they came from (for errors and warnings).
 struct MeasuredFoot {
   std::vector<double> time_s;  // increasing, on the stride's clock
+  // One stride given on its own (the arrays): read across the stride's edges as the cycle wraps
+  // around, between its last and first samples, as the stride's periodic kinematics are. Zero: a
+  // series that covers the stride itself (the plate reader's).
+  double wrap_period_s = 0;
   std::vector<double> fx_n, fy_n, cop_rel_ankle_x_m, cop_rel_ankle_y_m;  // NaN: not measured
   // The field a finding about each series names: grf.right.fx_n for the arrays; the file
   // (grf.text) or the mapping (grf.plate_to_foot) for a force-plate file's.
@@ -30,7 +34,8 @@ struct MeasuredFeet {
   std::array<std::optional<MeasuredFoot>, 2> foot;  // [right, left]; absent: not measured
 
   bool any() const { return foot[0] || foot[1]; }
-  // The plates' readings at t_s (linear between samples; nothing outside a foot's series).
+  // The plates' readings at t_s (linear between samples; outside a foot's series, across the
+  // cycle's wrap where it has one, else nothing).
   MeasuredGrf at(double t_s) const;
   std::vector<MeasuredGrf> at(const std::vector<double>& times_s) const;
 };

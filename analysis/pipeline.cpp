@@ -350,16 +350,49 @@ struct ModelledGait {
   GaitKinematics kin;
 };
 
+// A foot's plate in double support says how the load passes between the feet, which the
+// correction's handover prior (a linear handover between the feet's priors) only guesses: there
+// the correction is carried over, linearly, from the samples beside that stretch, as the
+// correction does without a handover prior (CopPriorOptions::handover_share_sd).
+HatCorrection carried_over_where_measured(HatCorrection c, const MeasuredFeet& feet,
+                                          const GaitEvents& events) {
+  if (!feet.any() || c.time_s.empty()) return c;
+  const auto ph = phases(events);
+  const double T = events.stride_time_s;
+  std::vector<bool> replaced(c.time_s.size());
+  for (std::size_t i = 0; i < c.time_s.size(); ++i) {
+    const MeasuredGrf m = feet.at(c.time_s[i]);
+    replaced[i] = phase_at(ph, c.time_s[i]).kind == PhaseKind::kDoubleSupport && (m[0] || m[1]);
+  }
+  std::vector<double> t, ax;  // the samples kept, to interpolate from (periodic)
+  for (std::size_t i = 0; i < c.time_s.size(); ++i)
+    if (!replaced[i]) t.push_back(c.time_s[i]), ax.push_back(c.ax_m_s2[i]);
+  if (t.empty()) return c;
+  std::vector<double> tw = {t.back() - T}, aw = {ax.back()};
+  tw.insert(tw.end(), t.begin(), t.end()), aw.insert(aw.end(), ax.begin(), ax.end());
+  tw.push_back(t.front() + T), aw.push_back(ax.front());
+  double acc2 = 0;
+  for (std::size_t i = 0; i < c.time_s.size(); ++i) {
+    if (replaced[i]) c.ax_m_s2[i] = interpolate(tw, aw, c.time_s[i]);
+    acc2 += c.ax_m_s2[i] * c.ax_m_s2[i];
+  }
+  c.rms_m_s2 = std::sqrt(acc2 / c.time_s.size());
+  return c;
+}
+
 ModelledGait modelled_gait(const AnalysisRequest& req, const Body& table_body,
-                           const GaitKinematics& measured_kin, AnalysisResult& r) {
+                           const GaitKinematics& measured_kin, const MeasuredFeet& feet,
+                           AnalysisResult& r) {
   if (req.options.calibrate_hat_com)
     r.hat_com = calibrate_hat_com(table_body, req.options.model, measured_kin, r.time_s);
   const Body body = with_hat_com_offset(table_body, r.hat_com ? r.hat_com->offset_x_m : 0.0);
   Model model = make_model(body, req.options.model);
-  // Force plates measure what the prior would guess: with any, the kinematics stay as measured.
-  const bool any_grf = req.grf[0] || req.grf[1] || req.grf_plates;
-  if (req.options.cop_prior && !any_grf)
-    r.hat_correction = estimate_hat_correction(model, measured_kin, r.time_s);
+  // Force plates measure what the prior would guess: with one under each foot, the kinematics
+  // stay as measured; a foot without one keeps its prior, whatever the other foot stands on.
+  const bool every_foot_measured = feet.foot[0] && feet.foot[1];
+  if (req.options.cop_prior && !every_foot_measured)
+    r.hat_correction = carried_over_where_measured(
+        estimate_hat_correction(model, measured_kin, r.time_s), feet, r.events);
   return {body, std::move(model),
           r.hat_correction ? measured_kin.with_hat_correction(r.hat_correction->time_s,
                                                               r.hat_correction->ax_m_s2)
@@ -480,11 +513,12 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     r.percent_gait_cycle.push_back(100.0 * k / (n - 1));
     r.time_s.push_back(stride * k / (n - 1));
   }
-  const ModelledGait g = modelled_gait(req, table_body, measured_kin, r);
+  // The plates' reader places each CoP against the ankles, which the HAT's correction leaves.
+  const Measured measured = measured_feet(req, measured_kin, table_body, r);
+  const ModelledGait g = modelled_gait(req, table_body, measured_kin, measured.feet, r);
   for (const auto& p : phases(r.events))
     r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
 
-  const Measured measured = measured_feet(req, g.kin, table_body, r);
   InverseDynamicsOptions opt;
   opt.split = req.options.double_support;
   if (measured.feet.any()) opt.measured_at_times = measured.feet.at(r.time_s);

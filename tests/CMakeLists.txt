@@ -17,7 +17,8 @@ add_executable(unit_tests
   unit/test_kinematics_text.cpp unit/test_opensim_convention.cpp unit/test_plate_grf.cpp unit/test_result_export.cpp unit/test_marker_kinematics.cpp
   unit/test_c3d.cpp unit/test_c3d_variants.cpp
   unit/test_robustness.cpp
-  unit/test_segment_stretch.cpp)
+  unit/test_segment_stretch.cpp
+  unit/test_stride_edges.cpp)
 target_link_libraries(unit_tests PRIVATE og_api GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ORTHOGAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

@@ -43,6 +43,7 @@ ForcePlateSet winter_appendix_a() {
   ForcePlateSet s;
   s.name = "winter_a";
   s.body = scale_body(g.height_m, g.mass_kg, g.lengths, g.geometry);
+  s.height_m = g.height_m, s.lengths = g.lengths;
   s.angles = g.angles;
   s.events = g.events;
   s.fx_n[0] = g.ref_fx_n;
@@ -60,7 +61,8 @@ ForcePlateSet winter1991() {
   ForcePlateSet s;
   s.name = "winter1991";
   const double mass = t.meta_number("subject_mass_kg");
-  s.body = scale_body(t.meta_number("subject_height_m"), mass);
+  s.height_m = t.meta_number("subject_height_m");
+  s.body = scale_body(s.height_m, mass);
   s.events = events_of(t);
   s.angles = segment_angles_from_joints(t, std::vector<double>(t.numbers("time_s").size(), 0.0));
   for (const Side side : {Side::kRight, Side::kLeft}) {
@@ -84,7 +86,8 @@ ForcePlateSet td_child() {
   SegmentLengthOverrides lengths;
   lengths.thigh_m = t.meta_number("thigh_length_m");
   lengths.shank_m = t.meta_number("shank_length_m");
-  s.body = scale_body(t.meta_number("subject_height_m"), t.meta_number("subject_mass_kg"), lengths);
+  s.height_m = t.meta_number("subject_height_m"), s.lengths = lengths;
+  s.body = scale_body(s.height_m, t.meta_number("subject_mass_kg"), lengths);
   s.events = events_of(t);
   s.angles = segment_angles_from_joints(t, t.numbers("pelvis_tilt_deg"));
   s.angles.hip_x_m = t.numbers("est_hip_r_x_m");

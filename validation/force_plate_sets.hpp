@@ -13,7 +13,9 @@ namespace og::api {
 
 struct ForcePlateSet {
   std::string name;
-  Body body;  // scaled from the set's subject, before any HAT calibration
+  Body body;                       // scaled from the set's subject, before any HAT calibration
+  double height_m = 0;             // the subject's, as a request gives it
+  SegmentLengthOverrides lengths;  // the lengths the body was scaled with (none: from height)
   SegmentAngles angles;
   GaitEvents events;
   // At angles.time_s, per foot [right, left]: the measured force (N) and centre of pressure

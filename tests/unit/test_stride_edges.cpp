@@ -1,0 +1,132 @@
+// The stride's first and last samples are solved like every other: a plate given as one stride's
+// arrays is read across the stride's edges as the cycle wraps, so the moments there change no
+// faster than the labs' own do; and a foot without a plate keeps its CoP prior when the other
+// foot has one. Figures: docs/stride_edges.md.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "analysis/grf_plausibility.hpp"
+#include "analysis/moment_uncertainty.hpp"
+#include "analysis/pipeline.hpp"
+#include "analysis/sampled_series.hpp"
+#include "api/request_json.hpp"
+#include "request_helpers.hpp"
+#include "validation/force_plate_sets.hpp"
+
+namespace {
+
+using namespace og;
+using namespace og::api;
+
+// One of the force-plate recordings as a request: its kinematics (segment angles, hip paths,
+// marker lengths, events) and the plates of the feet named in `plates`, as the per-foot arrays.
+AnalysisRequest recording_request(const ForcePlateSet& s, std::array<bool, 2> plates) {
+  AnalysisRequest req;
+  req.subject.height_m = s.height_m;
+  req.subject.mass_kg = s.body.mass_kg;
+  req.subject.lengths = s.lengths;
+  req.options.fit.method = FitMethod::kNone;
+  KinematicsInput k;
+  k.time_s = s.angles.time_s;
+  for (int seg = 0; seg < kSegmentCount; ++seg) {
+    for (double a : s.angles.angle_rad[seg]) k.angles_deg[kSegmentNames[seg]].push_back(deg(a));
+    if (!s.angles.marker_length_m[seg].empty())
+      k.marker_lengths_m[kSegmentNames[seg]] = s.angles.marker_length_m[seg];
+  }
+  k.hip_x_m = s.angles.hip_x_m, k.hip_y_m = s.angles.hip_y_m;
+  k.hip_l_x_m = s.angles.hip_l_x_m, k.hip_l_y_m = s.angles.hip_l_y_m;
+  k.events = s.events;
+  req.kinematics = k;
+  for (int side = 0; side < 2; ++side) {
+    if (!plates[side] || s.cop_rel_ankle_x_m[side].empty()) continue;
+    GrfInput g;
+    for (std::size_t i = 0; i < s.angles.time_s.size(); ++i)
+      g.percent_gait_cycle.push_back(100 * s.angles.time_s[i] / s.events.stride_time_s);
+    g.fx_n = s.fx_n[side], g.fy_n = s.fy_n[side];
+    g.cop_rel_ankle_x_m = s.cop_rel_ankle_x_m[side];
+    g.cop_rel_ankle_y_m = s.cop_rel_ankle_y_m[side];
+    req.grf[side] = g;
+  }
+  return req;
+}
+
+// The fastest a joint's moment changes between the stride's first two and last two samples,
+// against the labs' limit for its kind (1: at the limit), over the legs solved from a plate at
+// that edge.
+struct EdgeRate {
+  double worst_ratio = 0;
+  std::string where;
+  int joints_checked = 0;  // joint-edges with a plate: none would leave nothing tested
+};
+
+EdgeRate measured_edge_rate(const AnalysisResult& r) {
+  const auto& limit = lab_moment_rate_limit_nm_per_kg_s();
+  static constexpr const char* kJoint[kJointCount] = {"ankle_r", "knee_r", "hip_r",
+                                                      "ankle_l", "knee_l", "hip_l"};
+  const std::size_t n = r.time_s.size();
+  EdgeRate out;
+  for (const auto& [a, b] : {std::pair<std::size_t, std::size_t>{0, 1}, {n - 2, n - 1}})
+    for (int j = 0; j < kJointCount; ++j) {
+      const int side = j / 3;
+      if (!r.bottom_up[side][a] && !r.bottom_up[side][b]) continue;
+      ++out.joints_checked;
+      const double rate = std::abs(r.moments_nm[j][b] - r.moments_nm[j][a]) /
+                          (r.time_s[b] - r.time_s[a]) / r.body_mass_kg;
+      if (rate / limit[j % 3] > out.worst_ratio) {
+        out.worst_ratio = rate / limit[j % 3];
+        out.where = std::string(kJoint[j]) + (a == 0 ? " first" : " last");
+      }
+    }
+  return out;
+}
+
+const ForcePlateSet& set_named(const std::string& name) {
+  for (const auto& s : force_plate_sets())
+    if (s.name == name) return s;
+  throw std::runtime_error("no set " + name);
+}
+
+TEST(StrideEdges, EveryRecordingsPlatesGiveEdgesWithinTheLabsMomentRate) {
+  for (const char* name : {"winter_a", "td_child"})
+    for (const auto plates : {std::array{true, false}, {false, true}, {true, true}}) {
+      const ForcePlateSet& s = set_named(name);
+      if (s.cop_rel_ankle_x_m[1].empty() && plates[1] && !plates[0]) continue;  // no left plate
+      const AnalysisResult r = analyze(recording_request(s, plates));
+      const EdgeRate e = measured_edge_rate(r);
+      EXPECT_GE(e.joints_checked, 3) << name << " plates " << plates[0] << plates[1];
+      EXPECT_LE(e.worst_ratio, 1.0)
+          << name << " plates " << plates[0] << plates[1] << ": " << e.where;
+    }
+}
+
+// The child with the right foot's plate only: its left foot keeps the CoP prior (the residual
+// reduction runs), which brings that foot's kinematics-only ankle moment nearer the lab's own
+// inverse dynamics over its stance than the kinematics left as measured do.
+TEST(StrideEdges, AFootWithoutAPlateKeepsItsCopPrior) {
+  const ForcePlateSet& s = set_named("td_child");
+  AnalysisRequest one = recording_request(s, {true, false});
+  AnalysisRequest both = recording_request(s, {true, true});
+  EXPECT_TRUE(analyze(one).hat_correction.has_value());
+  EXPECT_FALSE(analyze(both).hat_correction.has_value());
+  const auto left_ankle_rms = [&](const AnalysisRequest& req) {
+    const AnalysisResult r = analyze(req);
+    const int ankle_l = joint_index(JointKind::kAnkle, Side::kLeft);
+    double sum = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < r.time_s.size(); ++i) {
+      if (leg_phase(r.events, Side::kLeft, r.time_s[i]) == LegPhase::kSwing) continue;
+      const double lab = interpolate(s.angles.time_s, s.moment_nm[1][0], r.time_s[i]);
+      const double d = (r.moments_nm[ankle_l][i] - lab) / r.body_mass_kg;
+      sum += d * d, ++count;
+    }
+    return std::sqrt(sum / count);
+  };
+  AnalysisRequest without_prior = one;
+  without_prior.options.cop_prior = false;
+  EXPECT_LT(left_ankle_rms(one), left_ankle_rms(without_prior));
+}
+
+}  // namespace
