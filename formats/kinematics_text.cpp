@@ -277,6 +277,55 @@ KinematicsInput sagittal_segment_angles(const MotColumns& m, const MotDegrees& d
   return k;
 }
 
+// A CSV's series, each within its range: the angle set, the hip paths and the marker lengths.
+KinematicsInput csv_series(const CsvHeader& h, const Table& t) {
+  KinematicsInput k;
+  k.format = h.set == &kSegmentSet ? AngleFormat::kSegmentAngles : AngleFormat::kJointAngles;
+  for (const auto& n : *h.set) {
+    check_range(t, h.column_of.at(n), -kMaxAngleDeg, kMaxAngleDeg, "deg");
+    k.angles_deg[n] = t.columns[h.column_of.at(n)];
+  }
+  const std::pair<const char*, std::vector<double>*> hips[4] = {{"hip_x_m", &k.hip_x_m},
+                                                                {"hip_y_m", &k.hip_y_m},
+                                                                {"hip_l_x_m", &k.hip_l_x_m},
+                                                                {"hip_l_y_m", &k.hip_l_y_m}};
+  for (const auto& [name, series] : hips) {
+    if (!h.column_of.contains(name)) continue;
+    check_range(t, h.column_of.at(name), -kMaxPositionM, kMaxPositionM, "m");
+    *series = t.columns[h.column_of.at(name)];
+  }
+  for (const auto& segment : kMarkerLengthSegments) {
+    const auto it = h.column_of.find(marker_length_column(segment));
+    if (it == h.column_of.end()) continue;
+    check_range(t, it->second, kMinMarkerLengthM, kMaxMarkerLengthM, "m");
+    k.marker_lengths_m[segment] = t.columns[it->second];
+  }
+  return k;
+}
+
+// A CSV's times: time_s as given (a recording), or percent_gait_cycle of stride_time_s.
+void csv_times(const CsvHeader& h, const Table& t, std::optional<double> stride_time_s,
+               KinematicsInput& k) {
+  const auto& time = t.columns[h.time_column];
+  if (!h.percent) {
+    if (stride_time_s)
+      throw RequestError("invalid_value", "kinematics.stride_time_s",
+                         "'kinematics.stride_time_s' goes with a percent_gait_cycle column, not "
+                         "time_s");
+    k.time_s = time;
+    k.recording = true;
+    return;
+  }
+  // One stride in percent of the cycle, as the array form.
+  if (!stride_time_s)
+    throw RequestError("missing_field", "kinematics.stride_time_s",
+                       "'kinematics.stride_time_s' is required with a percent_gait_cycle column");
+  if (time.front() != 0 || time.back() != 100)
+    fail(at_line(time.front() != 0 ? t.row_lines.front() : t.row_lines.back()),
+         "percent_gait_cycle must run from 0 to 100");
+  for (double p : time) k.time_s.push_back(p / 100 * *stride_time_s);
+}
+
 }  // namespace
 
 KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double> stride_time_s) {
@@ -301,45 +350,8 @@ KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double
       text::add_row(kField, t, split_commas(lines[i].text), lines[i].number, h.time_column);
   text::check_rows(kField, t, kMinRows);
 
-  KinematicsInput k;
-  k.format = h.set == &kSegmentSet ? AngleFormat::kSegmentAngles : AngleFormat::kJointAngles;
-  for (const auto& n : *h.set) {
-    check_range(t, h.column_of.at(n), -kMaxAngleDeg, kMaxAngleDeg, "deg");
-    k.angles_deg[n] = t.columns[h.column_of.at(n)];
-  }
-  const std::pair<const char*, std::vector<double>*> hips[4] = {{"hip_x_m", &k.hip_x_m},
-                                                                {"hip_y_m", &k.hip_y_m},
-                                                                {"hip_l_x_m", &k.hip_l_x_m},
-                                                                {"hip_l_y_m", &k.hip_l_y_m}};
-  for (const auto& [name, series] : hips) {
-    if (!h.column_of.contains(name)) continue;
-    check_range(t, h.column_of.at(name), -kMaxPositionM, kMaxPositionM, "m");
-    *series = t.columns[h.column_of.at(name)];
-  }
-  for (const auto& segment : kMarkerLengthSegments) {
-    const auto it = h.column_of.find(marker_length_column(segment));
-    if (it == h.column_of.end()) continue;
-    check_range(t, it->second, kMinMarkerLengthM, kMaxMarkerLengthM, "m");
-    k.marker_lengths_m[segment] = t.columns[it->second];
-  }
-  const auto& time = t.columns[h.time_column];
-  if (!h.percent) {
-    if (stride_time_s)
-      throw RequestError("invalid_value", "kinematics.stride_time_s",
-                         "'kinematics.stride_time_s' goes with a percent_gait_cycle column, not "
-                         "time_s");
-    k.time_s = time;
-    k.recording = true;
-    return k;
-  }
-  // One stride in percent of the cycle, as the array form.
-  if (!stride_time_s)
-    throw RequestError("missing_field", "kinematics.stride_time_s",
-                       "'kinematics.stride_time_s' is required with a percent_gait_cycle column");
-  if (time.front() != 0 || time.back() != 100)
-    fail(at_line(time.front() != 0 ? t.row_lines.front() : t.row_lines.back()),
-         "percent_gait_cycle must run from 0 to 100");
-  for (double p : time) k.time_s.push_back(p / 100 * *stride_time_s);
+  KinematicsInput k = csv_series(h, t);
+  csv_times(h, t, stride_time_s, k);
   return k;
 }
 
