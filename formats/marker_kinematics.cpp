@@ -56,6 +56,57 @@ double flat_angle_deg(const std::vector<Vec2>& heel, const std::vector<Vec2>& fo
 
 double distance(const Vec2& a, const Vec2& b) { return (a - b).norm(); }
 
+using Landmarks = std::array<const std::vector<Vec2>*, kLandmarkCount>;
+
+// One side's landmark paths (null where absent), and the required ones missing, as a message
+// lists them.
+Landmarks side_landmarks(const MarkerTrajectories& m, Side side, std::string& missing) {
+  Landmarks p{};
+  for (int l = 0; l < kLandmarkCount; ++l) {
+    const auto landmark = static_cast<Landmark>(l);
+    p[l] = find(m, landmark, side);
+    if (!p[l] && !landmark_optional(landmark, side))
+      missing += std::string(missing.empty() ? "" : "; ") + landmark_name(landmark) + " (" +
+                 accepted(landmark, side) + ")";
+  }
+  return p;
+}
+
+// One leg's segment angles, marker lengths and hip path (and, on the right, the trunk's angle).
+void leg_series(const Landmarks& p, Side side, std::size_t n, MarkerKinematics& out) {
+  KinematicsInput& k = out.kinematics;
+  const bool right = side == Side::kRight;
+  const auto& hip = *p[static_cast<int>(Landmark::kHip)];
+  const auto& knee = *p[static_cast<int>(Landmark::kKnee)];
+  const auto& ankle = *p[static_cast<int>(Landmark::kAnkle)];
+  const auto& shank_top =
+      p[static_cast<int>(Landmark::kShankTop)] ? *p[static_cast<int>(Landmark::kShankTop)] : knee;
+  const auto& heel = *p[static_cast<int>(Landmark::kHeel)];
+  const auto& fore = *p[static_cast<int>(Landmark::kForefoot)];
+  const std::string s = right ? "_r" : "_l";
+  auto& thigh = k.angles_deg["thigh" + s];
+  auto& shank = k.angles_deg["shank" + s];
+  auto& foot = k.angles_deg["foot" + s];
+  const auto line = foot_line_deg(heel, fore);
+  const double zero = flat_angle_deg(heel, fore, line);
+  out.foot_zero_deg[right ? 0 : 1] = zero;
+  for (std::size_t i = 0; i < n; ++i) {
+    thigh.push_back(line_angle_deg(knee[i], hip[i]));
+    shank.push_back(line_angle_deg(ankle[i], shank_top[i]));
+    foot.push_back(line[i] - zero);
+    k.marker_lengths_m["thigh" + s].push_back(distance(hip[i], knee[i]));
+    k.marker_lengths_m["shank" + s].push_back(distance(knee[i], ankle[i]));
+  }
+  auto& hip_x = right ? k.hip_x_m : k.hip_l_x_m;
+  auto& hip_y = right ? k.hip_y_m : k.hip_l_y_m;
+  for (const Vec2& h : hip) hip_x.push_back(h.x()), hip_y.push_back(h.y());
+  if (right) {  // the trunk line runs from the right hip, as Winter's
+    const auto& top = *p[static_cast<int>(Landmark::kTrunkTop)];
+    for (std::size_t i = 0; i < n; ++i)
+      k.angles_deg["trunk"].push_back(line_angle_deg(hip[i], top[i]));
+  }
+}
+
 }  // namespace
 
 MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides,
@@ -65,17 +116,9 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
   k.format = AngleFormat::kSegmentAngles;
   k.recording = true;
   k.time_s = m.time_s;
-  const std::size_t n = m.time_s.size();
   for (Side side : {Side::kRight, Side::kLeft}) {
-    std::array<const std::vector<Vec2>*, kLandmarkCount> p{};
     std::string missing;
-    for (int l = 0; l < kLandmarkCount; ++l) {
-      const auto landmark = static_cast<Landmark>(l);
-      p[l] = find(m, landmark, side);
-      if (!p[l] && !landmark_optional(landmark, side))
-        missing += std::string(missing.empty() ? "" : "; ") + landmark_name(landmark) + " (" +
-                   accepted(landmark, side) + ")";
-    }
+    const Landmarks p = side_landmarks(m, side, missing);
     const bool right = side == Side::kRight;
     if (!missing.empty()) {
       if (!both_sides && !right) continue;
@@ -85,35 +128,7 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
                              "; the planar model needs both legs (README: the marker set)",
                          ErrorKind::kBadRequest);
     }
-    const auto& hip = *p[static_cast<int>(Landmark::kHip)];
-    const auto& knee = *p[static_cast<int>(Landmark::kKnee)];
-    const auto& ankle = *p[static_cast<int>(Landmark::kAnkle)];
-    const auto& shank_top =
-        p[static_cast<int>(Landmark::kShankTop)] ? *p[static_cast<int>(Landmark::kShankTop)] : knee;
-    const auto& heel = *p[static_cast<int>(Landmark::kHeel)];
-    const auto& fore = *p[static_cast<int>(Landmark::kForefoot)];
-    const std::string s = right ? "_r" : "_l";
-    auto& thigh = k.angles_deg["thigh" + s];
-    auto& shank = k.angles_deg["shank" + s];
-    auto& foot = k.angles_deg["foot" + s];
-    const auto line = foot_line_deg(heel, fore);
-    const double zero = flat_angle_deg(heel, fore, line);
-    out.foot_zero_deg[right ? 0 : 1] = zero;
-    for (std::size_t i = 0; i < n; ++i) {
-      thigh.push_back(line_angle_deg(knee[i], hip[i]));
-      shank.push_back(line_angle_deg(ankle[i], shank_top[i]));
-      foot.push_back(line[i] - zero);
-      k.marker_lengths_m["thigh" + s].push_back(distance(hip[i], knee[i]));
-      k.marker_lengths_m["shank" + s].push_back(distance(knee[i], ankle[i]));
-    }
-    auto& hip_x = right ? k.hip_x_m : k.hip_l_x_m;
-    auto& hip_y = right ? k.hip_y_m : k.hip_l_y_m;
-    for (const Vec2& h : hip) hip_x.push_back(h.x()), hip_y.push_back(h.y());
-    if (right) {  // the trunk line runs from the right hip, as Winter's
-      const auto& top = *p[static_cast<int>(Landmark::kTrunkTop)];
-      for (std::size_t i = 0; i < n; ++i)
-        k.angles_deg["trunk"].push_back(line_angle_deg(hip[i], top[i]));
-    }
+    leg_series(p, side, m.time_s.size(), out);
     out.sides.push_back(right ? "right" : "left");
   }
   if (k.hip_x_m.size() > 1 && k.hip_x_m.back() < k.hip_x_m.front())
