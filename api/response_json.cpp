@@ -173,6 +173,8 @@ const char* angle_zero_note(const AnalysisResult& r, bool ankle) {
   return "the request's ankle angle (foot - shank), dorsiflexion +";
 }
 
+// Kept whole although long: one JSON literal that lists the section's fields in the response's
+// order; split, the section would no longer read as the response does.
 json stiffness_json(const AnalysisResult& r) {
   const StiffnessStudy& st = r.stiffness;
   const StiffnessOptions& so = r.stiffness_options;
