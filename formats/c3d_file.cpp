@@ -284,37 +284,65 @@ std::optional<std::uint64_t> trial_field(const C3dFile& f, const std::string& na
   return word(p->numbers[0]) + 65536 * word(p->numbers[1]);
 }
 
-// The frames: the header's first and last frame (16-bit, 1-based; a first frame of 0, which some
-// writers put, is taken as frame 1 with the count as ezc3d takes it), overridden by
-// TRIAL:ACTUAL_START/END_FIELD or else POINT:FRAMES (integer or float) where the file has them,
-// with a warning where they disagree with the header.
-void frame_range(const Bytes& b, C3dFile& f) {
+// A count of frames and the first frame's number, and which part of the file says so.
+struct FrameCount {
+  std::uint64_t first = 1, frames = 0;
+  std::string source;
+};
+
+// What the file says of its frames, most trusted first: TRIAL:ACTUAL_START/END_FIELD (Vicon's
+// 32-bit frame numbers), POINT:FRAMES (integer or float), the header's first and last frame
+// (16-bit, 1-based; a first frame of 0, which some writers put, is frame 1 with the count as
+// ezc3d takes it).
+std::vector<FrameCount> frame_counts(const Bytes& b, const C3dFile& f) {
   const int first = b.u16(6), last = b.u16(8);
   if (last < first)
     b.fail("the header's last frame (" + std::to_string(last) + ") is before its first (" +
            std::to_string(first) + ")");
-  const std::uint64_t header_first = first == 0 ? 1 : static_cast<std::uint64_t>(first);
-  const std::uint64_t header_frames = static_cast<std::uint64_t>(last - first) + 1;
-  std::uint64_t first_frame = header_first, frames = header_frames;
-  std::string source;
+  std::vector<FrameCount> out;
   const auto start = trial_field(f, "ACTUAL_START_FIELD"), end = trial_field(f, "ACTUAL_END_FIELD");
-  if (start && end && *start >= 1 && *end >= *start) {
-    first_frame = *start, frames = *end - *start + 1;
-    source = "TRIAL:ACTUAL_START_FIELD/ACTUAL_END_FIELD (frames " + std::to_string(*start) +
-             " to " + std::to_string(*end) + ")";
-  } else if (const auto n = scalar(f, "POINT:FRAMES", b)) {
+  if (start && end && *start >= 1 && *end >= *start)
+    out.push_back({*start, *end - *start + 1,
+                   "TRIAL:ACTUAL_START_FIELD/ACTUAL_END_FIELD (frames " + std::to_string(*start) +
+                       " to " + std::to_string(*end) + ")"});
+  const std::uint64_t header_first = first == 0 ? 1 : static_cast<std::uint64_t>(first);
+  if (const auto n = scalar(f, "POINT:FRAMES", b)) {
     const double v = *n < 0 && f.parameter("POINT:FRAMES")->type == 2 ? *n + 65536 : *n;
     if (!(v >= 0 && v <= 1e9) || v != std::floor(v))
       b.fail("parameter POINT:FRAMES is " + std::to_string(*n) + ", not a count of frames");
-    if (v > 0) frames = static_cast<std::uint64_t>(v);
-    source = "POINT:FRAMES (" + std::to_string(frames) + ")";
+    if (v > 0)
+      out.push_back({header_first, static_cast<std::uint64_t>(v),
+                     "POINT:FRAMES (" + std::to_string(static_cast<std::uint64_t>(v)) + ")"});
   }
-  if (frames != header_frames || first_frame != header_first)
+  out.push_back({header_first, static_cast<std::uint64_t>(last - first) + 1,
+                 "the header's frames " + std::to_string(first) + " to " + std::to_string(last) +
+                     " (bytes 7-10)"});
+  return out;
+}
+
+// The most trusted count whose frames the data section holds (a writer's POINT:FRAMES one too
+// many is not trusted over a header that fits); with none, the most trusted, which the caller
+// then finds truncated. Where the choice is not the header's, a warning says so.
+void frame_range(const Bytes& b, std::size_t start, std::uint64_t frame_bytes, C3dFile& f) {
+  const std::vector<FrameCount> counts = frame_counts(b, f);
+  const std::uint64_t room = b.size() > start ? b.size() - start : 0;
+  const auto fits = [&](const FrameCount& c) {
+    return frame_bytes == 0 ? c.frames <= 65536 : c.frames <= room / frame_bytes;
+  };
+  const auto chosen = std::find_if(counts.begin(), counts.end(), fits);
+  const FrameCount& c = chosen == counts.end() ? counts.front() : *chosen;
+  const FrameCount& header = counts.back();
+  if (c.frames != header.frames || c.first != header.first)
     warn(f, "c3d_frame_count",
-         "the header counts " + std::to_string(header_frames) + " frames from frame " +
-             std::to_string(first) + " (bytes 7-10, 16-bit); " + source + " read instead");
-  f.first_frame = static_cast<long>(first_frame);
-  f.frames = static_cast<std::size_t>(frames);
+         std::to_string(c.frames) + " frames from frame " + std::to_string(c.first) + " read (" +
+             c.source + "), where " + header.source + " count " + std::to_string(header.frames));
+  else if (&c != &counts.front())
+    warn(f, "c3d_frame_count",
+         counts.front().source + " holds more frames than the data section (" +
+             std::to_string(room / std::max<std::uint64_t>(frame_bytes, 1)) + "): " + c.source +
+             " read");
+  f.first_frame = static_cast<long>(c.first);
+  f.frames = static_cast<std::size_t>(c.frames);
 }
 
 // Analog channels (ANALOG:USED) and samples per frame: ANALOG:RATE / POINT:RATE, as ezc3d takes
@@ -331,21 +359,28 @@ void analog_layout(const Bytes& b, DataLayout& d, C3dFile& f) {
     return;
   }
   const std::optional<double> rate = scalar(f, "ANALOG:RATE", b);
-  if (rate && *rate > 0) {
-    const double ratio = *rate / f.point_rate_hz;
-    if (!(ratio >= 0.5 && ratio <= 65535) || std::abs(ratio - std::round(ratio)) > 1e-3 * ratio)
-      b.fail("ANALOG:RATE (" + std::to_string(*rate) + " Hz) is not a whole multiple of the " +
-             "frame rate (" + std::to_string(f.point_rate_hz) + " Hz)");
+  const double ratio = rate && *rate > 0 ? *rate / f.point_rate_hz : 0;
+  const bool whole =
+      ratio >= 0.5 && ratio <= 65535 && std::abs(ratio - std::round(ratio)) <= 1e-3 * ratio;
+  if (whole) {
     f.analog_per_frame = static_cast<std::size_t>(std::round(ratio));
   } else {
+    const std::string why = ratio > 0 ? "ANALOG:RATE (" + std::to_string(*rate) +
+                                            " Hz) is not a whole multiple of the frame rate (" +
+                                            std::to_string(f.point_rate_hz) + " Hz), and "
+                                      : "";
     if (header_total % d.channels != 0)
-      b.fail("the header's " + std::to_string(header_total) +
+      b.fail(why + "the header's " + std::to_string(header_total) +
              " analog values per frame (bytes 5-6) are not a whole number of samples of the " +
              std::to_string(d.channels) + " channels of ANALOG:USED");
     f.analog_per_frame = header_total / d.channels;
+    if (ratio > 0)
+      warn(f, "c3d_analog_layout",
+           why + "the header's " + std::to_string(f.analog_per_frame) +
+               " samples per frame were read (the analog rate taken as that many frame rates)");
   }
   d.analog_total = d.channels * f.analog_per_frame;
-  if (d.analog_total != header_total)
+  if (whole && d.analog_total != header_total)
     warn(f, "c3d_analog_layout",
          "the header has " + std::to_string(header_total) +
              " analog values per frame (bytes 5-6); ANALOG:USED (" + std::to_string(d.channels) +
@@ -401,10 +436,10 @@ DataLayout data_layout(const Bytes& b, const ParameterSection& section, std::siz
   if (!(f.point_rate_hz > 0 && f.point_rate_hz <= 1e5))
     b.fail("the frame rate (POINT:RATE, header bytes 21-24) is " + std::to_string(f.point_rate_hz) +
            " Hz; expected more than 0 and at most 100000");
-  frame_range(b, f);
   analog_layout(b, d, f);
   d.frame_bytes = (std::uint64_t{d.points} * 4 + d.analog_total) * d.width();
   d.start = (data_block(b, section, reached, f) - 1) * kBlock;
+  frame_range(b, d.start, d.frame_bytes, f);
   b.need(d.start, d.frame_bytes * f.frames,
          "the data section: " + std::to_string(f.frames) + " frames of " +
              std::to_string(d.points) + " points and " + std::to_string(d.analog_total) +

@@ -22,7 +22,9 @@ constexpr double kLoadedN = 20;  // a plate carries someone above this (as plate
 double metres_per_unit(const std::string& units, const std::string& field) {
   if (units == "mm") return 1e-3;
   if (units == "cm") return 1e-2;
-  if (units == "m") return 1.0;
+  // Some writers truncate "meters" to the parameter's 4 characters ("mete").
+  if (units == "m" || units == "mete" || units == "meter" || units == "meters" || units == "metre")
+    return 1.0;
   fail(field, "POINT:UNITS is '" + units + "'; mm, cm or m are read");
 }
 
@@ -145,6 +147,7 @@ struct PlateReader {
   Eigen::Matrix<double, 6, 6> calibration = Eigen::Matrix<double, 6, 6>::Identity();
   double moment_to_nm = 1, cop_to_m = 1, to_m = 1;
   std::string moment_units;      // as the file labels them ("" unstated)
+  std::string unit_note;         // a channel unit label not read as such, for the warning
   std::vector<double> cop_poly;  // type 3: 12 FPCOPPOLY coefficients (point units), or empty
   Eigen::Matrix3d rotation;      // plate axes -> lab axes
   Eigen::Vector3d centre, origin;
@@ -192,11 +195,15 @@ void read_channels(const C3dFile& f, const PlateParameters& pp, std::size_t k,
     const char* what = kinds[c] == 'F'   ? "a force channel in N"
                        : kinds[c] == 'M' ? "a moment channel in N·mm or N·m"
                                          : "a centre-of-pressure channel in mm, cm or m";
-    if (factor == 0)
-      fail(field, "analog channel " + std::to_string(ch + 1) + " ('" + f.analog_labels[ch] + "')" +
-                      r.of + " is in '" + u + "'; " + what + " is read");
-    if (kinds[c] == 'M') r.moment_to_nm = factor, r.moment_units = u;
-    if (kinds[c] == 'P') r.cop_to_m = factor;
+    // Labs label calibrated channels 'V', 'mV' or 'ADC' as often as not (ANALOG:SCALE has made
+    // them N already): such a label is read as unstated, as ezc3d and most readers do, and
+    // said; the centre of pressure's check on the plate then catches a wrong scale.
+    if (factor == 0 && r.unit_note.empty())
+      r.unit_note = "analog channel " + std::to_string(ch + 1) + " ('" + f.analog_labels[ch] +
+                    "') is labelled '" + u + "' where " + what + " is read";
+    const double used = factor != 0 ? factor : unit_factor("", kinds[c], r.to_m);
+    if (kinds[c] == 'M') r.moment_to_nm = used, r.moment_units = u;
+    if (kinds[c] == 'P') r.cop_to_m = used;
   }
 }
 
@@ -305,8 +312,10 @@ PlateSample plate_sample(const C3dFile& f, const PlateReader& r, std::size_t s, 
   return p;
 }
 
-constexpr double kCopCheckN = 100;      // a foot's load, well above the plates' noise
-constexpr double kCopOffPlateM = 0.05;  // how far past its edge a CoP may fall (noise, the sole)
+constexpr double kCopCheckN = 100;  // a foot's load, well above the plates' noise
+// How far past its edge a CoP may fall: a foot half off the plate, noise at a light load; far
+// less than the metres that a moment read 1000 times too large puts it off.
+constexpr double kCopOffPlateM = 0.25;
 
 // How far the centre of pressure falls outside the plate's surface at its worst loaded sample
 // (m), and that sample: 0 when it stays on the plate.
@@ -352,6 +361,13 @@ double checked_moment_unit(const C3dFile& f, const PlateReader& r, const std::st
 // sample; a plate pulling down throughout its loaded samples is reversed, with a warning.
 PlateSeries plate_series(const C3dFile& f, const PlateReader& r, const LabAxes& axes,
                          const std::string& field, std::vector<Warning>& warnings) {
+  if (!r.unit_note.empty())
+    warnings.push_back({"plate_channel_units",
+                        r.name + ": " + r.unit_note +
+                            "; read as N and N times the point unit (the moments), as labs "
+                            "that label calibrated channels so mean, and its centre of pressure "
+                            "checked to lie on the plate",
+                        field});
   const double moment_to_nm = checked_moment_unit(f, r, field, warnings);
   const Eigen::Vector3d fwd = axes.forward_sign * Eigen::Vector3d::Unit(axes.forward);
   const Eigen::Vector3d up = axes.up_sign * Eigen::Vector3d::Unit(axes.up);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "c3d_writer.hpp"
 #include "formats/c3d_file.hpp"
@@ -128,10 +129,10 @@ TEST(C3dVariants, MomentsLabelledNmThatHoldNmmAreReadAsNmmWithAWarning) {
 }
 
 TEST(C3dVariants, ACentreOfPressureOffThePlateIsRefusedNamingThePlate) {
-  C3dPlate wrong = floor_plate(2);  // the channels of the real plate, CORNERS of a 6 x 4 cm one
-  C3dTrial t = plate_trial(wrong, og::test::plate_channels, {"N", "N", "N", "Nmm", "Nmm", "Nmm"});
-  for (auto& c : t.plates[0].corners)
-    for (double& x : c) x /= 10;
+  // The channels of the real plate, its ORIGIN 50 cm off in the file: the CoP half a metre out.
+  C3dTrial t =
+      plate_trial(floor_plate(2), og::test::plate_channels, {"N", "N", "N", "Nmm", "Nmm", "Nmm"});
+  t.plates[0].origin[0] += 500;
   try {
     plates_of(t);
     FAIL() << "accepted";
@@ -296,6 +297,46 @@ TEST(C3dVariants, AParameterSectionIsReadToTheDataWhateverItsBlockCountSays) {
     EXPECT_NEAR(f.points[40 * 24 + 39][0], 39.0, 1e-6);
     EXPECT_EQ(has_warning(f.warnings, "c3d_parameter_blocks"), blocks == 1);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A writer's POINT:FRAMES one more than the data hold (c3d.org's sample13): the header's count,
+// which fits, is read.
+TEST(C3dVariants, AFrameCountTheDataDoNotHoldGivesWayToOneTheyDo) {
+  C3dTrial t = three_point_trial();
+  t.extra = {{"FRAMES", 1, 2, {}, {26}, {}}};
+  std::string bytes = og::test::c3d_file(t);
+  const std::size_t frame_bytes = (3 * 4 + 2 * 3) * 4;
+  const auto data = static_cast<std::size_t>(static_cast<unsigned char>(bytes[16]) - 1) * 512;
+  bytes.resize(data + 25 * frame_bytes);  // exactly 25 frames: no padding for a 26th
+  const auto f = og::api::read_c3d(bytes, kField);
+  EXPECT_EQ(f.frames, 25u);
+  EXPECT_TRUE(has_warning(f.warnings, "c3d_frame_count"));
+}
+
+// ANALOG:RATE not a whole multiple of the frame rate (EVaRT's 1000 Hz at 60 Hz): the header's
+// samples per frame are what the data hold.
+TEST(C3dVariants, AnAnalogRateOffTheFrameRateGivesWayToTheHeader) {
+  C3dTrial t = three_point_trial();
+  std::string bytes = og::test::c3d_file(t);
+  const std::size_t rate = bytes.find("RATE", bytes.find("RATE") + 4);  // ANALOG:RATE's record
+  ASSERT_NE(rate, std::string::npos);
+  const float off = 140;  // 2.8 frame rates
+  std::memcpy(&bytes[rate + 4 + 2 + 1 + 1], &off, 4);
+  const auto f = og::api::read_c3d(bytes, kField);
+  EXPECT_EQ(f.analog_per_frame, 3u);
+  EXPECT_TRUE(has_warning(f.warnings, "c3d_analog_layout"));
+  for (int s = 0; s < 75; ++s) EXPECT_NEAR(f.analogs[2 * s], 1.5 * s, 1e-4) << s;
+}
+
+TEST(C3dVariants, ForceChannelsLabelledInVoltsAreReadAsNewtonsWithAWarning) {
+  const auto g = plates_of(
+      plate_trial(floor_plate(2), og::test::plate_channels, {"V", "V", "V", "V", "V", "V"}));
+  expect_the_load(g);
+  EXPECT_TRUE(has_warning(g.warnings, "plate_channel_units"));
 }
 
 }  // namespace
