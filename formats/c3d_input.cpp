@@ -509,14 +509,19 @@ std::vector<PlateInLab> plates_in_lab(const C3dFile& f, const std::string& field
   std::vector<PlateInLab> out;
   std::vector<Warning> unused;
   for (std::size_t k = 0; k < pp.count; ++k) {
-    const PlateReader r = plate_reader(f, pp, k, field);
-    const double moment_to_nm = checked_moment_unit(f, r, field, unused);
-    PlateInLab p{r.name, {}, {}};
-    for (std::size_t s = 0; s < f.frames * f.analog_per_frame; ++s) {
-      const PlateSample ps = plate_sample(f, r, s, moment_to_nm, field);
-      const Eigen::Vector3d force = r.rotation * ps.force, cop = r.rotation * ps.cop + r.centre;
-      p.force_n.push_back({force.x(), force.y(), force.z()});
-      p.cop_m.push_back({cop.x(), cop.y(), cop.z()});
+    PlateInLab p{"plate_" + std::to_string(k + 1), "", {}, {}, {}};
+    try {
+      const PlateReader r = plate_reader(f, pp, k, field);
+      const double moment_to_nm = checked_moment_unit(f, r, field, unused);
+      for (std::size_t s = 0; s < f.frames * f.analog_per_frame; ++s) {
+        const PlateSample ps = plate_sample(f, r, s, moment_to_nm, field);
+        const Eigen::Vector3d force = r.rotation * ps.force, cop = r.rotation * ps.cop + r.centre;
+        p.force_n.push_back({force.x(), force.y(), force.z()});
+        p.cop_m.push_back({cop.x(), cop.y(), cop.z()});
+        p.normal_force_n.push_back(ps.force.z());
+      }
+    } catch (const RequestError& e) {
+      p = {p.name, e.what(), {}, {}, {}};
     }
     out.push_back(std::move(p));
   }

@@ -52,12 +52,14 @@ C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field);
 PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::string& field,
                               const std::set<std::string>& unused = {});
 
-// Every plate as it measures, in the lab frame: the force pressing on it (N) and its centre of
-// pressure (m; the plate's centre while unloaded), per analog sample, for the comparison with
-// another reader (tests/oracle).
+// Every plate as it measures, in the lab frame: the force pressing on it (N), its part along the
+// plate's normal, and its centre of pressure (m; the plate's centre while unloaded), per analog
+// sample, for the comparison with another reader (tests/oracle). A plate that cannot be read has
+// `error` instead.
 struct PlateInLab {
-  std::string name;
+  std::string name, error;
   std::vector<std::array<double, 3>> force_n, cop_m;
+  std::vector<double> normal_force_n;
 };
 std::vector<PlateInLab> plates_in_lab(const C3dFile& f, const std::string& field);
 

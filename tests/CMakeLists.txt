@@ -67,3 +67,9 @@ add_test(NAME layering_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DI
 # generated table's markers in place; and the check's proof that it catches each fault.
 add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_docs.py ${CMAKE_SOURCE_DIR})
 add_test(NAME docs_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_docs.py --self-test)
+
+# The C3D reader against ezc3d over every C3D file the tests hold (tests/oracle, third_party/ezc3d):
+# release builds only, so the sanitizer and fuzz builds do not compile ezc3d.
+if(NOT ORTHOGAIT_SANITIZE AND NOT ORTHOGAIT_FUZZ)
+  add_subdirectory(oracle)
+endif()

@@ -1,5 +1,6 @@
 // libFuzzer: the C3D reader, the marker set's kinematics from its points and the force plates
-// from its analog channels. Every input ends in a result or a RequestError.
+// from its analog channels (in the lab frame, with a plate mapped to none, and all of them). Every
+// input ends in a result or a RequestError.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -19,6 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       og::api::kinematics_from_markers(m.markers);
     } catch (const og::api::RequestError&) {
     }
+    og::api::plates_in_lab(f, field);
+    og::api::plates_from_c3d(f, axes, field, {"plate_2"});
     og::api::plates_from_c3d(f, axes, field);
   } catch (const og::api::RequestError&) {
   }

@@ -295,7 +295,8 @@ TEST(C3dVariants, AParameterSectionIsReadToTheDataWhateverItsBlockCountSays) {
     const auto f = og::api::read_c3d(b, kField);
     EXPECT_EQ(f.point_labels.size(), 40u);
     EXPECT_NEAR(f.points[40 * 24 + 39][0], 39.0, 1e-6);
-    EXPECT_EQ(has_warning(f.warnings, "c3d_parameter_blocks"), blocks == 1);
+    // Either way the declared count is wrong, and said so.
+    EXPECT_TRUE(has_warning(f.warnings, "c3d_parameter_blocks"));
   }
 }
 

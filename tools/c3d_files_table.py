@@ -1,0 +1,192 @@
+#!/usr/bin/env python3
+"""docs/c3d_files.md: every real C3D file tried, read by OrthoGait's reader and by ezc3d
+(tests/oracle's c3d_oracle tool), and analysed end to end with `orthogait analyze`.
+
+usage: tools/c3d_files_table.py BUILD_DIR OUT.md [--missing LIST] SET_NAME=DIR[@REPO@COMMIT] ...
+
+Each SET is a folder of C3D files (searched recursively) from one public repository; REPO and
+COMMIT are written into the table's heading for that set. The sets are not in the repository
+(most of their files may not be redistributed, tests/data/c3d/PROVENANCE.md lists the ones that
+are): fetch them first, e.g. Biomechanical-ToolKit/BTKData, pyomeca/ezc3d-testFiles and
+biomechanics-foundation/c3dio. Every file is read in a process of its own (a reader that crashes
+on a file costs that row only). The analysis uses a nominal subject (1.75 m, 70 kg) where the
+request needs one and the file's plates where it has any.
+"""
+import json
+import os
+import subprocess
+import sys
+
+HEIGHT_M, MASS_KG = "1.75", "70"
+
+
+def run(cmd, timeout=120):
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        return p.returncode, p.stdout, p.stderr
+    except subprocess.TimeoutExpired:
+        return -9, "", "timed out after %d s" % timeout
+
+
+def compare(build, path):
+    tool = os.path.join(build, "bin", "c3d_oracle")
+    rc, out, err = run([tool, path])
+    line = out.strip().splitlines()[-1] if out.strip() else ""
+    if rc == 0 and line:
+        return json.loads(line)
+    # ezc3d (or ours) crashed: ours alone, so the row says which.
+    rc2, out2, _ = run([tool, "--ours-only", path])
+    if rc2 != 0 or not out2.strip():
+        return {"crash": "both readers' run stopped (exit %d, ours alone %d)" % (rc, rc2)}
+    c = json.loads(out2.strip().splitlines()[-1])
+    c["ezc3d_error"] = "crashed (exit %d)" % rc
+    return c
+
+
+def error_message(text):
+    try:
+        e = json.loads(text.strip().splitlines()[-1])
+        e = e.get("error", e)
+        return e.get("message", text.strip())
+    except (ValueError, IndexError, AttributeError):
+        return text.strip()[:300]
+
+
+def analyse(build, path, plates):
+    cmd = [os.path.join(build, "bin", "orthogait"), "analyze", "--kinematics", path]
+    if plates:
+        cmd += ["--grf", path]
+    cmd += ["--height-m", HEIGHT_M, "--mass-kg", MASS_KG]
+    rc, out, err = run(cmd)
+    if rc == 0:
+        r = json.loads(out)
+        codes = sorted({w.get("code", "") for w in r.get("warnings", [])})
+        return "analysed" + (" with plates" if plates else " (markers only)") + (
+            "; warnings: " + ", ".join(codes) if codes else "")
+    return "refused: " + error_message(err or out)
+
+
+def cell(text):
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
+def short(message, n=160):
+    message = message.replace("C3D file: ", "")
+    return message if len(message) <= n else message[: n - 1] + "…"
+
+
+def row(build, root, path):
+    c = compare(build, path)
+    name = os.path.relpath(path, root)
+    size_kb = os.path.getsize(path) // 1024
+    if "crash" in c:
+        return [name, size_kb, "—", short(c["crash"]), "—", "—"]
+    if c["ours_error"]:
+        ours = "refused: " + short(c["ours_error"])
+    else:
+        ours = "read: %d frames, %d points, %d channels, %d plates" % (
+            c["frames"], c["points"], c["channels"], c["plates"])
+        if c["plates_error"]:
+            ours += "; %s refused: %s" % (
+                "%d of the plates" % c["plates_refused"] if c.get("plates_refused") else "plates",
+                short(c["plates_error"]))
+    if c["ezc3d_error"]:
+        theirs = "refused: " + short(c["ezc3d_error"], 80)
+    elif c["ours_error"]:
+        theirs = "read: %d frames, %d points, %d channels" % (
+            c["ezc3d_frames"], c["ezc3d_points"], c["ezc3d_channels"])
+    else:
+        theirs = "points %.3g mm, analogs %.3g, forces %.3g N, CoP %.3g mm" % (
+            c["max_point_mm"], c["max_analog"], c["max_force_n"], c["max_cop_mm"])
+        if c["validity_differences"]:
+            theirs += "; %d points valid in one only" % c["validity_differences"]
+        if c["layout_difference"]:
+            theirs += "; " + c["layout_difference"]
+        if c["ezc3d_plates_error"]:
+            theirs += "; its plates refused: " + short(c["ezc3d_plates_error"], 60)
+    analysed = "—"
+    if not c["ours_error"]:
+        analysed = short(analyse(build, path, c["plates"] > c.get("plates_refused", 0)
+                                 and "no force plates" not in c["plates_error"]), 200)
+    return [name, size_kb, ours, theirs, analysed, c]
+
+
+def main():
+    if len(sys.argv) < 4:
+        sys.exit(__doc__)
+    build, out_path, specs = sys.argv[1], sys.argv[2], sys.argv[3:]
+    missing = []
+    if specs[:1] == ["--missing"]:
+        # Files the sets list but the fetch did not bring (large files kept outside git).
+        missing = [l.strip() for l in open(specs[1]) if l.strip().lower().endswith(".c3d")]
+        specs = specs[2:]
+    sections, totals = [], {"files": 0, "ours": 0, "ezc3d": 0, "analysed": 0, "agree": 0}
+    for spec in specs:
+        name, rest = spec.split("=", 1)
+        folder, _, source = rest.partition("@")
+        files = sorted(os.path.join(d, f) for d, _, fs in os.walk(folder) for f in fs
+                       if f.lower().endswith(".c3d"))
+        rows = []
+        for path in files:
+            r = row(build, folder, path)
+            rows.append(r[:5])
+            totals["files"] += 1
+            c = r[5] if isinstance(r[5], dict) else None
+            if c and not c["ours_error"]:
+                totals["ours"] += 1
+            if c and not c["ezc3d_error"]:
+                totals["ezc3d"] += 1
+            if c and not c["ours_error"] and not c["ezc3d_error"] and not c["layout_difference"] \
+                    and c["max_point_mm"] < 1 and c["max_analog"] < 1 and c["max_force_n"] < 1 \
+                    and c["max_cop_mm"] < 1 and not c["validity_differences"]:
+                totals["agree"] += 1
+            if r[4].startswith("analysed"):
+                totals["analysed"] += 1
+            print(name, r[0], "|", r[2][:60], "|", r[4][:60], file=sys.stderr)
+        sections.append((name, source.replace("@", " at "), rows))
+    with open(out_path, "w") as out:
+        out.write(HEADER)
+        out.write("Totals: %(files)d files; read by OrthoGait %(ours)d, by ezc3d %(ezc3d)d; "
+                  "both read and agree (points < 1 mm, analogs < 1 unit, forces < 1 N, CoP < 1 mm, "
+                  "same layout) %(agree)d; analysed end to end %(analysed)d.\n\n" % totals)
+        for name, source, rows in sections:
+            out.write("## %s (%s)\n\n" % (name, source))
+            out.write("| file | KB | OrthoGait's reader | ezc3d: its reading, max difference from "
+                      "ours | `orthogait analyze` |\n|---|---|---|---|---|\n")
+            for r in rows:
+                out.write("| " + " | ".join(cell(x) for x in r) + " |\n")
+            out.write("\n")
+        if missing:
+            out.write("## Listed by the sets but not fetched (%d)\n\n" % len(missing))
+            out.write("Stored outside the repositories' git objects (Git LFS or too large for the "
+                      "mirror), so neither reader tried them:\n\n")
+            for m in missing:
+                out.write("- `%s`\n" % m)
+            out.write("\n")
+        out.write(FOOTER % " ".join(sys.argv[1:]).replace(os.path.expanduser("~"), "~"))
+
+
+FOOTER = """## How this table was made
+
+    tools/c3d_files_table.py %s
+
+(the three sets fetched and unpacked first: `git archive` of each repository at the commit named
+in its heading; files stored as Git LFS pointers are absent and not listed).
+"""
+
+HEADER = """# Real C3D files: OrthoGait's reader against ezc3d, and end-to-end analysis
+
+Generated by `tools/c3d_files_table.py` (rerun it after a reader or marker-set change; the
+command is at the end). Every C3D file of the public sample sets below that could be fetched was
+read by OrthoGait's reader (`formats/c3d_file`, `formats/c3d_input`) and by ezc3d
+(`third_party/ezc3d`, the test oracle), and, where ours read it, analysed with
+`orthogait analyze --kinematics FILE [--grf FILE] --height-m 1.75 --mass-kg 70` (a nominal
+subject; the file's force plates where it has any). The differences are the largest over every
+frame: points in mm, analog channels in their units, plate forces in N and loaded centres of
+pressure in mm, all in the lab frame. Files kept in the repository for the oracle test are
+listed in `tests/data/c3d/PROVENANCE.md`; the others are not redistributable or too large.
+
+"""
+
+if __name__ == "__main__":
+    main()
