@@ -9,7 +9,7 @@ import os
 import struct
 
 OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests", "api", "hostile")
-# Requests the server must answer 200 with the warning each file is named for.
+# Requests the server must answer 200: warns-CODE.json with warning CODE, reads-*.json as read.
 READABLE_OUT = os.path.join(os.path.dirname(OUT), "readable_c3d")
 BASE = {"subject": {"height_m": 1.65, "mass_kg": 65.0}}
 KIN = {"format": "segment_angles", "time_s": [i / 49 for i in range(50)],
@@ -123,7 +123,8 @@ def c3d_cases(req, kin_mot, readable=None):
     """Hostile C3D trials (kinematics.data_base64, grf.format c3d): cut short, a wrong parameter
     block, absurd counts, NaN in a marker and in a force plate's channel, bad base64. With
     `readable` (a dict), it also receives the header/parameter disagreements that real writers
-    make and the field's readers read (the parameters win), by the warning each must carry."""
+    make and the field's readers read (the parameters win): `warns-CODE` must carry warning CODE,
+    `reads-...` is read as the sample is."""
     with open(os.path.join(SAMPLES, "winter_gait.c3d"), "rb") as f:
         good = f.read()
     data_start = (struct.unpack_from("<H", good, 16)[0] - 1) * 512
@@ -160,10 +161,12 @@ def c3d_cases(req, kin_mot, readable=None):
 
     nan = math.nan
     if readable is not None:
-        readable["c3d_parameter_blocks"] = c3d(patched(512 + 2, "<B", 255))  # 255 blocks declared
-        readable["c3d_frame_count"] = c3d(patched(8, "<H", 65535))  # header: 65535 frames
-        readable["c3d_analog_layout"] = c3d(patched(4, "<H", 65535))  # header: 65535 analog values
-        readable["c3d_data_start"] = c3d(patched(parameter_data("POINT:DATA_START"), "<h", 2))
+        # A section declared longer than the blocks before the data: read to the data, silently,
+        # as ezc3d does (the records' own offsets end it; writers miscount it often).
+        readable["reads-255_parameter_blocks_declared"] = c3d(patched(512 + 2, "<B", 255))
+        readable["warns-c3d_frame_count"] = c3d(patched(8, "<H", 65535))  # header: 65535 frames
+        readable["warns-c3d_analog_layout"] = c3d(patched(4, "<H", 65535))  # 65535 analog values
+        readable["warns-c3d_data_start"] = c3d(patched(parameter_data("POINT:DATA_START"), "<h", 2))
     return [
         c3d(good[: len(good) // 2]),                           # truncated in the data
         c3d(good[:300]),                                       # truncated in the header

@@ -312,12 +312,14 @@ done
 corpus_size=$(ls "$here"/hostile/*.json | wc -l)
 check "hostile corpus: $corpus_ok of $corpus_size answered 4xx + JSON error" [ "$corpus_ok" = "$corpus_size" ]
 # Header/parameter disagreements real writers make: read as the field's readers read them (the
-# parameters win), each with the warning its file is named for.
+# parameters win); warns-CODE.json must carry warning CODE.
 for f in "$here"/readable_c3d/*.json; do
-  code=$(basename "$f" .json)
+  name=$(basename "$f" .json)
+  code=${name#warns-}
+  [ "$code" = "$name" ] && code=""
   post /api/v1/analyses "$f"
-  check "readable C3D variant $code: 200 with warning $code (got $status)" \
-    bash -c '[ "$1" = 200 ] && jq -e --arg c "$2" "any(.warnings[]; .code == \$c)" "$3" > /dev/null' _ "$status" "$code" "$work/body"
+  check "readable C3D variant $name: 200 (got $status)${code:+ with warning $code}" \
+    bash -c '[ "$1" = 200 ] && { [ -z "$2" ] || jq -e --arg c "$2" "any(.warnings[]; .code == \$c)" "$3" > /dev/null; }' _ "$status" "$code" "$work/body"
 done
 rss_after=$(rss)
 check "memory bounded after the corpus (${rss_before} -> ${rss_after} kB)" [ "$rss_after" -lt $((rss_before + 51200)) ]
