@@ -70,7 +70,8 @@ file(GLOB FORMAT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/formats/*.cpp)
 # (validation/table_derivation.hpp).
 add_library(og_api_objects OBJECT
   analysis/default_gait.cpp analysis/fit_agreement.cpp analysis/grf_plausibility.cpp
-  analysis/measured_feet.cpp analysis/moment_uncertainty.cpp analysis/names.cpp analysis/pipeline.cpp analysis/plate_grf.cpp
+  analysis/lab_reference.cpp analysis/measured_feet.cpp analysis/moment_uncertainty.cpp
+  analysis/names.cpp analysis/pipeline.cpp analysis/plate_grf.cpp
   analysis/sampled_series.cpp analysis/summary.cpp
   ${FORMAT_SOURCES}
   validation/force_plate_sets.cpp validation/recordings.cpp validation/support_validation.cpp

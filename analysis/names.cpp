@@ -65,9 +65,10 @@ constexpr std::array<std::pair<Verdict, const char*>, 6> kVerdicts{
      {Verdict::kMechanicalStop, "mechanical_stop"},
      {Verdict::kFlatOptimum, "flat_optimum"},
      {Verdict::kUncertainMoments, "uncertain_moments"}}};
-constexpr std::array<std::pair<EventsSource, const char*>, 3> kEventsSources{
+constexpr std::array<std::pair<EventsSource, const char*>, 4> kEventsSources{
     {{EventsSource::kGiven, "given"},
      {EventsSource::kDetected, "detected"},
+     {EventsSource::kFile, "file"},
      {EventsSource::kDefaultGait, "default_gait"}}};
 constexpr std::array<std::pair<JointKind, const char*>, 3> kOrthosisJoints{
     {{JointKind::kAnkle, "ankle"}, {JointKind::kKnee, "knee"}, {JointKind::kHip, "hip"}}};

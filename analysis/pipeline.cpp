@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/foot_positions.hpp"
 #include "core/gait_events.hpp"
@@ -10,6 +11,7 @@
 #include "default_gait.hpp"
 #include "fit_agreement.hpp"
 #include "grf_plausibility.hpp"
+#include "lab_reference.hpp"
 #include "measured_feet.hpp"
 #include "moment_uncertainty.hpp"
 #include "plate_grf.hpp"
@@ -91,6 +93,55 @@ SegmentAngles from_zero(SegmentAngles a) {
   return a;
 }
 
+// The file's events within the kinematics' frames, on a clock starting at their first frame.
+BothFeetEvents file_events_from_zero(const FileEvents& e, const std::vector<double>& time_s) {
+  BothFeetEvents out;
+  const double t0 = time_s.front(), t1 = time_s.back();
+  for (int k = 0; k < 2; ++k) {
+    for (double t : e.heel_strike_s[k])
+      if (t >= t0 && t <= t1) out[k].heel_strike_s.push_back(t - t0);
+    for (double t : e.toe_off_s[k])
+      if (t >= t0 && t <= t1) out[k].toe_off_s.push_back(t - t0);
+  }
+  return out;
+}
+
+// How far the file's events may lie from those the kinematics give before a warning: a share of
+// the stride, since detection from angles has its own error of a few frames.
+constexpr double kEventsAgreeWithinStrideShare = 0.05;
+
+// Each of the stride's file events against the nearest detected one of its foot and kind.
+std::vector<Warning> check_file_events(const Stride& s, const BothFeetEvents& detected,
+                                       double t_first) {
+  const double limit = kEventsAgreeWithinStrideShare * (s.next_heel_strike_r_s - s.heel_strike_r_s);
+  const struct {
+    const char* name;
+    double t;
+    const std::vector<double>& found;
+  } events[] = {{"right heel strike", s.heel_strike_r_s, detected[0].heel_strike_s},
+                {"left toe-off", s.toe_off_l_s, detected[1].toe_off_s},
+                {"left heel strike", s.heel_strike_l_s, detected[1].heel_strike_s},
+                {"right toe-off", s.toe_off_r_s, detected[0].toe_off_s},
+                {"next right heel strike", s.next_heel_strike_r_s, detected[0].heel_strike_s}};
+  std::string off;
+  for (const auto& e : events) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (double t : e.found)
+      if (std::abs(t - e.t) < std::abs(nearest)) nearest = t - e.t;
+    if (std::abs(nearest) > limit)
+      off += std::string(off.empty() ? "" : "; ") + e.name + " at " +
+             std::to_string(e.t + t_first) + " s: " +
+             (std::isfinite(nearest) ? std::to_string(nearest) + " s to the kinematics' own"
+                                     : std::string("none in the kinematics"));
+  }
+  if (off.empty()) return {};
+  return {{"file_events_disagree",
+           "the file's events (EVENT group, used for the stride) disagree with those the "
+           "kinematics give by more than 5 % of the stride: " +
+               off + "; check the events, or leave them to detection with 'kinematics.events'",
+           "kinematics.data_base64"}};
+}
+
 // One stride of the request's kinematics (from a right heel strike to the next), its events
 // relative to that heel strike, and where they came from.
 struct ChosenStride {
@@ -104,7 +155,9 @@ struct ChosenStride {
 ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
   const SegmentAngles recorded = segment_angles(k);
   ChosenStride c;
-  c.origin.events = k.events ? EventsSource::kGiven : EventsSource::kDetected;
+  c.origin.events = k.events        ? EventsSource::kGiven
+                    : k.file_events ? EventsSource::kFile
+                                    : EventsSource::kDetected;
   c.origin.ignored_columns = k.ignored_columns;
   c.origin.convention_used = k.convention_used;
   c.origin.convention_decided_by = k.convention_decided_by;
@@ -136,14 +189,18 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
          e.heel_strike_r_s + e.stride_time_s};
   } else {
     const double t_first = k.time_s.front();  // detection's clock starts at 0
-    const BothFeetEvents ev = detect_gait_events(from_zero(recorded), body);
+    const BothFeetEvents detected = detect_gait_events(from_zero(recorded), body);
+    const BothFeetEvents ev =
+        k.file_events ? file_events_from_zero(*k.file_events, k.time_s) : detected;
     const auto strides = complete_strides(ev);
     const int index = k.stride_index.value_or(0);
     if (strides.empty())
       throw RequestError("no_complete_stride", "kinematics",
-                         "no complete stride in the recording (a right heel strike, then a left "
-                         "toe-off, a left heel strike and a right toe-off, then the next right "
-                         "heel strike); detected " +
+                         std::string(k.file_events ? "the file's events (EVENT group): " : "") +
+                             "no complete stride in the recording (a right heel strike, then a "
+                             "left toe-off, a left heel strike and a right toe-off, then the next "
+                             "right heel strike); " +
+                             (k.file_events ? "there are " : "detected ") +
                              std::to_string(ev[0].heel_strike_s.size()) + " right and " +
                              std::to_string(ev[1].heel_strike_s.size()) +
                              " left heel strikes. Give 'kinematics.events' to name the stride; "
@@ -156,6 +213,7 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
                              " complete strides (the first is 0)",
                          ErrorKind::kUnprocessable);
     s = strides[index];
+    if (k.file_events) c.origin.warnings = check_file_events(s, detected, t_first);
     for (double* t : {&s.heel_strike_r_s, &s.toe_off_l_s, &s.heel_strike_l_s, &s.toe_off_r_s,
                       &s.next_heel_strike_r_s})
       *t += t_first;
@@ -532,6 +590,7 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   if (req.kinematics)
     r.warnings.insert(r.warnings.begin(), req.kinematics->warnings.begin(),
                       req.kinematics->warnings.end());
+  r.warnings.insert(r.warnings.end(), r.stride.warnings.begin(), r.stride.warnings.end());
 
   const auto id = inverse_dynamics(g.model, g.kin, r.time_s, samples, opt);
   for (auto& w : check_hip_path(samples, id)) r.warnings.push_back(std::move(w));
@@ -544,6 +603,9 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   for (auto& w : check_moment_rates(id, g.body.mass_kg, stride)) r.warnings.push_back(std::move(w));
   record_inverse_dynamics(id, r);
   if (r.default_gait) r.reference = winter_reference_at(r.time_s, stride);
+  if (req.kinematics && req.kinematics->lab)
+    r.lab_reference = lab_reference(*req.kinematics->lab, r.stride.start_s, r);
+  if (req.kinematics) r.marker_set = req.kinematics->marker_set;
   r.ankle_angle_offset_rad = r.default_gait ? default_gait().published_ankle_offset_rad : 0.0;
 
   const auto study_samples = in_study_angles(id, r.default_gait, stride);

@@ -57,6 +57,48 @@ enum class AngleFormat { kSegmentAngles, kJointAngles };
 
 inline constexpr double kMinMarkerLengthM = 0.05, kMaxMarkerLengthM = 2.0;
 
+// How a marker file's landmarks were obtained (formats/clinical_landmarks): per landmark
+// ("hip_r", ...), source "file" (a centre the lab's software wrote), "computed" (a clinical
+// model's centre from markers) or "marker" (a surface marker stands for it), how, and from which
+// of the file's points.
+struct LandmarkSource {
+  std::string landmark, source, method;
+  std::vector<std::string> points;
+};
+
+struct MarkerSetReport {
+  std::string recognised;  // the marker set the file's names belong to, in words
+  std::string lab_name;    // the set the lab's software names (C3D SUBJECTS:MARKER_SETS), if any
+  std::vector<LandmarkSource> landmarks;
+  std::vector<std::string> notes;  // assumptions made (a default marker diameter, ...)
+};
+
+// Each side's joint centres and foot points frame by frame, on the recording's clock, in m on
+// the sagittal axes the file was read with: [0] forward, [1] up, [2] lateral (right-handed).
+struct JointCentreTracks {
+  struct Leg {
+    std::vector<std::array<double, 3>> hip_m, knee_m, ankle_m, heel_m, toe_m;
+  };
+  std::vector<double> time_s;
+  std::array<Leg, 2> legs;  // [right, left]
+};
+
+// The lab's own model outputs its file carries (C3D points such as RAnkleMoment, RKneeAngles), on
+// the recording's clock, converted to this project's units and signs (moments: hip extensor +,
+// knee extensor +, ankle plantarflexor +, N·m/kg; angles: hip and knee flexion +, ankle
+// dorsiflexion +). NaN where the lab wrote none (e.g. outside the plates).
+struct LabResults {
+  std::string source;  // the lab's model, in words
+  std::vector<double> time_s;
+  std::map<std::string, std::vector<double>> moment_nm_per_kg, angle_deg;  // "ankle_r", ...
+  std::map<std::string, std::string> points;  // "moment.ankle_r" -> the file's point label
+};
+
+// A file's own gait events (C3D EVENT group: Foot Strike / Foot Off per side), in its time base.
+struct FileEvents {
+  std::array<std::vector<double>, 2> heel_strike_s, toe_off_s;  // [right, left], time order
+};
+
 struct KinematicsInput {
   AngleFormat format = AngleFormat::kSegmentAngles;
   std::vector<double> time_s;  // from percent_gait_cycle and stride_time_s when given that way
@@ -82,9 +124,16 @@ struct KinematicsInput {
   std::string convention_used, convention_decided_by, convention_evidence;
   std::string lab_axes;           // C3D: the lab axes the sagittal plane was taken from, in words
   std::vector<Warning> warnings;  // suspicious but readable, found while reading the input
+  // A C3D trial: its marker set, joint centres, the lab's own results and events, where it has
+  // them.
+  std::optional<MarkerSetReport> marker_set;
+  std::optional<JointCentreTracks> joint_centres;
+  std::optional<LabResults> lab;
+  std::optional<FileEvents> file_events;  // used unless events are given (EventsSource::kFile)
+  std::optional<double> file_mass_kg, file_height_m;  // C3D PROCESSING, where the lab entered them
 };
 
-enum class EventsSource { kDefaultGait, kGiven, kDetected };
+enum class EventsSource { kDefaultGait, kGiven, kDetected, kFile };
 
 // Which stride of the request's kinematics was analysed, and where its events came from.
 struct StrideOrigin {
@@ -95,6 +144,7 @@ struct StrideOrigin {
   std::vector<std::string> ignored_columns;
   std::string convention_used, convention_decided_by, convention_evidence;  // .mot only
   std::string lab_axes;                                                     // C3D only
+  std::vector<Warning> warnings;  // the file's events against the kinematics
 };
 
 // A measured ground reaction for one foot, over any part of the cycle.
@@ -172,6 +222,17 @@ struct ReferenceOut {  // Winter's measured values on the response's axis (defau
   std::vector<double> grf_right_fx_bw, grf_right_fy_bw, cop_right_rel_ankle_x_m;
 };
 
+// The lab's own results (LabResults) on the response's samples, and how far ours are from them:
+// per joint, the RMS of ours minus the lab's over that leg's stance samples solved bottom-up from
+// a measured plate where the lab has a value (the moments), or over every sample (the angles).
+struct LabReferenceOut {
+  std::string source;
+  std::map<std::string, std::vector<double>> moments_nm_per_kg, angles_deg;  // NaN: none there
+  std::map<std::string, double> rms_difference_nm_per_kg, angle_rms_difference_deg;
+  std::map<std::string, int> compared_samples;  // per joint, the moment samples compared
+  std::map<std::string, std::string> points;
+};
+
 struct AnalysisResult {
   double body_mass_kg = 0, height_m = 0;
   double filter_cutoff_hz = 0;
@@ -192,6 +253,8 @@ struct AnalysisResult {
   ForceSeries grf_right, grf_left, grf_total;
   std::vector<PlateAssignment> plates;  // with a force-plate file
   std::optional<ReferenceOut> reference;
+  std::optional<LabReferenceOut> lab_reference;  // where the kinematics' file carries the lab's
+  std::optional<MarkerSetReport> marker_set;     // a marker file's set and landmark sources
   // How far the moments can be trusted (moment_uncertainty.hpp): per sample and joint, and its
   // RMS over each leg's stance per joint kind (ankle, knee, hip).
   std::vector<std::array<double, kJointCount>> moment_uncertainty_nm_per_kg;

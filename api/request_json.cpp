@@ -90,16 +90,31 @@ void increasing(const std::vector<double>& v, const std::string& field) {
       fail(field + "[" + std::to_string(i) + "]", "'" + field + "' must be strictly increasing");
 }
 
-SubjectInput parse_subject(const json& j) {
+// A height or mass the request leaves out, taken from the kinematics' file (C3D PROCESSING) where
+// the lab entered it, with a warning saying so; else required.
+double subject_value(const json& j, const char* key, double lo, double hi,
+                     std::optional<double> from_file, KinematicsInput* k) {
+  const std::string field = std::string("subject.") + key;
+  if (j.contains(key)) return number(j[key], field, lo, hi);
+  if (!from_file) fail(field, quoted(field) + " is required", "missing_field");
+  if (!(*from_file >= lo && *from_file <= hi))
+    fail(field, quoted(field) + " is not given and the C3D file's PROCESSING value " +
+                    std::to_string(*from_file) + " is out of range: give it");
+  k->warnings.push_back({"subject_from_file",
+                         quoted(field) + " not given: " + std::to_string(*from_file) +
+                             " from the C3D file (PROCESSING, as the lab entered it)",
+                         field});
+  return *from_file;
+}
+
+SubjectInput parse_subject(const json& j, KinematicsInput* k) {
   object_at(j, "subject");
   only_keys(j, "subject", {"height_m", "mass_kg", "segment_lengths_m"});
   SubjectInput s;
-  if (!j.contains("height_m"))
-    fail("subject.height_m", "'subject.height_m' is required", "missing_field");
-  if (!j.contains("mass_kg"))
-    fail("subject.mass_kg", "'subject.mass_kg' is required", "missing_field");
-  s.height_m = number(j["height_m"], "subject.height_m", kHeightBoundsM.lo, kHeightBoundsM.hi);
-  s.mass_kg = number(j["mass_kg"], "subject.mass_kg", kMassBoundsKg.lo, kMassBoundsKg.hi);
+  s.height_m = subject_value(j, "height_m", kHeightBoundsM.lo, kHeightBoundsM.hi,
+                             k ? k->file_height_m : std::nullopt, k);
+  s.mass_kg = subject_value(j, "mass_kg", kMassBoundsKg.lo, kMassBoundsKg.hi,
+                            k ? k->file_mass_kg : std::nullopt, k);
   if (j.contains("segment_lengths_m")) {
     const json& l = object_at(j["segment_lengths_m"], "subject.segment_lengths_m");
     only_keys(l, "subject.segment_lengths_m", {"foot", "shank", "thigh", "hat"});
@@ -674,10 +689,15 @@ AnalysisRequest parse_request(const json& body, const RequestFiles& files) {
   object_at(body, "");
   only_keys(body, "", {"subject", "kinematics", "grf", "options"});
   AnalysisRequest r;
-  if (!body.contains("subject")) fail("subject", "'subject' is required", "missing_field");
-  r.subject = parse_subject(body["subject"]);
   std::optional<C3dTrial> c3d;  // a C3D kinematics file, whose plates grf.format c3d takes
+  if (body.contains("subject")) object_at(body["subject"], "subject");
   if (body.contains("kinematics")) r.kinematics = parse_kinematics(body["kinematics"], files, c3d);
+  const bool file_subject =
+      r.kinematics && r.kinematics->file_mass_kg && r.kinematics->file_height_m;
+  if (!body.contains("subject") && !file_subject)
+    fail("subject", "'subject' is required", "missing_field");
+  r.subject = parse_subject(body.contains("subject") ? body["subject"] : json::object(),
+                            r.kinematics ? &*r.kinematics : nullptr);
   if (body.contains("grf")) {
     const json& g = object_at(body["grf"], "grf");
     if (g.contains("format")) {

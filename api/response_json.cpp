@@ -485,6 +485,47 @@ json winter_reference_json(const ReferenceOut& ref) {
       {"cop_right_x_m", series_or_null(ref.cop_right_rel_ankle_x_m)}};
 }
 
+json map_or_null(const std::map<std::string, double>& m) {
+  json out = json::object();
+  for (const auto& [k, v] : m) out[k] = finite_or_null(v);
+  return out;
+}
+
+json series_map_json(const std::map<std::string, std::vector<double>>& m) {
+  json out = json::object();
+  for (const auto& [k, v] : m) out[k] = series_or_null(v);
+  return out;
+}
+
+// The lab's own results beside ours (analysis/lab_reference.hpp).
+json lab_reference_json(const LabReferenceOut& lab) {
+  json compared = json::object();
+  for (const auto& [k, v] : lab.compared_samples) compared[k] = v;
+  json points = json::object();
+  for (const auto& [k, v] : lab.points) points[k] = v;
+  return {{"source", lab.source},
+          {"moments_nm_per_kg", series_map_json(lab.moments_nm_per_kg)},
+          {"angles_deg", series_map_json(lab.angles_deg)},
+          {"rms_difference_nm_per_kg", map_or_null(lab.rms_difference_nm_per_kg)},
+          {"compared_samples", compared},
+          {"angle_rms_difference_deg", map_or_null(lab.angle_rms_difference_deg)},
+          {"points", points},
+          {"note",
+           "the lab's moments and angles from its file, on this response's samples, in this "
+           "response's units and signs; rms_difference_nm_per_kg: ours minus the lab's over each "
+           "leg's stance samples solved from a measured plate where the lab has a value"}};
+}
+
+// Which marker set a marker file was read with, and where each landmark came from.
+json marker_set_json(const MarkerSetReport& m) {
+  json landmarks = json::object();
+  for (const auto& l : m.landmarks)
+    landmarks[l.landmark] = {{"source", l.source}, {"method", l.method}, {"points", l.points}};
+  json out = {{"recognised", m.recognised}, {"landmarks", landmarks}, {"notes", m.notes}};
+  if (!m.lab_name.empty()) out["lab_name"] = m.lab_name;
+  return out;
+}
+
 json units_json() {
   return {{"angles", "deg"},
           {"moments",
@@ -525,6 +566,8 @@ json to_json(const AnalysisResult& r) {
   if (!r.plates.empty()) out["grf"]["plates"] = plates_json(r.plates);
   out["model"] = model_json(r);
   if (r.reference) out["reference"] = winter_reference_json(*r.reference);
+  if (r.lab_reference) out["reference"]["lab"] = lab_reference_json(*r.lab_reference);
+  if (r.marker_set) out["marker_set"] = marker_set_json(*r.marker_set);
   out["units"] = units_json();
   return out;
 }

@@ -4,14 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "marker_set.hpp"
 #include "text_table.hpp"
 
 namespace og::api {
 namespace {
 
 constexpr std::size_t kMinFrames = 20;
-constexpr double kMaxPositionM = 1e4, kMaxForceN = 1e5;
+constexpr double kMaxPositionM = 1e4, kMaxForceN = 1e5;  // positions: the plates' CoP
 constexpr double kLoadedN = 20;  // a plate carries someone above this (as plate_grf counts)
 
 [[noreturn]] void fail(const std::string& field, const std::string& message,
@@ -19,68 +18,7 @@ constexpr double kLoadedN = 20;  // a plate carries someone above this (as plate
   throw RequestError(code, field, "C3D file: " + message, ErrorKind::kUnprocessable);
 }
 
-double metres_per_unit(const std::string& units, const std::string& field) {
-  if (units == "mm") return 1e-3;
-  if (units == "cm") return 1e-2;
-  // Some writers truncate "meters" to the parameter's 4 characters ("mete").
-  if (units == "m" || units == "mete" || units == "meter" || units == "meters" || units == "metre")
-    return 1.0;
-  fail(field, "POINT:UNITS is '" + units + "'; mm, cm or m are read");
-}
-
-// "Subject:RHEE" -> "RHEE" (Vicon Nexus prefixes labels with the subject's name).
-std::string bare(const std::string& label) {
-  const auto colon = label.rfind(':');
-  return colon == std::string::npos ? label : label.substr(colon + 1);
-}
-
-Eigen::Vector3d point(const C3dFile& f, std::size_t frame, std::size_t p) {
-  const auto& xyz = f.points[frame * f.point_labels.size() + p];
-  return {xyz[0], xyz[1], xyz[2]};
-}
-
 const char* kAxisNames[] = {"X", "Y", "Z"};
-
-// Mean over the frames of b - a (file units).
-Eigen::Vector3d mean_offset(const C3dFile& f, std::size_t a, std::size_t b) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < f.frames; ++i) sum += point(f, i, b) - point(f, i, a);
-  return sum / static_cast<double>(f.frames);
-}
-
-// The largest component of v among `allowed` axes: its index and sign.
-std::pair<int, double> dominant(const Eigen::Vector3d& v, std::initializer_list<int> allowed) {
-  int best = *allowed.begin();
-  for (int a : allowed)
-    if (std::abs(v[a]) > std::abs(v[best])) best = a;
-  return {best, v[best] < 0 ? -1.0 : 1.0};
-}
-
-LabAxes find_axes(const C3dFile& f, const std::map<Landmark, std::size_t>& right,
-                  const std::map<Landmark, std::size_t>& left, const std::string& field) {
-  const auto& side = right.contains(Landmark::kHeel) ? right : left;
-  for (Landmark l : {Landmark::kHip, Landmark::kHeel, Landmark::kForefoot})
-    if (!side.contains(l))
-      fail(field,
-           std::string("no marker for the ") + landmark_name(l) +
-               " (the lab's up and forward axes are found from the hip, heel and forefoot)",
-           "missing_column");
-  const Eigen::Vector3d up = mean_offset(f, side.at(Landmark::kHeel), side.at(Landmark::kHip));
-  LabAxes axes;
-  std::tie(axes.up, axes.up_sign) = dominant(up, {0, 1, 2});
-  for (int a = 0; a < 3; ++a)
-    if (a != axes.up && !(std::abs(up[a]) < 0.5 * std::abs(up[axes.up])))
-      fail(field, "cannot tell the lab's up axis: the hip lies above the heel by " +
-                      text::num(up[0]) + ", " + text::num(up[1]) + ", " + text::num(up[2]) +
-                      " (X, Y, Z, point units) on average");
-  const Eigen::Vector3d ahead =
-      mean_offset(f, side.at(Landmark::kHeel), side.at(Landmark::kForefoot));
-  const int others[2] = {(axes.up + 1) % 3, (axes.up + 2) % 3};
-  std::tie(axes.forward, axes.forward_sign) = dominant(ahead, {others[0], others[1]});
-  if (std::abs(ahead[axes.forward]) == 0)
-    fail(field, "cannot tell the walking direction: the forefoot is not ahead of the heel");
-  return axes;
-}
 
 const C3dParameter& plate_parameter(const C3dFile& f, const std::string& name,
                                     const std::string& field) {
@@ -416,62 +354,18 @@ PlateSeries unread_plate(std::size_t k, std::size_t samples, const RequestError&
 
 }  // namespace
 
+double metres_per_unit(const std::string& units, const std::string& field) {
+  if (units == "mm") return 1e-3;
+  if (units == "cm") return 1e-2;
+  // Some writers truncate "meters" to the parameter's 4 characters ("mete").
+  if (units == "m" || units == "mete" || units == "meter" || units == "meters" || units == "metre")
+    return 1.0;
+  fail(field, "POINT:UNITS is '" + units + "'; mm, cm or m are read");
+}
+
 std::string LabAxes::text() const {
   return std::string("forward ") + (forward_sign < 0 ? "-" : "+") + kAxisNames[forward] + ", up " +
          (up_sign < 0 ? "-" : "+") + kAxisNames[up];
-}
-
-C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field) {
-  if (f.point_labels.empty()) fail(field, "no points (POINT:USED is 0)", "missing_column");
-  const double scale = metres_per_unit(f.point_units, field);
-  std::map<std::string, std::size_t> index;  // bare label -> point (the first of a name)
-  for (std::size_t p = 0; p < f.point_labels.size(); ++p) index.emplace(bare(f.point_labels[p]), p);
-  // Per side and landmark, the first of its names the file has: the marker .trc reading uses.
-  std::map<Landmark, std::size_t> used[2];
-  std::vector<bool> taken(f.point_labels.size(), false);
-  for (Side side : {Side::kRight, Side::kLeft})
-    for (int l = 0; l < kLandmarkCount; ++l)
-      for (const std::string& name : marker_names(static_cast<Landmark>(l), side))
-        if (const auto it = index.find(name); it != index.end()) {
-          used[static_cast<int>(side)][static_cast<Landmark>(l)] = it->second;
-          taken[it->second] = true;
-          break;
-        }
-  C3dMarkers out;
-  out.warnings = f.warnings;
-  for (std::size_t p = 0; p < taken.size(); ++p)
-    if (!taken[p]) out.ignored_labels.push_back(f.point_labels[p]);
-  if (f.frames < kMinFrames)
-    throw RequestError("too_few_samples", field,
-                       "C3D file: " + std::to_string(f.frames) + " frames; at least " +
-                           std::to_string(kMinFrames) + " are needed",
-                       ErrorKind::kUnprocessable);
-  for (std::size_t p = 0; p < taken.size(); ++p) {
-    if (!taken[p]) continue;
-    for (std::size_t i = 0; i < f.frames; ++i) {
-      const Eigen::Vector3d x = point(f, i, p);
-      const std::string marker = "marker '" + f.point_labels[p] + "' (point " +
-                                 std::to_string(p + 1) + ") at frame " +
-                                 std::to_string(f.first_frame + static_cast<long>(i));
-      if (!x.allFinite())
-        fail(field, marker + " has no position (a gap, or marked invalid): fill gaps first");
-      if (x.cwiseAbs().maxCoeff() * scale > kMaxPositionM)
-        fail(field, marker + " lies beyond 10 km: check POINT:UNITS and POINT:SCALE");
-    }
-  }
-  out.axes = find_axes(f, used[0], used[1], field);
-  for (std::size_t i = 0; i < f.frames; ++i)
-    out.markers.time_s.push_back((f.first_frame - 1 + static_cast<double>(i)) / f.point_rate_hz);
-  for (std::size_t p = 0; p < taken.size(); ++p) {
-    if (!taken[p]) continue;
-    auto& path = out.markers.xy_m[bare(f.point_labels[p])];
-    for (std::size_t i = 0; i < f.frames; ++i) {
-      const Eigen::Vector3d x = point(f, i, p) * scale;
-      path.emplace_back(out.axes.forward_sign * x[out.axes.forward],
-                        out.axes.up_sign * x[out.axes.up]);
-    }
-  }
-  return out;
 }
 
 PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::string& field,

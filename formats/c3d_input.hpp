@@ -13,6 +13,7 @@
 
 #include "analysis/types.hpp"
 #include "c3d_file.hpp"
+#include "marker_kinematics.hpp"
 #include "trc_text.hpp"
 
 namespace og::api {
@@ -23,16 +24,28 @@ struct LabAxes {
   std::string text() const;  // "forward +X, up +Z"
 };
 
+// POINT:UNITS (mm, cm or m) in m; another unit is an error on `field`.
+double metres_per_unit(const std::string& units, const std::string& field);
+
 struct C3dMarkers {
-  MarkerTrajectories markers;  // the landmarks' markers only, (forward, up) in m
+  std::vector<double> time_s;
+  std::array<SideLandmarks, 2> landmarks;  // [right, left], (forward, up) in m
   LabAxes axes;
   std::vector<std::string> ignored_labels;  // the file's other points
-  std::vector<Warning> warnings;            // the reader's (C3dFile::warnings)
+  MarkerSetReport marker_set;
+  JointCentreTracks joint_centres;
+  std::vector<Warning> warnings;  // the reader's (C3dFile::warnings), gaps filled, frames left out
+  // PROCESSING's body mass and height, where the lab entered them.
+  std::optional<double> mass_kg, height_m;
 };
 
-// The markers the marker set names, the first of each landmark's names that the file has (a
-// "Subject:" prefix on a label is dropped). Those markers must be present in every frame: a gap
-// is an error naming the marker and the frame. Time: (first frame - 1 + i) / POINT:RATE.
+// The landmarks: a clinical marker set's joint centres (clinical_landmarks.hpp) where the file
+// has its pelvis markers or centres, else the markers the landmark table names, the first of each
+// landmark's names the file has (a "Subject:" prefix on a label is dropped). Gaps up to
+// kMaxFilledGapFrames frames are filled (gap_fill.hpp) with a warning naming marker, frames and
+// length; frames at the start or end where a landmark is missing are left out (a warning says
+// which); a longer gap inside is an error naming the marker and the frame. Time:
+// (first frame - 1 + i) / POINT:RATE.
 C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field);
 
 // FORCE_PLATFORM: types 1 (Fx, Fy, Fz, CoPx, CoPy, Tz), 2 (Fx, Fy, Fz, Mx, My, Mz in the plate's

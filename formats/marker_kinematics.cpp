@@ -58,18 +58,17 @@ double distance(const Vec2& a, const Vec2& b) { return (a - b).norm(); }
 
 using Landmarks = std::array<const std::vector<Vec2>*, kLandmarkCount>;
 
-// One side's landmark paths (null where absent), and the required ones missing, as a message
-// lists them.
-Landmarks side_landmarks(const MarkerTrajectories& m, Side side, std::string& missing) {
-  Landmarks p{};
+// The required landmarks missing from one side's paths (null where absent), as a message lists
+// them.
+std::string missing_landmarks(const Landmarks& p, Side side) {
+  std::string missing;
   for (int l = 0; l < kLandmarkCount; ++l) {
     const auto landmark = static_cast<Landmark>(l);
-    p[l] = find(m, landmark, side);
     if (!p[l] && !landmark_optional(landmark, side))
       missing += std::string(missing.empty() ? "" : "; ") + landmark_name(landmark) + " (" +
                  accepted(landmark, side) + ")";
   }
-  return p;
+  return missing;
 }
 
 // One leg's segment angles, marker lengths and hip path (and, on the right, the trunk's angle).
@@ -107,18 +106,18 @@ void leg_series(const Landmarks& p, Side side, std::size_t n, MarkerKinematics& 
   }
 }
 
-}  // namespace
-
-MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides,
-                                         const std::string& field) {
+// Both sides' landmark paths (null where absent) into the kinematics.
+MarkerKinematics from_landmarks(const std::vector<double>& time_s,
+                                const std::array<Landmarks, 2>& sides, bool both_sides,
+                                const std::string& field) {
   MarkerKinematics out;
   KinematicsInput& k = out.kinematics;
   k.format = AngleFormat::kSegmentAngles;
   k.recording = true;
-  k.time_s = m.time_s;
+  k.time_s = time_s;
   for (Side side : {Side::kRight, Side::kLeft}) {
-    std::string missing;
-    const Landmarks p = side_landmarks(m, side, missing);
+    const Landmarks& p = sides[static_cast<int>(side)];
+    const std::string missing = missing_landmarks(p, side);
     const bool right = side == Side::kRight;
     if (!missing.empty()) {
       if (!both_sides && !right) continue;
@@ -128,7 +127,7 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
                              "; the planar model needs both legs (README: the marker set)",
                          ErrorKind::kBadRequest);
     }
-    leg_series(p, side, m.time_s.size(), out);
+    leg_series(p, side, time_s.size(), out);
     out.sides.push_back(right ? "right" : "left");
   }
   if (k.hip_x_m.size() > 1 && k.hip_x_m.back() < k.hip_x_m.front())
@@ -137,6 +136,27 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
                        "+X of the file's frame",
                        ErrorKind::kUnprocessable);
   return out;
+}
+
+}  // namespace
+
+MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides,
+                                         const std::string& field) {
+  std::array<Landmarks, 2> sides{};
+  for (Side side : {Side::kRight, Side::kLeft})
+    for (int l = 0; l < kLandmarkCount; ++l)
+      sides[static_cast<int>(side)][l] = find(m, static_cast<Landmark>(l), side);
+  return from_landmarks(m.time_s, sides, both_sides, field);
+}
+
+MarkerKinematics kinematics_from_landmarks(const std::vector<double>& time_s,
+                                           const std::array<SideLandmarks, 2>& landmarks,
+                                           bool both_sides, const std::string& field) {
+  std::array<Landmarks, 2> sides{};
+  for (int k = 0; k < 2; ++k)
+    for (int l = 0; l < kLandmarkCount; ++l)
+      sides[k][l] = landmarks[k][l].empty() ? nullptr : &landmarks[k][l];
+  return from_landmarks(time_s, sides, both_sides, field);
 }
 
 }  // namespace og::api

@@ -5,6 +5,7 @@
 // sole is flattest (the median over the frames with heel and forefoot both within 1.5 cm of their
 // lowest): the model's foot geometry is that of a flat sole at zero.
 #include "analysis/types.hpp"
+#include "marker_set.hpp"
 #include "trc_text.hpp"
 
 namespace og::api {
@@ -14,6 +15,16 @@ struct MarkerKinematics {
   std::array<double, 2> foot_zero_deg{};  // [right, left]: the heel -> forefoot line's flat angle
   std::vector<std::string> sides;         // the sides whose markers were found
 };
+
+// One side's landmark paths, (forward, up) in m, by Landmark; empty where the file has none.
+using SideLandmarks = std::array<std::vector<Vec2>, kLandmarkCount>;
+
+// The kinematics from landmark paths already found ([right, left]); a missing landmark that is
+// not optional is a RequestError naming it and `accepted` (the names that would have stood for
+// it, per side and landmark; empty: none listed).
+MarkerKinematics kinematics_from_landmarks(const std::vector<double>& time_s,
+                                           const std::array<SideLandmarks, 2>& landmarks,
+                                           bool both_sides, const std::string& field);
 
 // both_sides: a request needs both legs (a RequestError naming the missing markers otherwise);
 // false reads what one side gives (e.g. Winter's right-side film). field: the request field that

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "c3d_events.hpp"
+#include "c3d_lab_results.hpp"
 #include "grf_text.hpp"
 #include "kinematics_text.hpp"
 #include "marker_kinematics.hpp"
@@ -31,11 +33,19 @@ KinematicsFile read_trc(std::string_view text, const KinematicsReadOptions&) {
 KinematicsFile read_c3d_trial(std::string_view bytes, const KinematicsReadOptions& o) {
   C3dFile file = read_c3d(bytes, o.field);
   C3dMarkers m = markers_from_c3d(file, o.field);
-  KinematicsFile out{kinematics_from_markers(m.markers, true, o.field).kinematics, std::nullopt};
-  out.kinematics.ignored_columns = std::move(m.ignored_labels);
-  out.kinematics.lab_axes = m.axes.text();
-  out.kinematics.warnings.insert(out.kinematics.warnings.end(), m.warnings.begin(),
-                                 m.warnings.end());
+  KinematicsFile out{kinematics_from_landmarks(m.time_s, m.landmarks, true, o.field).kinematics,
+                     std::nullopt};
+  KinematicsInput& k = out.kinematics;
+  k.ignored_columns = std::move(m.ignored_labels);
+  k.lab_axes = m.axes.text();
+  k.warnings.insert(k.warnings.end(), m.warnings.begin(), m.warnings.end());
+  // A clinical trial's marker set, joint centres, the lab's results and events, and subject.
+  k.marker_set = std::move(m.marker_set);
+  k.joint_centres = std::move(m.joint_centres);
+  k.lab = lab_results_from_c3d(file);
+  k.file_events = events_from_c3d(file);
+  k.file_mass_kg = m.mass_kg;
+  k.file_height_m = m.height_m;
   out.c3d = C3dTrial{std::move(file), m.axes};
   return out;
 }

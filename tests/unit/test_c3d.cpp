@@ -269,8 +269,13 @@ TEST(C3d, BadFilesAreRefusedNamingWhatIsWrong) {
   p.put_u16(2, 60000);  // the header's point count against POINT:USED
   expect(refused(p.bytes), "POINT:USED is 11 but the header");
   p = {good};
-  p.put_nan(p.data_start() + 224 * 30 + 16 * 4);  // RHEE's x in frame 31
-  expect(refused(p.bytes), "marker 'RHEE' (point 5) at frame 31 has no position");
+  for (int frame = 30; frame < 30 + 11; ++frame)  // RHEE's x in frames 31-41: 11, one too many
+    p.put_nan(p.data_start() + 224 * frame + 16 * 4);
+  expect(refused(p.bytes), "marker 'RHEE' (point 5) at frame 31 has no position (a gap of 11");
+  // Ten frames are filled, and said so.
+  p = {good};
+  for (int frame = 30; frame < 30 + 10; ++frame) p.put_nan(p.data_start() + 224 * frame + 16 * 4);
+  EXPECT_EQ(refused(p.bytes).code, "accepted");
   p = {good};
   p.put_nan(p.data_start() + 224 * 60 + 176 + 4 * 8);  // Fz2 in frame 61
   expect(refused(p.bytes), "analog channel 9 ('Fz2') of plate_2");

@@ -119,7 +119,8 @@ TEST(MarkerKinematics, WinterA1AsC3dGivesTheAnglesOfTheTrc) {
   const auto c3d =
       og::api::markers_from_c3d(og::api::read_c3d(og::test::c3d_file(t), field), field);
   EXPECT_EQ(c3d.axes.text(), "forward +X, up +Z");
-  const auto from_c3d = og::api::kinematics_from_markers(c3d.markers, false);
+  const auto from_c3d =
+      og::api::kinematics_from_landmarks(c3d.time_s, c3d.landmarks, false, "kinematics.text");
   const auto from_trc = og::api::kinematics_from_markers(og::api::parse_trc(winter_trc()), false);
   double worst = 0;
   for (const auto& [name, angles] : from_trc.kinematics.angles_deg) {

@@ -1,0 +1,71 @@
+#include "lab_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/passive_element.hpp"
+#include "moment_uncertainty.hpp"
+
+namespace og::api {
+namespace {
+
+// The lab's series at time t, linear between its frames; NaN where either frame has no value.
+double at(const std::vector<double>& time_s, const std::vector<double>& v, double t) {
+  if (time_s.empty() || t < time_s.front() || t > time_s.back()) return std::nan("");
+  const auto it = std::upper_bound(time_s.begin(), time_s.end(), t);
+  const std::size_t hi = std::min<std::size_t>(it - time_s.begin(), time_s.size() - 1);
+  const std::size_t lo = hi == 0 ? 0 : hi - 1;
+  if (hi == lo) return v[lo];
+  const double w = (t - time_s[lo]) / (time_s[hi] - time_s[lo]);
+  return (1 - w) * v[lo] + w * v[hi];
+}
+
+double rms(const std::vector<double>& d) {
+  double sum = 0;
+  for (double x : d) sum += x * x;
+  return d.empty() ? std::nan("") : std::sqrt(sum / static_cast<double>(d.size()));
+}
+
+bool in_stance(const AnalysisResult& r, Side side, double t) {
+  return leg_phase(r.events, side, t) != LegPhase::kSwing;
+}
+
+}  // namespace
+
+LabReferenceOut lab_reference(const LabResults& lab, double stride_start_s,
+                              const AnalysisResult& r) {
+  LabReferenceOut out;
+  out.source = lab.source;
+  out.points = lab.points;
+  for (int j = 0; j < kJointCount; ++j) {
+    const std::string name = kJointNames[j];
+    const Side side = j < 3 ? Side::kRight : Side::kLeft;
+    if (const auto m = lab.moment_nm_per_kg.find(name); m != lab.moment_nm_per_kg.end()) {
+      auto& series = out.moments_nm_per_kg[name];
+      std::vector<double> diff;
+      for (std::size_t i = 0; i < r.time_s.size(); ++i) {
+        series.push_back(at(lab.time_s, m->second, stride_start_s + r.time_s[i]));
+        const bool ours_measured = r.bottom_up[static_cast<int>(side)][i];
+        if (std::isfinite(series.back()) && ours_measured && in_stance(r, side, r.time_s[i]))
+          diff.push_back(r.moments_nm[j][i] / r.body_mass_kg - series.back());
+      }
+      out.compared_samples[name] = static_cast<int>(diff.size());
+      if (!diff.empty()) out.rms_difference_nm_per_kg[name] = rms(diff);
+    }
+    if (const auto a = lab.angle_deg.find(name); a != lab.angle_deg.end()) {
+      auto& series = out.angles_deg[name];
+      std::vector<double> diff;
+      for (std::size_t i = 0; i < r.time_s.size(); ++i) {
+        series.push_back(at(lab.time_s, a->second, stride_start_s + r.time_s[i]));
+        std::array<double, kSegmentCount> q{};
+        for (int s = 0; s < kSegmentCount; ++s) q[s] = r.reference_angle_rad[s][i];
+        const double ours = deg(clinical_joint_angles(q)[j]);
+        if (std::isfinite(series.back())) diff.push_back(ours - series.back());
+      }
+      if (!diff.empty()) out.angle_rms_difference_deg[name] = rms(diff);
+    }
+  }
+  return out;
+}
+
+}  // namespace og::api

@@ -1,0 +1,72 @@
+#include "c3d_lab_results.hpp"
+
+#include <cmath>
+
+#include "c3d_points.hpp"
+
+namespace og::api {
+namespace {
+
+// Plug-in Gait's sagittal (X) moment signs against this project's (hip extensor +, knee extensor
+// +, ankle plantarflexor +): checked on the lab moments of real files (docs/clinical_c3d.md).
+constexpr double kMomentSign[3] = {1, 1, 1};  // hip, knee, ankle
+const char* const kJoints[3] = {"Hip", "Knee", "Ankle"};
+const char* const kOurs[3] = {"hip", "knee", "ankle"};
+
+// N·m per kg per unit of POINT:MOMENT_UNITS (Plug-in Gait's moments are per kg of body mass).
+double nm_per_kg_per_unit(const C3dFile& f) {
+  const C3dParameter* u = f.parameter("POINT:MOMENT_UNITS");
+  const std::string units = u && !u->strings.empty() ? u->strings[0] : "Nmm";
+  return units == "Nm" || units == "N.m" ? 1.0 : 1e-3;
+}
+
+// The point's X series, NaN where the point is invalid; empty when the file lacks it.
+std::vector<double> x_series(const C3dFile& f, const std::map<std::string, std::size_t>& index,
+                             const std::string& name, double scale) {
+  const auto it = index.find(name);
+  if (it == index.end()) return {};
+  std::vector<double> out;
+  bool any = false;
+  for (std::size_t i = 0; i < f.frames; ++i) {
+    const double x = f.points[i * f.point_labels.size() + it->second][0];
+    any = any || std::isfinite(x);
+    out.push_back(std::isfinite(x) ? x * scale : std::nan(""));
+  }
+  return any ? out : std::vector<double>{};
+}
+
+}  // namespace
+
+std::optional<LabResults> lab_results_from_c3d(const C3dFile& f) {
+  std::map<std::string, std::size_t> index;
+  for (std::size_t p = 0; p < f.point_labels.size(); ++p)
+    index.emplace(bare_label(f.point_labels[p]), p);
+  LabResults lab;
+  const double per_unit = nm_per_kg_per_unit(f);
+  for (int side = 0; side < 2; ++side)
+    for (int j = 0; j < 3; ++j) {
+      const std::string prefix = std::string(side == 0 ? "R" : "L") + kJoints[j];
+      const std::string ours = std::string(kOurs[j]) + (side == 0 ? "_r" : "_l");
+      for (const std::string& name : {prefix + "Moment", prefix + "ViconMoment"})
+        if (auto m = x_series(f, index, name, per_unit * kMomentSign[j]); !m.empty()) {
+          lab.moment_nm_per_kg[ours] = std::move(m);
+          lab.points["moment." + ours] = name;
+          break;
+        }
+      for (const std::string& name : {prefix + "Angles", prefix + "AnglesV"})
+        if (auto a = x_series(f, index, name, 1.0); !a.empty()) {
+          lab.angle_deg[ours] = std::move(a);
+          lab.points["angle." + ours] = name;
+          break;
+        }
+    }
+  if (lab.points.empty()) return std::nullopt;
+  const C3dParameter* sets = f.parameter("SUBJECTS:MARKER_SETS");
+  const std::string set = sets && !sets->strings.empty() ? sets->strings[0] : "";
+  lab.source = "the lab's model outputs in the C3D file" + (set.empty() ? "" : " (" + set + ")");
+  for (std::size_t i = 0; i < f.frames; ++i)
+    lab.time_s.push_back((f.first_frame - 1 + static_cast<double>(i)) / f.point_rate_hz);
+  return lab;
+}
+
+}  // namespace og::api

@@ -1,0 +1,295 @@
+// markers_from_c3d (c3d_input.hpp): a C3D trial's landmarks, from a clinical marker set's joint
+// centres or from the landmark table's markers, on the sagittal axes found from them.
+#include <cmath>
+
+#include "c3d_input.hpp"
+#include "c3d_points.hpp"
+#include "clinical_landmarks.hpp"
+#include "text_table.hpp"
+
+namespace og::api {
+namespace {
+
+constexpr std::size_t kMinFrames = 20;
+constexpr double kTrunkLineM = 0.5;  // the length of the trunk line made from the pelvis
+
+using Landmarks3 = std::array<std::array<Path3, kLandmarkCount>, 2>;
+
+[[noreturn]] void fail(const std::string& field, const std::string& message,
+                       const std::string& code = "invalid_c3d") {
+  throw RequestError(code, field, "C3D file: " + message, ErrorKind::kUnprocessable);
+}
+
+std::optional<double> processing_mm(const C3dFile& f, const std::string& name) {
+  const C3dParameter* p = f.parameter("PROCESSING:" + name);
+  if (!p || p->numbers.empty() || !(p->numbers[0] > 0) || !std::isfinite(p->numbers[0]))
+    return std::nullopt;
+  return p->numbers[0] * 1e-3;
+}
+
+// PROCESSING's lengths are in mm, as Vicon Nexus and pyCGM2 write them.
+SubjectMeasurements measurements(const C3dFile& f) {
+  SubjectMeasurements m;
+  for (int k = 0; k < 2; ++k) {
+    const std::string s = k == 0 ? "R" : "L";
+    m.leg_length[k] = processing_mm(f, s + "LEGLENGTH");
+    m.knee_width[k] = processing_mm(f, s + "KNEEWIDTH");
+    m.ankle_width[k] = processing_mm(f, s + "ANKLEWIDTH");
+    m.asis_trochanter[k] = processing_mm(f, s + "ASISTROCANTERDISTANCE");
+  }
+  m.inter_asis = processing_mm(f, "INTERASISDISTANCE");
+  m.marker_diameter = processing_mm(f, "MARKERDIAMETER");
+  return m;
+}
+
+bool known(const Eigen::Vector3d& v) { return v.allFinite(); }
+
+// Landmarks from the table's markers (Winter, gait2392, trochanter sets).
+void table_landmarks(C3dPoints& points, Landmarks3& out, MarkerSetReport& report) {
+  report.recognised = "landmark markers (trochanter, lateral epicondyle, malleolus, heel, toe)";
+  for (Side side : {Side::kRight, Side::kLeft})
+    for (int l = 0; l < kLandmarkCount; ++l)
+      for (const std::string& name : marker_names(static_cast<Landmark>(l), side))
+        if (const Path3* p = points.get(name)) {
+          out[static_cast<int>(side)][l] = *p;
+          report.landmarks.push_back({std::string(landmark_name(static_cast<Landmark>(l))) +
+                                          (side == Side::kRight ? "_r" : "_l"),
+                                      "marker",
+                                      "the surface marker stands for it",
+                                      {name}});
+          break;
+        }
+}
+
+bool required(Side side, int l, const Landmarks3& p) {
+  const auto landmark = static_cast<Landmark>(l);
+  return !p[static_cast<int>(side)][l].empty() && !landmark_optional(landmark, side);
+}
+
+bool frame_complete(const Landmarks3& p, std::size_t i) {
+  for (Side side : {Side::kRight, Side::kLeft})
+    for (int l = 0; l < kLandmarkCount; ++l)
+      if (required(side, l, p) && !known(p[static_cast<int>(side)][l][i])) return false;
+  return true;
+}
+
+// The frames from the first to the last at which every landmark is known.
+std::pair<std::size_t, std::size_t> kept_span(const Landmarks3& p, std::size_t frames) {
+  std::size_t a = 0, b = frames;
+  while (a < frames && !frame_complete(p, a)) ++a;
+  while (b > a && !frame_complete(p, b - 1)) --b;
+  return {a, b};
+}
+
+// A landmark unknown inside the span: the error names the file's point and its gap.
+[[noreturn]] void refuse_inner_gap(const C3dFile& f, C3dPoints& points, const Landmarks3& p,
+                                   const MarkerSetReport& report, std::size_t a, std::size_t b,
+                                   const std::string& field) {
+  for (std::size_t i = a; i < b; ++i) {
+    if (frame_complete(p, i)) continue;
+    for (const auto& src : report.landmarks)
+      for (const std::string& name : src.points)
+        for (const MarkerGap& g :
+             points.gaps().count(name) ? points.gaps().at(name) : std::vector<MarkerGap>{})
+          if (!g.filled && g.first <= i && i < g.first + g.frames)
+            fail(field, "marker '" + points.label(name) + "' (point " +
+                            std::to_string(points.point_index(name) + 1) + ") at frame " +
+                            std::to_string(f.first_frame + static_cast<long>(i)) +
+                            " has no position (a gap of " + std::to_string(g.frames) +
+                            " frames; gaps up to " + std::to_string(kMaxFilledGapFrames) +
+                            " frames are filled): fill it first");
+    fail(field, "frame " + std::to_string(f.first_frame + static_cast<long>(i)) +
+                    ": a landmark could not be placed (its markers in line)");
+  }
+  fail(field, "a landmark is missing");  // unreachable: the caller found a gap
+}
+
+Eigen::Vector3d mean_offset(const Path3& from, const Path3& to, std::size_t a, std::size_t b) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = a; i < b; ++i) sum += to[i] - from[i];
+  return sum / static_cast<double>(b - a);
+}
+
+std::pair<int, double> dominant(const Eigen::Vector3d& v, std::initializer_list<int> allowed) {
+  int best = *allowed.begin();
+  for (int a : allowed)
+    if (std::abs(v[a]) > std::abs(v[best])) best = a;
+  return {best, v[best] < 0 ? -1.0 : 1.0};
+}
+
+// Up: the lab axis along which the hip lies above the heel; forward: the other along which the
+// forefoot lies ahead of the heel (both averaged over the kept frames).
+LabAxes find_axes(const Landmarks3& p, std::size_t a, std::size_t b, const std::string& field) {
+  const auto& side = p[0][static_cast<int>(Landmark::kHeel)].empty() ? p[1] : p[0];
+  for (Landmark l : {Landmark::kHip, Landmark::kHeel, Landmark::kForefoot})
+    if (side[static_cast<int>(l)].empty())
+      fail(field,
+           std::string("no marker for the ") + landmark_name(l) +
+               " (the lab's up and forward axes are found from the hip, heel and forefoot)",
+           "missing_column");
+  const auto& heel = side[static_cast<int>(Landmark::kHeel)];
+  const Eigen::Vector3d up = mean_offset(heel, side[static_cast<int>(Landmark::kHip)], a, b);
+  LabAxes axes;
+  std::tie(axes.up, axes.up_sign) = dominant(up, {0, 1, 2});
+  for (int k = 0; k < 3; ++k)
+    if (k != axes.up && !(std::abs(up[k]) < 0.5 * std::abs(up[axes.up])))
+      fail(field, "cannot tell the lab's up axis: the hip lies above the heel by " +
+                      text::num(up[0]) + ", " + text::num(up[1]) + ", " + text::num(up[2]) +
+                      " m (X, Y, Z) on average");
+  const Eigen::Vector3d ahead =
+      mean_offset(heel, side[static_cast<int>(Landmark::kForefoot)], a, b);
+  const int others[2] = {(axes.up + 1) % 3, (axes.up + 2) % 3};
+  std::tie(axes.forward, axes.forward_sign) = dominant(ahead, {others[0], others[1]});
+  if (std::abs(ahead[axes.forward]) == 0)
+    fail(field, "cannot tell the walking direction: the forefoot is not ahead of the heel");
+  return axes;
+}
+
+// The trunk's top kTrunkLineM above the right hip, along the lab's up turned as the pelvis turns
+// about its mean (the trunk upright on average).
+Path3 trunk_from_pelvis(const ClinicalLandmarks& c, const Path3& hip, const LabAxes& axes,
+                        std::size_t a, std::size_t b) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t i = a; i < b; ++i) mean += c.pelvis_up[i];
+  mean /= static_cast<double>(b - a);
+  const Eigen::Vector3d up = axes.up_sign * Eigen::Vector3d::Unit(axes.up);
+  Path3 top(hip.size(), Eigen::Vector3d::Constant(std::nan("")));
+  for (std::size_t i = a; i < b; ++i)
+    top[i] = hip[i] + kTrunkLineM * (c.pelvis_up[i] - mean + up).normalized();
+  return top;
+}
+
+Eigen::Vector3d sagittal(const Eigen::Vector3d& x, const LabAxes& axes) {
+  const Eigen::Vector3d fwd = axes.forward_sign * Eigen::Vector3d::Unit(axes.forward);
+  const Eigen::Vector3d up = axes.up_sign * Eigen::Vector3d::Unit(axes.up);
+  return {x.dot(fwd), x.dot(up), x.dot(fwd.cross(up))};
+}
+
+std::string frames_text(long first, long last) {
+  return first == last ? "frame " + std::to_string(first)
+                       : "frames " + std::to_string(first) + "-" + std::to_string(last);
+}
+
+// One warning for every gap filled within the kept frames, one for the frames left out.
+void gap_warnings(const C3dFile& f, const C3dPoints& points, std::size_t a, std::size_t b,
+                  const std::string& field, std::vector<Warning>& out) {
+  std::string filled;
+  for (const auto& [name, gaps] : points.gaps())
+    for (const MarkerGap& g : gaps)
+      if (g.filled && g.first + g.frames > a && g.first < b)
+        filled += std::string(filled.empty() ? "" : "; ") + "'" + points.label(name) + "' " +
+                  frames_text(f.first_frame + static_cast<long>(g.first),
+                              f.first_frame + static_cast<long>(g.first + g.frames - 1)) +
+                  " (" + std::to_string(g.frames) + ")";
+  if (!filled.empty())
+    out.push_back({"marker_gaps_filled",
+                   "C3D file: marker gaps of up to " + std::to_string(kMaxFilledGapFrames) +
+                       " frames filled with a cubic through the two recorded frames either side "
+                       "(as the labs' spline fill): " +
+                       filled,
+                   field});
+  if (a > 0 || b < f.frames)
+    out.push_back({"frames_left_out",
+                   "C3D file: only " +
+                       frames_text(f.first_frame + static_cast<long>(a),
+                                   f.first_frame + static_cast<long>(b) - 1) +
+                       " of " +
+                       frames_text(f.first_frame, f.first_frame + static_cast<long>(f.frames) - 1) +
+                       " are analysed: a landmark's markers are missing before or after them",
+                   field});
+}
+
+}  // namespace
+
+namespace {
+
+// The landmarks in 3-D, frame by frame, and how each was obtained.
+Landmarks3 landmarks_3d(const C3dFile& f, C3dPoints& points, MarkerSetReport& report,
+                        std::optional<ClinicalLandmarks>& clinical) {
+  Landmarks3 p;
+  const PointLookup lookup = points.lookup();
+  if (is_clinical_set(lookup)) {
+    clinical = clinical_landmarks(lookup, measurements(f), f.frames);
+    p = clinical->path;
+    report.recognised = clinical->recognised;
+    report.landmarks = clinical->origins;
+    report.notes = clinical->notes;
+  } else {
+    table_landmarks(points, p, report);
+  }
+  if (const C3dParameter* sets = f.parameter("SUBJECTS:MARKER_SETS");
+      sets && !sets->strings.empty())
+    report.lab_name = sets->strings[0];
+  return p;
+}
+
+void record_centres(const Landmarks3& p3, const LabAxes& axes, std::size_t a, std::size_t b,
+                    C3dMarkers& out) {
+  const Landmark kinds[5] = {Landmark::kHip, Landmark::kKnee, Landmark::kAnkle, Landmark::kHeel,
+                             Landmark::kForefoot};
+  for (int k = 0; k < 2; ++k) {
+    JointCentreTracks::Leg& leg = out.joint_centres.legs[k];
+    std::vector<std::array<double, 3>>* series[5] = {&leg.hip_m, &leg.knee_m, &leg.ankle_m,
+                                                     &leg.heel_m, &leg.toe_m};
+    for (int j = 0; j < 5; ++j) {
+      const Path3& path = p3[k][static_cast<int>(kinds[j])];
+      if (path.empty()) continue;
+      for (std::size_t i = a; i < b; ++i) {
+        const Eigen::Vector3d s = sagittal(path[i], axes);
+        series[j]->push_back({s[0], s[1], s[2]});
+      }
+    }
+  }
+  out.joint_centres.time_s = out.time_s;
+}
+
+}  // namespace
+
+C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field) {
+  if (f.point_labels.empty()) fail(field, "no points (POINT:USED is 0)", "missing_column");
+  if (f.frames < kMinFrames)
+    throw RequestError("too_few_samples", field,
+                       "C3D file: " + std::to_string(f.frames) + " frames; at least " +
+                           std::to_string(kMinFrames) + " are needed",
+                       ErrorKind::kUnprocessable);
+  C3dPoints points(f, metres_per_unit(f.point_units, field), kMinFrames, field);
+  C3dMarkers out;
+  out.warnings = f.warnings;
+  std::optional<ClinicalLandmarks> clinical;
+  Landmarks3 p3 = landmarks_3d(f, points, out.marker_set, clinical);
+  const auto [a, b] = kept_span(p3, f.frames);
+  if (b - a < kMinFrames) {
+    if (b > a) refuse_inner_gap(f, points, p3, out.marker_set, a, b, field);
+    fail(field,
+         "fewer than " + std::to_string(kMinFrames) +
+             " frames in which every landmark's markers are present",
+         "too_few_samples");
+  }
+  for (std::size_t i = a; i < b; ++i)
+    if (!frame_complete(p3, i)) refuse_inner_gap(f, points, p3, out.marker_set, a, b, field);
+  out.axes = find_axes(p3, a, b, field);
+  if (clinical && clinical->trunk_from_pelvis)
+    p3[0][static_cast<int>(Landmark::kTrunkTop)] =
+        trunk_from_pelvis(*clinical, p3[0][static_cast<int>(Landmark::kHip)], out.axes, a, b);
+  for (std::size_t i = a; i < b; ++i)
+    out.time_s.push_back((f.first_frame - 1 + static_cast<double>(i)) / f.point_rate_hz);
+  for (int k = 0; k < 2; ++k)
+    for (int l = 0; l < kLandmarkCount; ++l) {
+      if (p3[k][l].empty()) continue;
+      auto& path = out.landmarks[k][l];
+      for (std::size_t i = a; i < b; ++i) {
+        const Eigen::Vector3d s = sagittal(p3[k][l][i], out.axes);
+        path.emplace_back(s[0], s[1]);
+      }
+    }
+  record_centres(p3, out.axes, a, b, out);
+  gap_warnings(f, points, a, b, field, out.warnings);
+  out.ignored_labels = points.unread_labels();
+  if (const C3dParameter* p = f.parameter("PROCESSING:BODYMASS");
+      p && !p->numbers.empty() && p->numbers[0] > 0)
+    out.mass_kg = p->numbers[0];
+  if (const auto h = processing_mm(f, "HEIGHT")) out.height_m = *h;
+  return out;
+}
+
+}  // namespace og::api
