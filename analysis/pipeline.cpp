@@ -108,7 +108,7 @@ BothFeetEvents file_events_from_zero(const FileEvents& e, const std::vector<doub
 
 // How far the file's events may lie from those the kinematics give before a warning: a share of
 // the stride, since detection from angles has its own error of a few frames.
-constexpr double kEventsAgreeWithinStrideShare = 0.05;
+constexpr double kEventsAgreeWithinStrideShare = 0.10;
 
 // Each of the stride's file events against the nearest detected one of its foot and kind.
 std::vector<Warning> check_file_events(const Stride& s, const BothFeetEvents& detected,
@@ -137,7 +137,7 @@ std::vector<Warning> check_file_events(const Stride& s, const BothFeetEvents& de
   if (off.empty()) return {};
   return {{"file_events_disagree",
            "the file's events (EVENT group, used for the stride) disagree with those the "
-           "kinematics give by more than 5 % of the stride: " +
+           "kinematics give by more than 10 % of the stride: " +
                off + "; check the events, or leave them to detection with 'kinematics.events'",
            "kinematics.data_base64"}};
 }
