@@ -38,11 +38,17 @@ async function buildRequest() {
   // The search is bounded only where the user says so.
   if ($("k-min").value.trim() !== "") stiffness.k_min_nm_per_rad = number("k-min");
   if ($("k-max").value.trim() !== "") stiffness.k_max_nm_per_rad = number("k-max");
+  const file = $("kinematics-file").files[0];
+  const c3d = file && extension(file) === "c3d";
+  // A C3D trial's PROCESSING group may hold the subject's height and mass: left empty, they are
+  // taken from it (the response warns subject_from_file).
+  const subject = {};
+  if (!(c3d && $("height").value.trim() === "")) subject.height_m = height;
+  if (!(c3d && $("mass").value.trim() === "")) subject.mass_kg = number("mass");
   const request = {
-    subject: { height_m: height, mass_kg: number("mass") },
+    subject,
     options: { model: $("model").value, fit: { method: $("fit-method").value }, stiffness },
   };
-  const file = $("kinematics-file").files[0];
   if (file) {
     // A file whose extension names no format goes as it is named: the service's error says which
     // formats there are.
@@ -52,6 +58,7 @@ async function buildRequest() {
     else request.kinematics.text = await file.text();
     const events = eventsEntered();
     if (events) request.kinematics.events = events;
+    else if ($("stride-index").value.trim() !== "") request.kinematics.stride_index = number("stride-index");
   }
   const grfFile = $("grf-file").files[0];
   const platesOf = file && formatOf(file, (f) => f.grf_from_kinematics);
@@ -290,7 +297,16 @@ function renderMoments(r) {
     if (r.moments.fitted_nm_per_kg) add(r.moments.fitted_nm_per_kg[`${joint}_r`], "fitted (right)", { color: "#1f5fa8" });
     add(r.moments.inverse_dynamics_nm_per_kg[`${joint}_r`], "inverse dynamics (right)", { color: "#e07b00", dash: "dot" });
     add(r.moments.inverse_dynamics_nm_per_kg[`${joint}_l`], "inverse dynamics (left)", { color: "#999" }, false);
-    if (r.reference) add(r.reference.moments_nm_per_kg[`${joint}_r`], "Winter measured (right)", { color: "#2a9d3a", width: 3 });
+    if (r.reference?.moments_nm_per_kg) add(r.reference.moments_nm_per_kg[`${joint}_r`], "Winter measured (right)", { color: "#2a9d3a", width: 3 });
+    const lab = r.reference?.lab;  // the lab's own moments from its C3D file
+    for (const side of ["r", "l"]) {
+      const y = lab?.moments_nm_per_kg?.[`${joint}_${side}`];
+      if (!y) continue;
+      const rms = lab.rms_difference_nm_per_kg[`${joint}_${side}`];
+      const diff = rms == null ? "" : `, ours ${rms.toFixed(2)} N·m/kg RMS from it in stance`;
+      add(y, `the lab's (${side === "r" ? "right" : "left"}${diff})`,
+          { color: "#7b2cbf", width: 2, dash: side === "r" ? "solid" : "dash" }, side === "r");
+    }
     panel(`plot-moment-${joint}`, traces, CYCLE_AXIS, `${joint} moment (N·m/kg)`, { shapes: doubleSupportShapes(r) });
   });
 }
@@ -437,13 +453,28 @@ function gaitSource(r) {
       `${subject.mass_kg.toFixed(1)} kg. Add a kinematics file to analyse the subject's own walking.`;
   const ev = r.events || {};
   const start = Number(ev.stride_start_s || 0).toFixed(3);
+  const which = ev.complete_strides ? ` (stride ${ev.stride_index} of 0–${ev.complete_strides - 1})` : "";
   const stride = ev.source === "given"
     ? `the stride from ${start} s named by the gait events entered`
-    : `the stride from ${start} s, its gait events detected from the kinematics (heel strikes ` +
+    : ev.source === "file"
+    ? `the stride from ${start} s${which}, its gait events the file's own (the lab's Foot Strike / Foot Off)`
+    : `the stride from ${start} s${which}, its gait events detected from the kinematics (heel strikes ` +
       `about 0.04 s early on Winter's gait: enter the force plates' events where known)`;
   const axes = r.kinematics?.lab_axes ? ` C3D lab axes: ${r.kinematics.lab_axes}.` : "";
   return `The gait is the uploaded kinematics file's, ${stride} (${subject.height_m.toFixed(2)} m, ` +
-    `${subject.mass_kg.toFixed(1)} kg).${axes}`;
+    `${subject.mass_kg.toFixed(1)} kg).${axes}${markerSet(r)}`;
+}
+
+// The marker set a C3D trial was read as, and where its joint centres came from.
+function markerSet(r) {
+  const m = r.marker_set;
+  if (!m) return "";
+  const by = { file: [], computed: [], marker: [] };
+  for (const [name, l] of Object.entries(m.landmarks)) by[l.source]?.push(name);
+  const part = (list, words) => list.length ? ` ${words}: ${list.join(", ")}.` : "";
+  return ` Marker set: ${m.recognised}${m.lab_name ? ` (the lab's: ${m.lab_name})` : ""}.` +
+    part(by.file, "Read from the file (the lab's centres)") + part(by.computed, "Computed") +
+    part(by.marker, "Surface markers") + (m.notes.length ? ` ${m.notes.join("; ")}.` : "");
 }
 
 // How the moments were obtained where no force plate measured them: the split and the correction.

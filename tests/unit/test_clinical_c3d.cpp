@@ -1,0 +1,132 @@
+// Clinical C3D trials: the gap filler exact on a cubic, the chord function's geometry, the hip
+// regressions against the centres a lab's own software (Vicon Nexus Plug-in Gait) wrote into a
+// real trial, and that trial analysed end to end with its marker set, events and the lab's moments.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "formats/c3d_file.hpp"
+#include "formats/c3d_points.hpp"
+#include "formats/gap_fill.hpp"
+#include "formats/joint_centres.hpp"
+#include "request_helpers.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+std::string real_trial(const char* name) {
+  std::ifstream f(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "tests" / "data" / "c3d" / name,
+                  std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(GapFill, ACubicPathIsFilledExactlyAndLongOrEdgeGapsAreLeft) {
+  std::vector<std::array<double, 3>> path;
+  const auto cubic = [](double t) { return 0.5 * t * t * t - 2 * t * t + 3 * t - 1; };
+  for (int i = 0; i < 40; ++i) path.push_back({cubic(i), 2.0 * i, 7.0});
+  const auto truth = path;
+  const double nan = std::nan("");
+  for (int i = 10; i < 16; ++i) path[i] = {nan, nan, nan};  // 6 frames: filled
+  for (int i = 20; i < 31; ++i) path[i] = {nan, nan, nan};  // 11 frames: left
+  path[0] = {nan, nan, nan};                                // the start: nothing before it
+  const auto gaps = og::api::fill_short_gaps(path);
+  ASSERT_EQ(gaps.size(), 3u);
+  EXPECT_FALSE(gaps[0].filled);
+  EXPECT_TRUE(gaps[1].filled);
+  EXPECT_EQ(gaps[1].first, 10u);
+  EXPECT_EQ(gaps[1].frames, 6u);
+  EXPECT_FALSE(gaps[2].filled);
+  EXPECT_EQ(gaps[2].frames, 11u);
+  for (int i = 10; i < 16; ++i)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(path[i][c], truth[i][c], 1e-9 * std::abs(truth[i][c]) + 1e-9);
+  EXPECT_TRUE(std::isnan(path[25][0]));
+}
+
+TEST(JointCentres, TheChordCentreSeesTheProximalCentreAtARightAngle) {
+  const Eigen::Vector3d hip(0.1, 0.0, 0.9), wand(0.2, 0.05, 0.7), knee_marker(0.17, 0.0, 0.45);
+  const double offset = 0.058;
+  const auto c = og::api::chord_joint_centre(hip, wand, knee_marker, offset);
+  ASSERT_TRUE(c);
+  EXPECT_NEAR((*c - knee_marker).norm(), offset, 1e-12);
+  EXPECT_NEAR((hip - *c).dot(knee_marker - *c), 0.0, 1e-12);
+  // In the plane of the three points, on the side of the line hip-marker away from the wand.
+  const Eigen::Vector3d normal = (wand - knee_marker).cross(hip - knee_marker);
+  EXPECT_NEAR((*c - knee_marker).dot(normal), 0.0, 1e-12);
+  const Eigen::Vector3d u = (hip - knee_marker).normalized();
+  const Eigen::Vector3d w = wand - knee_marker, j = *c - knee_marker;
+  EXPECT_LT((w - w.dot(u) * u).dot(j - j.dot(u) * u), 0.0);
+  EXPECT_FALSE(og::api::chord_joint_centre(hip, wand, knee_marker, 1.0));  // longer than the thigh
+}
+
+// Vicon Nexus wrote its Plug-in Gait hip centres (RFEP, LFEP) into the trial; Davis et al. as
+// Plug-in Gait applies it, from the trial's ASIS/PSIS markers and its PROCESSING values, must
+// land on them. Harrington's regression is a different model: within its published error of a
+// centimetre or two of Davis'.
+TEST(JointCentres, DavisFromTheMarkersLandsOnTheLabsOwnHipCentres) {
+  const std::string bytes = real_trial("btk_pig_motion3_ff.c3d");
+  ASSERT_FALSE(bytes.empty());
+  const auto f = og::api::read_c3d(bytes, "x");
+  og::api::C3dPoints points(f, 1e-3, 20, "x");
+  const auto number = [&](const char* name) { return f.parameter(name)->numbers[0] * 1e-3; };
+  og::api::DavisInputs d;
+  d.mean_leg_length = (number("PROCESSING:RLEGLENGTH") + number("PROCESSING:LLEGLENGTH")) / 2;
+  d.inter_asis = number("PROCESSING:INTERASISDISTANCE");
+  d.marker_radius = 0.007;
+  double worst_davis = 0, worst_harrington = 0;
+  for (og::Side side : {og::Side::kRight, og::Side::kLeft}) {
+    const bool r = side == og::Side::kRight;
+    d.asis_trochanter =
+        number(r ? "PROCESSING:RASISTROCANTERDISTANCE" : "PROCESSING:LASISTROCANTERDISTANCE");
+    const auto& lab = *points.get(r ? "RFEP" : "LFEP");
+    const auto &rasi = *points.get("RASI"), &lasi = *points.get("LASI");
+    const auto &rpsi = *points.get("RPSI"), &lpsi = *points.get("LPSI");
+    for (std::size_t i = 0; i < f.frames; ++i) {
+      const auto frame = og::api::pelvis_frame(rasi[i], lasi[i], (rpsi[i] + lpsi[i]) / 2);
+      const double depth = ((rasi[i] + lasi[i]) / 2 - (rpsi[i] + lpsi[i]) / 2).norm();
+      worst_davis =
+          std::max(worst_davis, (frame.to_lab(og::api::davis_hip(d, side, 1e-3)) - lab[i]).norm());
+      worst_harrington = std::max(
+          worst_harrington,
+          (frame.to_lab(og::api::harrington_hip(d.inter_asis, depth, side, 1e-3)) - lab[i]).norm());
+    }
+  }
+  std::printf("hip centre vs Nexus' RFEP/LFEP: Davis within %.2f mm, Harrington %.1f mm\n",
+              worst_davis * 1e3, worst_harrington * 1e3);
+  EXPECT_LT(worst_davis, 1e-3);
+  EXPECT_LT(worst_harrington, 0.03);
+}
+
+json trial_request(const std::string& bytes) {
+  return {{"kinematics", {{"format", "c3d"}, {"data_base64", og::test::base64(bytes)}}},
+          {"options", {{"fit", {{"method", "none"}}}}}};
+}
+
+// The trial sent as it is, with no subject: Plug-in Gait recognised, its centres read, its events
+// and its subject from the file, and the lab's angles beside ours.
+TEST(ClinicalC3d, APlugInGaitTrialIsAnalysedAsTheLabExportedIt) {
+  const auto r = og::test::analysed(trial_request(real_trial("btk_pig_motion3_ff.c3d")));
+  ASSERT_TRUE(r.marker_set);
+  EXPECT_NE(r.marker_set->recognised.find("Plug-in Gait"), std::string::npos);
+  int from_file = 0;
+  for (const auto& l : r.marker_set->landmarks) from_file += l.source == "file";
+  EXPECT_EQ(from_file, 6);  // hips, knees, ankles: RFEP/RFEO/RTIO and the left ones
+  EXPECT_EQ(r.stride.events, og::api::EventsSource::kFile);
+  EXPECT_NEAR(r.stride.start_s, 7.31, 1e-6);  // the file's first right Foot Strike
+  EXPECT_DOUBLE_EQ(r.body_mass_kg, 74.0);     // PROCESSING:BODYMASS
+  EXPECT_NEAR(r.height_m, 1.76, 1e-9);
+  ASSERT_TRUE(r.lab_reference);
+  for (const char* j : {"hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l"}) {
+    const double d = r.lab_reference->angle_rms_difference_deg.at(j);
+    std::printf("%s: our angle vs Plug-in Gait's %.2f deg RMS\n", j, d);
+    EXPECT_LT(d, 2.5) << j;  // the ankle's zero differs (ours: the flat foot)
+  }
+}
+
+}  // namespace
