@@ -188,6 +188,11 @@ function analyses(ref) {
     ["grf sto, plates assigned", { subject: lab, kinematics: { format: "mot", text: mot },
       grf: { format: "sto", text: grfMot, plate_to_foot: { "1_ground_force": "right", "2_ground_force": "none" } }, options: quick }],
     ["grf from c3d", { subject: lab, kinematics: { format: "c3d", data_base64: c3d }, grf: { format: "c3d" }, options: quick }],
+    // A real Plug-in Gait trial as exported (tests/data/c3d): no subject (its PROCESSING), its own
+    // events, marker set and the lab's moments beside ours (reference.lab).
+    ["clinical c3d as exported", { kinematics: { format: "c3d", stride_index: 1,
+      data_base64: readFileSync(root + "tests/data/c3d/btk_pig_motion3_ff.c3d").toString("base64") },
+      grf: { format: "c3d", plate_to_foot: { plate_1: "none", plate_2: "right", plate_3: "none" } }, options: quick }],
     ["fit local (default), default gait", { subject, options: { samples: 21 } }],
     ["fit hybrid", { subject, options: { samples: 21, fit: { method: "hybrid", max_evaluations: 2000 } } }],
     ["fit ga esch", { subject, options: { samples: 11, fit: { method: "ga", max_evaluations: 300, population: 20 } } }],
