@@ -499,6 +499,10 @@ void record_inverse_dynamics(const std::vector<InverseDynamicsSample>& id, Analy
   for (const auto& s : id) {
     for (int j = 0; j < kJointCount; ++j) r.moments_nm[j].push_back(s.moment_nm[j]);
     for (int side = 0; side < 2; ++side) r.bottom_up[side].push_back(s.bottom_up[side]);
+    const bool on_plate = s.root_loads.active;
+    r.root_residual_fx_n.push_back(on_plate ? s.root_loads.residual_force_n.x() : std::nan(""));
+    r.root_residual_fy_n.push_back(on_plate ? s.root_loads.residual_force_n.y() : std::nan(""));
+    r.root_residual_moment_nm.push_back(on_plate ? s.root_loads.residual_moment_nm : std::nan(""));
     push(r.grf_right, s.grf_n[0], s.cop_rel_ankle_x_m[0]);
     push(r.grf_left, s.grf_n[1], s.cop_rel_ankle_x_m[1]);
     push(r.grf_total, s.total_grf_n, std::nan(""));

@@ -248,6 +248,9 @@ struct AnalysisResult {
   std::vector<double> percent_gait_cycle, time_s;
   std::array<std::vector<double>, kJointCount> moments_nm;
   std::array<std::vector<bool>, 2> bottom_up;  // per foot: sample solved from measured GRF
+  // Where the root foot stood on a plate: the residual the chain needs at its hips (OpenSim's
+  // pelvis residual, core/root_loads.hpp), on the HAT; NaN elsewhere.
+  std::vector<double> root_residual_fx_n, root_residual_fy_n, root_residual_moment_nm;
   // Per foot: it carried weight from the kinematics alone and never landed flat (toe walking).
   std::array<bool, 2> foot_never_flat{};
   ForceSeries grf_right, grf_left, grf_total;

@@ -538,6 +538,28 @@ json units_json() {
           {"percent_gait_cycle", "% of the stride, 0 = right heel strike"}};
 }
 
+// Where the root foot stood on a plate, the residual the chain needs at its hips; null elsewhere.
+json root_residual_json(const AnalysisResult& r) {
+  const auto series = [](const std::vector<double>& v, double scale) {
+    json a = json::array();
+    for (double x : v) a.push_back(finite_or_null(x * scale));
+    return a;
+  };
+  const double bw = r.body_mass_kg * kGravity;
+  return {{"fx_n", series(r.root_residual_fx_n, 1)},
+          {"fy_n", series(r.root_residual_fy_n, 1)},
+          {"moment_nm", series(r.root_residual_moment_nm, 1)},
+          {"fx_bw", series(r.root_residual_fx_n, 1 / bw)},
+          {"fy_bw", series(r.root_residual_fy_n, 1 / bw)},
+          {"moment_nm_per_kg", series(r.root_residual_moment_nm, 1 / r.body_mass_kg)},
+          {"note",
+           "where the root (stance) foot stands on a plate: the force and moment (counter-clockwise "
+           "+) the model needs on its HAT at the hips, beyond the plates, for the whole body to "
+           "balance, as OpenSim's pelvis residuals; the plate acts on the simulated foot and this "
+           "residual on the HAT in the fit, so the plated leg's fitted moments are its bottom-up "
+           "ones. null where the root foot is not on a plate"}};
+}
+
 }  // namespace
 
 // The response, section by section (server/openapi.json describes every field).
@@ -564,6 +586,9 @@ json to_json(const AnalysisResult& r) {
                 {"left", force_json(r.grf_left, bw)},
                 {"total", force_json(r.grf_total, bw)}};
   if (!r.plates.empty()) out["grf"]["plates"] = plates_json(r.plates);
+  if (std::any_of(r.root_residual_fx_n.begin(), r.root_residual_fx_n.end(),
+                  [](double v) { return std::isfinite(v); }))
+    out["root_residual"] = root_residual_json(r);
   out["model"] = model_json(r);
   if (r.reference) out["reference"] = winter_reference_json(*r.reference);
   if (r.lab_reference) out["reference"]["lab"] = lab_reference_json(*r.lab_reference);

@@ -14,6 +14,7 @@
 
 #include "chain.hpp"
 #include "passive_element.hpp"
+#include "root_loads.hpp"
 
 namespace og {
 
@@ -64,6 +65,9 @@ struct IntervalSetup {
   };
   std::vector<Spring> springs;
   PassiveElement element;
+  // A measured root foot's plate and the residual at the hips (root_loads.hpp), stage values;
+  // empty: none.
+  std::vector<RootLoads> root_loads;
 };
 
 // The chain torques of the springs at a state (stage: index into the stage times).

@@ -150,6 +150,19 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
     for (Side side : {Side::kRight, Side::kLeft})
       if (const auto& m = measured[static_cast<int>(side)])
         replace_by_bottom_up(model, e, ks, side, *m, r);
+    if (const auto& m = measured[static_cast<int>(r.root)]) {
+      const Chain& chain = *e.chain;
+      const int hat = chain.link_of(JointKind::kHip, r.root);
+      Vec2 whole_body = e.total;  // paper6's root foot is not a link of the chain
+      if (chain.link_of(foot_of(r.root)) < 0) {
+        const SegmentMotion foot = motion_of(model, e, ks, foot_of(r.root));
+        whole_body += foot.mass_kg * (foot.com_acc_m_s2 + Vec2(0, kGravity));
+      }
+      r.root_loads = root_residual(chain, whole_body,
+                                   support.loop_closed ? support.end_force_n : Vec2(0, 0), *m,
+                                   chain_moments(chain, r.chain_moment_nm),
+                                   chain_moments(chain, r.moment_nm)[hat]);
+    }
     out.push_back(r);
   }
   return out;

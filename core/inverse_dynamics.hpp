@@ -13,6 +13,7 @@
 #include "gait_kinematics.hpp"
 #include "joints.hpp"
 #include "model.hpp"
+#include "root_loads.hpp"
 #include "support.hpp"
 
 namespace og {
@@ -31,6 +32,9 @@ struct InverseDynamicsSample {
   Vec2 total_grf_n{0, 0};
   std::array<double, 2> cop_rel_ankle_x_m{};  // NaN where the foot bears (almost) nothing
   std::array<bool, 2> bottom_up{};            // leg solved from measured GRF
+  // Where the root foot's load is measured: that plate and the residual at the hips that make
+  // the chain's root leg its bottom-up one (root_loads.hpp); inactive elsewhere.
+  RootLoads root_loads;
   // Clinical joint angles (kJointNames order: dorsiflexion, knee and hip flexion +), the angles
   // a passive element deflects with.
   std::array<double, kJointCount> joint_angle_rad{};

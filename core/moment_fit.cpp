@@ -11,174 +11,14 @@
 #include <thread>
 
 #include "chain_evaluation.hpp"
+#include "fit_interval.hpp"
 #include "forward_dynamics.hpp"
+#include "window_fit.hpp"
 
 namespace og {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// Centred shooting: from the reference state at the sample time t_c the chain is integrated
-// forward to t_c + dt/2 and backward to t_c - dt/2 with the same constant torques, so the fitted
-// torque belongs to t_c itself (a one-sided shot would lag it by about dt/4).
-struct Half {
-  IntervalSetup setup;
-  std::vector<VecN> q_ref, qd_ref;  // at nodes 1..steps
-  // The nodes the fit compares, 1..fit_nodes: those before a gait event (a change of support),
-  // where the chain and its loop would no longer be the sample's; the torque ramp cannot follow
-  // the moments' kink there either.
-  int fit_nodes = 0;
-};
-
-struct Interval {
-  Half fwd, bwd;
-  VecN q0, qd0;  // reference at the centre
-  std::array<double, kSegmentCount> q_start{},
-      qd_start{};     // reference at t_c - dt/2 (all segments)
-  TorqueRamp M0;      // inverse dynamics at the centre and its rate: the warm start
-  TorqueRamp M_comp;  // gravity/Coriolis compensation at the centre (no data accelerations)
-  MatN P;             // S^-1 B at the centre: M = base + P x, x in rad/s^2
-  // Double support: torques that differ by S^-1 J^T lambda move nothing (the loop's null space).
-  // Every candidate is replaced by its least-effort equivalent, Pi M (Pi = I in single support),
-  // so the optimiser never wanders along directions the cost cannot see; then the split the
-  // analysis chose is added back, (I - Pi) times its moments (zero for least effort).
-  MatN Pi;
-  VecN split, split_rate;      // per s
-  std::vector<bool> actuated;  // links whose root joint is a muscle joint (not the ground)
-  // The end link's frame velocity at t_c - dt/2, for a forward pass over [t_c - dt/2, t_c].
-  Vec2 end_frame_vel_start{0, 0};
-};
-
-// From tc to the nearest gait event ahead (sign +1) or behind (-1, an event at tc included: a
-// sample belongs to the phase that starts there), over the periodic cycle.
-double time_to_event_s(const std::array<Phase, 4>& ph, double stride, double tc, double sign) {
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const Phase& p : ph)
-    for (double shift : {-stride, 0.0, stride}) {
-      const double d = sign * (p.start_s + shift - tc);
-      if (d > 0 || (d == 0 && sign < 0)) nearest = std::min(nearest, d);
-    }
-  return nearest;
-}
-
-Half make_half(const KinematicSource& kin, const Chain& chain, bool constrained, double tc,
-               double dt, double sign, double to_event_s, const FitOptions& opt,
-               ChainState& scratch) {
-  Half h;
-  IntervalSetup& s = h.setup;
-  s.chain = &chain;
-  s.constrained = constrained;
-  s.steps = std::max(1, static_cast<int>(std::ceil(dt / 2 / opt.step_s - 1e-9)));
-  s.step_s = sign * dt / 2 / s.steps;
-  constexpr double kOnEventS = 1e-9;  // a node this close to the event is still before it
-  while (h.fit_nodes < s.steps && (h.fit_nodes + 1) * std::abs(s.step_s) <= to_event_s + kOnEventS)
-    ++h.fit_nodes;
-  s.baumgarte_per_s = opt.baumgarte_per_s;
-  s.element = opt.orthosis;
-  for (Side side : {Side::kRight, Side::kLeft}) {
-    if (opt.orthosis.k_nm_per_rad == 0 || !opt.orthosis.acts_on(side)) continue;
-    IntervalSetup::Spring sp;
-    sp.link = chain.link_of(opt.orthosis.joint, side);
-    if (sp.link >= 0) sp.sign = chain.links[sp.link].clinical_sign;
-    sp.side = side;
-    const JointAngleSegments seg = joint_angle_segments(opt.orthosis.joint, side);
-    sp.plus = chain.link_of(seg.plus);
-    sp.minus = chain.link_of(seg.minus);
-    s.springs.push_back(sp);
-  }
-  for (int j = 0; j <= 2 * s.steps; ++j) {
-    const KinematicSample ks = kin(tc + j * s.step_s / 2);
-    for (auto& sp : s.springs) {
-      const JointAngleSegments seg = joint_angle_segments(s.element.joint, sp.side);
-      if (sp.plus < 0) sp.plus_ref.push_back(ks.q[seg.plus]);
-      if (sp.minus < 0) sp.minus_ref.push_back(ks.q[seg.minus]);
-      if (opt.orthosis_zero_shift)
-        sp.zero_shift_rad.push_back(opt.orthosis_zero_shift(tc + j * s.step_s / 2, sp.side));
-    }
-    const PrescribedMotion m = prescribed_motion(chain, ks, scratch);
-    s.root_acc.push_back(m.root_acc);
-    s.offsets.push_back(m.offsets);
-    if (constrained) s.end_acc.push_back(m.end_acc);
-    if (j == 0) s.end_frame_vel0 = m.end_frame_vel;
-    if (j > 0 && j % 2 == 0) {
-      h.q_ref.push_back(link_values(chain, ks.q.data()));
-      h.qd_ref.push_back(link_values(chain, ks.qd.data()));
-    }
-  }
-  return h;
-}
-
-Interval prepare(const Model& model, const KinematicSource& kin, const std::array<Phase, 4>& ph,
-                 double stride, double tc, double dt, const FitOptions& opt,
-                 const InverseDynamicsSample* support,
-                 std::pair<const InverseDynamicsSample*, const InverseDynamicsSample*> neighbours,
-                 ChainState& scratch) {
-  const Phase phase = phase_at(ph, tc < 0 ? tc + stride : tc);
-  const KinematicSample centre_ks = kin(tc);
-  ChainEvaluation centre;
-  bool constrained = false;
-  if (support) {
-    evaluate_chain(model, centre_ks, support->root, centre);
-    constrained = support->loop_closed;
-  } else {  // without the analysis's own support, least effort decides it (support.hpp)
-    constrained =
-        choose_support(model, centre_ks, phase, tc, DoubleSupportSplit::kMinEffort, {}, kin, centre)
-            .loop_closed;
-  }
-  const Chain& chain = *centre.chain;
-  Interval iv;
-  for (double sign : {+1.0, -1.0})
-    (sign > 0 ? iv.fwd : iv.bwd) = make_half(kin, chain, constrained, tc, dt, sign,
-                                             time_to_event_s(ph, stride, tc, sign), opt, scratch);
-  iv.q0 = centre.q;
-  iv.qd0 = centre.qd;
-  const KinematicSample start = kin(tc - dt / 2);
-  iv.q_start = start.q;
-  iv.qd_start = start.qd;
-  iv.end_frame_vel_start = end_frame_velocity(chain, start, scratch);
-  const int n = chain.size();
-  // Inverse dynamics with this interval's chain (least effort in double support).
-  const auto id_moments = [&](const ChainEvaluation& e) {
-    VecN Q = e.s.B * e.qdd - e.s.c;
-    if (constrained) {
-      const Vec2 f = min_effort_end_force(e, Q);
-      for (int p = 0; p < n; ++p) Q[p] -= e.s.J.col(p).dot(f);
-    }
-    return VecN(moments_from_generalised(Q));
-  };
-  const VecN spring = spring_torques(iv.fwd.setup, iv.q0, 0);  // active = required - spring
-  ChainEvaluation before, after;
-  constexpr double kRateStep = 1e-3;  // s, central difference for the warm start's rate
-  evaluate_chain(chain, kin(tc - kRateStep), before);
-  evaluate_chain(chain, kin(tc + kRateStep), after);
-  iv.M0 = {id_moments(centre) - spring, (id_moments(after) - id_moments(before)) / (2 * kRateStep)};
-  iv.M_comp = {moments_from_generalised(-centre.s.c) - spring, VecN::Zero(n)};
-  iv.P.resize(n, n);
-  for (int col = 0; col < n; ++col) iv.P.col(col) = moments_from_generalised(centre.s.B.col(col));
-  for (const auto& L : chain.links) iv.actuated.push_back(L.joint != JointKind::kGround);
-  iv.Pi = constrained ? least_effort_projection(centre) : MatN::Identity(n, n);
-  iv.split = VecN::Zero(n);
-  iv.split_rate = VecN::Zero(n);
-  if (constrained && support) {
-    const MatN null_space = MatN::Identity(n, n) - iv.Pi;
-    // From the chain's own moments: a measured leg's bottom-up ones carry the plate's residual,
-    // which this chain's split cannot represent.
-    iv.split = null_space * (chain_moments(chain, support->chain_moment_nm) - spring);
-    // The split changes within the interval as the analysis's does: its rate from the
-    // neighbouring samples on the same support (one-sided next to a change of support).
-    const auto same = [&](const InverseDynamicsSample* s) {
-      return s && s->loop_closed && s->root == support->root;
-    };
-    const InverseDynamicsSample* a = same(neighbours.first) ? neighbours.first : support;
-    const InverseDynamicsSample* b = same(neighbours.second) ? neighbours.second : support;
-    if (b->time_s > a->time_s)
-      iv.split_rate =
-          null_space *
-          (chain_moments(chain, b->chain_moment_nm) - chain_moments(chain, a->chain_moment_nm)) /
-          (b->time_s - a->time_s);
-  }
-  return iv;
-}
 
 // The torques of one interval: the value at the sample, with one rate after it and one before,
 // so that a kink in the moments at the sample (a correction reaching its limit, say) does not
@@ -272,18 +112,6 @@ double objective(const std::vector<double>& x, std::vector<double>& grad, void* 
   }
   if (f < o.best) o.best = f, o.best_x = x;
   return f;
-}
-
-nlopt::algorithm global_algorithm(GlobalAlgorithm g) {
-  switch (g) {
-    case GlobalAlgorithm::kEsch:
-      return nlopt::GN_ESCH;
-    case GlobalAlgorithm::kIsres:
-      return nlopt::GN_ISRES;
-    case GlobalAlgorithm::kCrs2Lm:
-      break;
-  }
-  return nlopt::GN_CRS2_LM;
 }
 
 // Runs one NLopt stage from x (updated in place); returns true if it stopped on its tolerance.
@@ -461,14 +289,17 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
       box(kLocalBox);
       res.converged = local_stage(budget);
       break;
-    case FitMethod::kGa:  // no inverse-dynamics information: search accelerations from rest
-      o.base = &iv.M_comp;
+    case FitMethod::kGa:
+      if (opt.search_in_windows) break;  // the window search's torques (window_fit.hpp)
+      o.base = &iv.M_comp;  // no inverse-dynamics information: search accelerations from rest
       box(opt.global_bound_rad_s2);
-      res.converged = run_stage(global_algorithm(opt.global), o, x, lo, hi, budget, opt, true);
+      res.converged = run_stage(nlopt_global(opt.global), o, x, lo, hi, budget, opt, true);
       break;
     case FitMethod::kHybrid:
-      box(opt.hybrid_box_rad_s2);
-      run_stage(global_algorithm(opt.global), o, x, lo, hi, budget / 2, opt, true);
+      if (!opt.search_in_windows) {
+        box(opt.hybrid_box_rad_s2);
+        run_stage(nlopt_global(opt.global), o, x, lo, hi, budget / 2, opt, true);
+      }
       box(kLocalBox);
       res.converged = local_stage(budget - o.evaluations);
       break;
@@ -481,14 +312,21 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
   clinical_moments(chain, at0, [&](int i) -> double& { return out.moment_nm[i]; });
   // Ground reaction of the fitted torques at the sample (the multipliers of eq. 14).
   ForwardStep f;
-  forward_accelerations(chain, iv.q0, iv.qd0, at0 + spring_torques(iv.fwd.setup, iv.q0, 0),
-                        iv.fwd.setup.root_acc[0], &iv.fwd.setup.offsets[0],
-                        iv.fwd.setup.constrained,
-                        iv.fwd.setup.constrained ? iv.fwd.setup.end_acc[0] : Vec2(0, 0), s, f);
+  const IntervalSetup& setup = iv.fwd.setup;
+  VecN applied = at0 + spring_torques(setup, iv.q0, 0);
+  Vec2 residual_n(0, 0);  // on the hips, not the ground's
+  if (!setup.root_loads.empty()) {
+    forward_kinematics(chain, iv.q0, iv.qd0, s);
+    applied += root_load_torques(chain, s, setup.root_loads[0]);
+    residual_n = setup.root_loads[0].residual_force_n;
+  }
+  forward_accelerations(chain, iv.q0, iv.qd0, applied, setup.root_acc[0], &setup.offsets[0],
+                        setup.constrained, setup.constrained ? setup.end_acc[0] : Vec2(0, 0), s,
+                        f);
   const int root = static_cast<int>(chain.root), end = 1 - root;
-  out.total_grf_n = f.total_grf_n;
+  out.total_grf_n = f.total_grf_n - residual_n;
   out.grf_n[end] = f.lambda_n;
-  out.grf_n[root] = f.total_grf_n - f.lambda_n;
+  out.grf_n[root] = out.total_grf_n - f.lambda_n;
   return res;
 }
 
@@ -515,6 +353,7 @@ void forward_check(const Interval& prev, const TorqueRamp& M_prev, const Interva
   std::reverse(second.root_acc.begin(), second.root_acc.end());
   std::reverse(second.offsets.begin(), second.offsets.end());
   std::reverse(second.end_acc.begin(), second.end_acc.end());
+  std::reverse(second.root_loads.begin(), second.root_loads.end());
   second.end_frame_vel0 = cur.end_frame_vel_start;
   second.ramp_t0_s = -std::abs(second.step_s) * second.steps;  // starts half an interval early
   integrate_interval(second, link_values(cc, q7.data()), link_values(cc, qd7.data()), M_cur, s,
@@ -528,13 +367,29 @@ void forward_check(const Interval& prev, const TorqueRamp& M_prev, const Interva
     out.q_sim[cc.links[i].segment] = q[i], out.qd_sim[cc.links[i].segment] = qd[i];
 }
 
+// Where the fit starts other than from inverse dynamics: the window search's torques (ga,
+// hybrid; the extra interval before the first sample takes the last sample's on the same
+// chain, as it is the same time a cycle earlier), or all zero (local with zero_start).
+void set_start(const FitOptions& opt, const WindowSearch* search, std::size_t k,
+               std::vector<Interval>& intervals) {
+  Interval& iv = intervals[k];
+  const int n = static_cast<int>(iv.P.rows());
+  if (!search) {
+    if (opt.zero_start) iv.M0 = {VecN::Zero(n), VecN::Zero(n)};
+    return;
+  }
+  const std::size_t count = search->start.size();
+  const std::size_t from = k < count ? k : count - 2;  // the cycle's last sample is its first
+  if (search->chain[from] == iv.fwd.setup.chain) iv.M0 = search->start[from];
+}
+
 // Every sample's interval prepared and solved, on the control's threads; one more interval, one
 // sample before the first, at [times.size()], where the forward check starts. Throws
 // FitCancelled when the control stops it.
 void solve_all_intervals(const Model& model, const GaitEvents& events, const KinematicSource& kin,
                          const std::vector<double>& times, const FitOptions& opt,
-                         const RunControl& control, std::vector<Interval>& intervals,
-                         std::vector<IntervalResult>& results) {
+                         const WindowSearch* search, const RunControl& control,
+                         std::vector<Interval>& intervals, std::vector<IntervalResult>& results) {
   const auto ph = phases(events);
   const double stride = events.stride_time_s;
   const std::size_t count = times.size();
@@ -560,6 +415,7 @@ void solve_all_intervals(const Model& model, const GaitEvents& events, const Kin
         const double tc = k < count ? times[k] : times[0] - dt;
         const std::pair neighbours{k > 0 ? support_at(k - 1) : nullptr, support_at(k + 1)};
         intervals[k] = prepare(model, kin, ph, stride, tc, dt, opt, support_at(k), neighbours, s);
+        set_start(opt, search, k, intervals);
         results[k] = solve_interval(model, intervals[k], k, opt, control, budget, s);
       } catch (const nlopt::forced_stop&) {
         stopped = true;
@@ -628,8 +484,15 @@ FitResult fit_moments(const Model& model, const GaitEvents& events, const Kinema
   const auto start = std::chrono::steady_clock::now();
   std::vector<Interval> intervals;
   std::vector<IntervalResult> results;
-  solve_all_intervals(model, events, kin, times, opt, control, intervals, results);
+  WindowSearch search;
+  const bool searched =
+      opt.search_in_windows && (opt.method == FitMethod::kGa || opt.method == FitMethod::kHybrid);
+  if (searched) search = search_moments_in_windows(model, events, kin, times, opt, control);
+  solve_all_intervals(model, events, kin, times, opt, searched ? &search : nullptr, control,
+                      intervals, results);
   FitResult r = check_tracking(kin, times, intervals, results);
+  r.evaluations += search.evaluations;
+  if (opt.method == FitMethod::kGa) r.converged = search.converged;
   r.wall_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return r;

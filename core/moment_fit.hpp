@@ -45,6 +45,16 @@ struct FitOptions {
   // hybrid searches |x| < hybrid_box around inverse dynamics, then polishes locally.
   double global_bound_rad_s2 = 150.0;
   double hybrid_box_rad_s2 = 5.0;
+  // The evolutionary search (ga, and hybrid's first stage; window_fit.hpp): knots this far
+  // apart (whole samples), windows this long (whole knot intervals); docs/fit.md says why.
+  // Not yet the default for ga or hybrid: on the default gait it does not yet identify the
+  // moments (docs/fit.md), so it runs only where asked for.
+  bool search_in_windows = false;
+  double knot_spacing_s = 0.04;
+  double window_s = 0.16;
+  // Start from all moments zero instead (local: instead of inverse dynamics; the search: instead
+  // of gravity compensation): how far each method gets from a start that knows nothing.
+  bool zero_start = false;
   double abort_factor = 2.0;  // a candidate stops once its running cost exceeds this x the best
   double baumgarte_per_s = 40.0;
   // An orthosis inside the simulation (none while its stiffness is 0): the fit finds the active

@@ -1,0 +1,342 @@
+#include "window_fit.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlopt.hpp>
+
+#include "fit_interval.hpp"
+
+namespace og {
+namespace {
+
+// Every sample's interval (its chain, reference state, scaling, projection and split, as the
+// per-sample fit prepares them) and its span forward to the next sample on that chain.
+struct Problem {
+  std::vector<Interval> iv;
+  std::vector<Half> span;
+  std::vector<double> t;
+  double dt = 0;
+};
+
+// Consecutive samples on one chain and their knots (sample indices, the first and last included).
+struct Run {
+  std::vector<std::size_t> knots;
+};
+
+Problem prepare_problem(const Model& model, const GaitEvents& events, const KinematicSource& kin,
+                        const std::vector<double>& times, const FitOptions& opt) {
+  const auto ph = phases(events);
+  const double stride = events.stride_time_s;
+  const std::size_t count = times.size();
+  Problem p;
+  p.t = times;
+  p.dt = times[1] - times[0];
+  const auto support_at = [&](std::size_t i) {
+    return opt.support && i < count ? &(*opt.support)[i] : nullptr;
+  };
+  ChainState s;
+  for (std::size_t k = 0; k < count; ++k) {
+    const InverseDynamicsSample* before = k > 0 ? support_at(k - 1) : nullptr;
+    p.iv.push_back(prepare(model, kin, ph, stride, times[k], p.dt, opt, support_at(k),
+                           {before, support_at(k + 1)}, s));
+    const IntervalSetup& setup = p.iv.back().fwd.setup;
+    p.span.push_back(make_half(kin, *setup.chain, setup.constrained, times[k], 2 * p.dt, 1.0,
+                               std::numeric_limits<double>::infinity(), opt,
+                               measured_root_loads(support_at(k), {nullptr, support_at(k + 1)}),
+                               s));
+  }
+  return p;
+}
+
+bool same_chain(const Interval& a, const Interval& b) {
+  return a.fwd.setup.chain == b.fwd.setup.chain &&
+         a.fwd.setup.constrained == b.fwd.setup.constrained;
+}
+
+// The runs over samples [0, count) with a knot every `every` samples and at each run's last.
+std::vector<Run> runs_of(const Problem& p, std::size_t count, std::size_t every) {
+  std::vector<Run> runs;
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (k + 1 < count && same_chain(p.iv[k], p.iv[k + 1])) continue;
+    Run r;
+    for (std::size_t j = first; j < k; j += every) r.knots.push_back(j);
+    r.knots.push_back(k);
+    runs.push_back(r);
+    first = k + 1;
+  }
+  return runs;
+}
+
+// The chain torques at time t from the knots lo..hi (times kt, values V): a cubic Hermite curve
+// whose tangents are the slopes between the neighbouring knots (one-sided at lo and hi).
+VecN hermite(const std::vector<double>& kt, const std::vector<VecN>& V, int lo, int hi,
+             double t) {
+  if (hi == lo) return V[lo];
+  int i = lo;
+  while (i + 1 < hi && t > kt[i + 1]) ++i;
+  const auto tangent = [&](int j) -> VecN {
+    const int a = std::max(lo, j - 1), b = std::min(hi, j + 1);
+    return (V[b] - V[a]) / (kt[b] - kt[a]);
+  };
+  const double h = kt[i + 1] - kt[i], s = (t - kt[i]) / h;
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * V[i] + (s3 - 2 * s2 + s) * h * tangent(i) +
+         (3 * s2 - 2 * s3) * V[i + 1] + (s3 - s2) * h * tangent(i + 1);
+}
+
+std::vector<double> knot_times(const Problem& p, const Run& run) {
+  std::vector<double> kt;
+  for (std::size_t k : run.knots) kt.push_back(p.t[k]);
+  return kt;
+}
+
+// The window from knot i to knot e of a run: from the measured state at knot i, the chain under
+// the Hermite torques of knots max(0, i - 1) .. e, span by span; every node's angle and rate error
+// (rad, rad/s, link by link) goes to sink(value) -> keep going. A run of one sample has one span
+// under a constant torque.
+template <class Sink>
+void window_residuals(const Problem& p, const Run& run, const std::vector<double>& kt, int i,
+                      int e, const std::vector<VecN>& V, ChainState& s, Sink&& sink) {
+  const int lo = std::max(0, i - 1);
+  const std::size_t a = run.knots[i], b = std::max(run.knots[e], a + 1);
+  VecN q = p.iv[a].q0, qd = p.iv[a].qd0;
+  VecN M = hermite(kt, V, lo, e, p.t[a]);
+  for (std::size_t k = a; k < b; ++k) {
+    const VecN next = run.knots[e] > a ? hermite(kt, V, lo, e, p.t[k + 1]) : M;
+    const Half& h = p.span[k];
+    bool more = true;
+    integrate_interval(h.setup, q, qd, TorqueRamp{M, (next - M) / p.dt}, s,
+                       [&](int j, const VecN& qq, const VecN& vv, double) {
+                         for (int l = 0; l < qq.size() && more; ++l)
+                           more = sink(qq[l] - h.q_ref[j - 1][l]) &&
+                                  sink(vv[l] - h.qd_ref[j - 1][l]);
+                         if (j == h.setup.steps) q = qq, qd = vv;
+                         return more;
+                       });
+    if (!more) return;
+    M = next;
+  }
+}
+
+VecN knot_value(const Interval& iv, const VecN& base, const double* x) {
+  const int n = static_cast<int>(iv.P.rows());
+  const VecN a = Eigen::Map<const Eigen::VectorXd>(x, n);
+  return iv.Pi * (base + iv.P * a) + iv.split;
+}
+
+// One window's search: its free knots first..e from the variables.
+struct WindowObjective {
+  const Problem* p = nullptr;
+  const Run* run = nullptr;
+  const std::vector<double>* kt = nullptr;
+  int i = 0, first = 0, e = 0;
+  std::vector<VecN>* V = nullptr;
+  std::vector<VecN> base;  // per free knot
+  ChainState* s = nullptr;
+  long evaluations = 0;
+  double best = std::numeric_limits<double>::infinity();
+  double abort_factor = 2;
+  const RunControl* control = nullptr;
+
+  void set(const std::vector<double>& x) const {
+    const int n = static_cast<int>(base[0].size());
+    for (int j = first; j <= e; ++j)
+      (*V)[j] = knot_value(p->iv[run->knots[j]], base[j - first], &x[(j - first) * n]);
+  }
+};
+
+double window_objective(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto& o = *static_cast<WindowObjective*>(data);
+  if (o.control->stop_requested()) throw nlopt::forced_stop();
+  o.set(x);
+  double cost = 0;
+  const double abort_at = o.abort_factor * o.best;
+  window_residuals(*o.p, *o.run, *o.kt, o.i, o.e, *o.V, *o.s, [&](double r) {
+    cost += r * r;
+    return std::isfinite(cost) && cost <= abort_at;
+  });
+  ++o.evaluations;
+  if (!std::isfinite(cost)) cost = 1e30;
+  o.best = std::min(o.best, cost);
+  return cost;
+}
+
+struct Shape {
+  std::size_t every = 1;  // samples between knots
+  int knots = 1;          // knot intervals per window
+};
+
+Shape window_shape(const FitOptions& opt, double dt) {
+  Shape sh;
+  sh.every = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(opt.knot_spacing_s / dt)));
+  sh.knots = std::max(1, static_cast<int>(std::lround(opt.window_s / (sh.every * dt))));
+  return sh;
+}
+
+int windows_in(const Run& run, int knots) {
+  return std::max(1, static_cast<int>(run.knots.size()) - knots);
+}
+
+// The search over one run, window by window; V gets its knots' torques.
+void search_run(const Problem& p, const Run& run, const FitOptions& opt, const Shape& sh,
+                long budget, unsigned long& window_index, const RunControl& control,
+                std::vector<VecN>& V, WindowSearch& out) {
+  const std::vector<double> kt = knot_times(p, run);
+  const int last = static_cast<int>(run.knots.size()) - 1;
+  const int n = static_cast<int>(p.iv[run.knots[0]].P.rows());
+  V.assign(run.knots.size(), VecN::Zero(n));
+  std::vector<std::vector<double>> found(run.knots.size());  // each knot's variables, once searched
+  ChainState s;
+  for (int i = 0;; ++i) {
+    WindowObjective o;
+    o.p = &p, o.run = &run, o.kt = &kt, o.i = i, o.V = &V, o.s = &s, o.control = &control;
+    o.first = i == 0 ? 0 : i + 1;
+    o.e = std::min(i + sh.knots, last);
+    o.abort_factor = opt.abort_factor;
+    std::vector<double> x, lo, hi;
+    for (int j = o.first; j <= o.e; ++j) {
+      const Interval& iv = p.iv[run.knots[j]];
+      o.base.push_back(opt.zero_start ? VecN(VecN::Zero(n)) : iv.M_comp.at0);
+      for (int c = 0; c < n; ++c) {
+        const double centre = found[j].empty() ? 0.0 : found[j][c];
+        x.push_back(centre);
+        lo.push_back(centre - opt.global_bound_rad_s2);
+        hi.push_back(centre + opt.global_bound_rad_s2);
+      }
+    }
+    nlopt::srand(static_cast<unsigned long>(opt.seed) * 1000003UL + window_index++);
+    nlopt::opt solver(nlopt_global(opt.global), static_cast<unsigned>(x.size()));
+    solver.set_lower_bounds(lo);
+    solver.set_upper_bounds(hi);
+    solver.set_min_objective(window_objective, &o);
+    solver.set_maxeval(static_cast<int>(std::max<long>(1, budget)));
+    solver.set_xtol_abs(1e-3);  // rad/s^2
+    if (opt.population > 0) solver.set_population(static_cast<unsigned>(opt.population));
+    double f = 0;
+    nlopt::result r = nlopt::FAILURE;
+    try {
+      r = solver.optimize(x, f);
+    } catch (const nlopt::roundoff_limited&) {
+      r = nlopt::SUCCESS;
+    } catch (const nlopt::forced_stop&) {
+      throw;
+    } catch (const std::runtime_error&) {
+      r = nlopt::FAILURE;  // x holds NLopt's best point
+    }
+    out.converged = out.converged && r > 0 && r != nlopt::MAXEVAL_REACHED;
+    out.evaluations += o.evaluations;
+    o.set(x);
+    for (int j = o.first; j <= o.e; ++j)
+      found[j].assign(x.begin() + (j - o.first) * n, x.begin() + (j - o.first + 1) * n);
+    if (o.e == last) return;
+  }
+}
+
+}  // namespace
+
+nlopt::algorithm nlopt_global(GlobalAlgorithm g) {
+  switch (g) {
+    case GlobalAlgorithm::kEsch:
+      return nlopt::GN_ESCH;
+    case GlobalAlgorithm::kIsres:
+      return nlopt::GN_ISRES;
+    case GlobalAlgorithm::kCrs2Lm:
+      break;
+  }
+  return nlopt::GN_CRS2_LM;
+}
+
+WindowSearch search_moments_in_windows(const Model& model, const GaitEvents& events,
+                                       const KinematicSource& kin,
+                                       const std::vector<double>& times,
+                                       const FitOptions& opt, const RunControl& control) {
+  const Problem p = prepare_problem(model, events, kin, times, opt);
+  const std::size_t count = times.size();
+  // The cycle's last sample is its first again: it takes the first's torques on the same chain.
+  const bool wraps = count > 2 &&
+                     std::abs(times.back() - times.front() - events.stride_time_s) < 1e-9 &&
+                     same_chain(p.iv.front(), p.iv.back());
+  const Shape sh = window_shape(opt, p.dt);
+  const std::vector<Run> runs = runs_of(p, wraps ? count - 1 : count, sh.every);
+  long windows = 0;
+  for (const Run& r : runs) windows += windows_in(r, sh.knots);
+  const long budget = std::max<long>(1, opt.max_evaluations / windows);
+  WindowSearch out;
+  out.start.resize(count);
+  for (const Interval& iv : p.iv) out.chain.push_back(iv.fwd.setup.chain);
+  unsigned long window_index = 0;
+  for (const Run& run : runs) {
+    std::vector<VecN> V;
+    search_run(p, run, opt, sh, budget, window_index, control, V, out);
+    const std::vector<double> kt = knot_times(p, run);
+    const int last = static_cast<int>(kt.size()) - 1;
+    const double h = 1e-3 * p.dt;  // the rate by central differences, one-sided at the ends
+    for (std::size_t k = run.knots.front(); k <= run.knots.back(); ++k) {
+      const double t0 = std::max(kt.front(), p.t[k] - h), t1 = std::min(kt.back(), p.t[k] + h);
+      out.start[k].at0 = hermite(kt, V, 0, last, p.t[k]);
+      out.start[k].slope =
+          t1 > t0 ? VecN((hermite(kt, V, 0, last, t1) - hermite(kt, V, 0, last, t0)) / (t1 - t0))
+                  : VecN(VecN::Zero(V[0].size()));
+    }
+  }
+  if (wraps) out.start.back() = out.start.front();
+  return out;
+}
+
+WindowIdentifiability window_identifiability(const Model& model, const GaitEvents& events,
+                                             const KinematicSource& kin,
+                                             const std::vector<double>& times,
+                                             const FitOptions& opt, std::size_t first,
+                                             int knots) {
+  const Problem p = prepare_problem(model, events, kin, times, opt);
+  const Shape sh = window_shape(opt, p.dt);
+  WindowIdentifiability w;
+  w.knots = knots;
+  for (const Run& run : runs_of(p, times.size(), sh.every)) {
+    const auto it = std::find(run.knots.begin(), run.knots.end(), first);
+    if (it == run.knots.end()) continue;
+    const int i = static_cast<int>(it - run.knots.begin());
+    const int e = std::min(i + knots, static_cast<int>(run.knots.size()) - 1);
+    if (e == i) break;
+    const std::vector<double> kt = knot_times(p, run);
+    std::vector<VecN> V;
+    for (std::size_t k : run.knots) V.push_back(p.iv[k].M0.at0);  // at inverse dynamics
+    ChainState s;
+    const auto angles_deg = [&]() {
+      std::vector<double> r;
+      window_residuals(p, run, kt, i, e, V, s, [&](double v) {
+        r.push_back(v);
+        return true;
+      });
+      Eigen::VectorXd a(static_cast<Eigen::Index>(r.size() / 2));
+      for (Eigen::Index k = 0; k < a.size(); ++k) a[k] = r[2 * k] * 180.0 / 3.14159265358979323846;
+      return a;
+    };
+    const Eigen::VectorXd r0 = angles_deg();
+    const int n = static_cast<int>(V[0].size());
+    Eigen::MatrixXd J(r0.size(), (e - i) * n);
+    for (int j = i + 1; j <= e; ++j)
+      for (int c = 0; c < n; ++c) {
+        V[j][c] += 1.0;  // N m; the residuals are linear in the torques to far better than this
+        J.col((j - i - 1) * n + c) = angles_deg() - r0;
+        V[j][c] -= 1.0;
+      }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
+    const Eigen::VectorXd sv = svd.singularValues();
+    w.singular_values_deg_per_nm.assign(sv.data(), sv.data() + sv.size());
+    w.window_s = p.t[run.knots[e]] - p.t[run.knots[i]];
+    // (J^T J)^-1 = V S^-2 V^T: the kept knot's variance with the others refitted, per component.
+    const Eigen::MatrixXd cov =
+        svd.matrixV() * sv.cwiseInverse().cwiseAbs2().asDiagonal() * svd.matrixV().transpose();
+    w.kept_knot_deg_per_nm = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < n; ++c)
+      w.kept_knot_deg_per_nm = std::min(w.kept_knot_deg_per_nm, 1.0 / std::sqrt(cov(c, c)));
+    break;
+  }
+  return w;
+}
+
+}  // namespace og
