@@ -546,18 +546,19 @@ json root_residual_json(const AnalysisResult& r) {
     return a;
   };
   const double bw = r.body_mass_kg * kGravity;
-  return {{"fx_n", series(r.root_residual_fx_n, 1)},
-          {"fy_n", series(r.root_residual_fy_n, 1)},
-          {"moment_nm", series(r.root_residual_moment_nm, 1)},
-          {"fx_bw", series(r.root_residual_fx_n, 1 / bw)},
-          {"fy_bw", series(r.root_residual_fy_n, 1 / bw)},
-          {"moment_nm_per_kg", series(r.root_residual_moment_nm, 1 / r.body_mass_kg)},
-          {"note",
-           "where the root (stance) foot stands on a plate: the force and moment (counter-clockwise "
-           "+) the model needs on its HAT at the hips, beyond the plates, for the whole body to "
-           "balance, as OpenSim's pelvis residuals; the plate acts on the simulated foot and this "
-           "residual on the HAT in the fit, so the plated leg's fitted moments are its bottom-up "
-           "ones. null where the root foot is not on a plate"}};
+  return {
+      {"fx_n", series(r.root_residual_fx_n, 1)},
+      {"fy_n", series(r.root_residual_fy_n, 1)},
+      {"moment_nm", series(r.root_residual_moment_nm, 1)},
+      {"fx_bw", series(r.root_residual_fx_n, 1 / bw)},
+      {"fy_bw", series(r.root_residual_fy_n, 1 / bw)},
+      {"moment_nm_per_kg", series(r.root_residual_moment_nm, 1 / r.body_mass_kg)},
+      {"note",
+       "where the root (stance) foot stands on a plate: the force and moment (counter-clockwise "
+       "+) the model needs on its HAT at the hips, beyond the plates, for the whole body to "
+       "balance, as OpenSim's pelvis residuals; the plate acts on the simulated foot and this "
+       "residual on the HAT in the fit, so the plated leg's fitted moments are its bottom-up "
+       "ones. null where the root foot is not on a plate"}};
 }
 
 }  // namespace

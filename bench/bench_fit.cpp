@@ -99,9 +99,8 @@ int main(int argc, char** argv) {
   add("local_slsqp", FitMethod::kLocal, 1, [](FitOptions& o) { o.local = LocalAlgorithm::kSlsqp; });
   add("local_gauss_newton", FitMethod::kLocal, 1,
       [](FitOptions& o) { o.local = LocalAlgorithm::kGaussNewton; });
-  add("local_gauss_newton_zero_start", FitMethod::kLocal, 1, [](FitOptions& o) {
-    o.zero_start = true;
-  });
+  add("local_gauss_newton_zero_start", FitMethod::kLocal, 1,
+      [](FitOptions& o) { o.zero_start = true; });
   add("local_bobyqa", FitMethod::kLocal, 1,
       [](FitOptions& o) { o.local = LocalAlgorithm::kBobyqa; });
   add("hybrid", FitMethod::kHybrid, 5, [](FitOptions&) {});
@@ -148,7 +147,8 @@ int main(int argc, char** argv) {
             ++n;
             double lo = 1e300, hi = -1e300;
             for (const auto& s : by_seed)
-              lo = std::min(lo, s.samples[k].moment_nm[j]), hi = std::max(hi, s.samples[k].moment_nm[j]);
+              lo = std::min(lo, s.samples[k].moment_nm[j]),
+              hi = std::max(hi, s.samples[k].moment_nm[j]);
             spread = std::max(spread, (hi - lo) / 65.0);
           }
         }

@@ -110,8 +110,8 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
   Interval iv;
   for (double sign : {+1.0, -1.0})
     (sign > 0 ? iv.fwd : iv.bwd) =
-        make_half(kin, chain, constrained, tc, dt, sign, time_to_event_s(ph, stride, tc, sign),
-                  opt, loads_at, scratch);
+        make_half(kin, chain, constrained, tc, dt, sign, time_to_event_s(ph, stride, tc, sign), opt,
+                  loads_at, scratch);
   iv.q0 = centre.q;
   iv.qd0 = centre.qd;
   const KinematicSample start = kin(tc - dt / 2);
@@ -166,10 +166,7 @@ Interval prepare(const Model& model, const KinematicSource& kin, const std::arra
     const InverseDynamicsSample* a = same(neighbours.first) ? neighbours.first : support;
     const InverseDynamicsSample* b = same(neighbours.second) ? neighbours.second : support;
     if (b->time_s > a->time_s)
-      iv.split_rate =
-          null_space *
-          (target(b) - target(a)) /
-          (b->time_s - a->time_s);
+      iv.split_rate = null_space * (target(b) - target(a)) / (b->time_s - a->time_s);
   }
   return iv;
 }

@@ -158,10 +158,9 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
         const SegmentMotion foot = motion_of(model, e, ks, foot_of(r.root));
         whole_body += foot.mass_kg * (foot.com_acc_m_s2 + Vec2(0, kGravity));
       }
-      r.root_loads = root_residual(chain, whole_body,
-                                   support.loop_closed ? support.end_force_n : Vec2(0, 0), *m,
-                                   chain_moments(chain, r.chain_moment_nm),
-                                   chain_moments(chain, r.moment_nm)[hat]);
+      r.root_loads = root_residual(
+          chain, whole_body, support.loop_closed ? support.end_force_n : Vec2(0, 0), *m,
+          chain_moments(chain, r.chain_moment_nm), chain_moments(chain, r.moment_nm)[hat]);
     }
     out.push_back(r);
   }

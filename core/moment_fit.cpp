@@ -321,8 +321,7 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
     residual_n = setup.root_loads[0].residual_force_n;
   }
   forward_accelerations(chain, iv.q0, iv.qd0, applied, setup.root_acc[0], &setup.offsets[0],
-                        setup.constrained, setup.constrained ? setup.end_acc[0] : Vec2(0, 0), s,
-                        f);
+                        setup.constrained, setup.constrained ? setup.end_acc[0] : Vec2(0, 0), s, f);
   const int root = static_cast<int>(chain.root), end = 1 - root;
   out.total_grf_n = f.total_grf_n - residual_n;
   out.grf_n[end] = f.lambda_n;

@@ -10,7 +10,7 @@ VecN root_load_torques(const Chain& chain, const ChainState& s, const RootLoads&
   // A force at the hips moves with every link below the HAT: Q_p = perp(W_p) . f for p < hat.
   for (int p = 0; p < hat; ++p) Q[p] += perp(s.W[p]).dot(loads.residual_force_n);
   Q[hat] += loads.residual_moment_nm;
-  if (chain.links[0].segment == foot_of(chain.root)) {  // foot7: the root foot is link 0
+  if (chain.links[0].segment == foot_of(chain.root)) {        // foot7: the root foot is link 0
     const Vec2 lever = s.W[0] + loads.plate_cop_rel_ankle_m;  // pivot -> ankle -> CoP
     Q[0] += perp(lever).dot(loads.plate_force_n);
   }

@@ -11,11 +11,11 @@
 namespace og {
 
 struct RootLoads {
-  bool active = false;                    // the root foot's load is measured
-  Vec2 plate_force_n{0, 0};               // ground on the root foot
-  Vec2 plate_cop_rel_ankle_m{0, 0};       // where, from the root ankle (world axes)
-  Vec2 residual_force_n{0, 0};            // on the HAT at the hips
-  double residual_moment_nm = 0;          // on the HAT, counter-clockwise +
+  bool active = false;               // the root foot's load is measured
+  Vec2 plate_force_n{0, 0};          // ground on the root foot
+  Vec2 plate_cop_rel_ankle_m{0, 0};  // where, from the root ankle (world axes)
+  Vec2 residual_force_n{0, 0};       // on the HAT at the hips
+  double residual_moment_nm = 0;     // on the HAT, counter-clockwise +
 };
 
 // The chain torques whose generalised forces equal the loads' at the state in `s`

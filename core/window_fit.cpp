@@ -72,8 +72,7 @@ std::vector<Run> runs_of(const Problem& p, std::size_t count, std::size_t every)
 
 // The chain torques at time t from the knots lo..hi (times kt, values V): a cubic Hermite curve
 // whose tangents are the slopes between the neighbouring knots (one-sided at lo and hi).
-VecN hermite(const std::vector<double>& kt, const std::vector<VecN>& V, int lo, int hi,
-             double t) {
+VecN hermite(const std::vector<double>& kt, const std::vector<VecN>& V, int lo, int hi, double t) {
   if (hi == lo) return V[lo];
   int i = lo;
   while (i + 1 < hi && t > kt[i + 1]) ++i;
@@ -98,8 +97,8 @@ std::vector<double> knot_times(const Problem& p, const Run& run) {
 // (rad, rad/s, link by link) goes to sink(value) -> keep going. A run of one sample has one span
 // under a constant torque.
 template <class Sink>
-void window_residuals(const Problem& p, const Run& run, const std::vector<double>& kt, int i,
-                      int e, const std::vector<VecN>& V, ChainState& s, Sink&& sink) {
+void window_residuals(const Problem& p, const Run& run, const std::vector<double>& kt, int i, int e,
+                      const std::vector<VecN>& V, ChainState& s, Sink&& sink) {
   const int lo = std::max(0, i - 1);
   const std::size_t a = run.knots[i], b = std::max(run.knots[e], a + 1);
   VecN q = p.iv[a].q0, qd = p.iv[a].qd0;
@@ -111,8 +110,8 @@ void window_residuals(const Problem& p, const Run& run, const std::vector<double
     integrate_interval(h.setup, q, qd, TorqueRamp{M, (next - M) / p.dt}, s,
                        [&](int j, const VecN& qq, const VecN& vv, double) {
                          for (int l = 0; l < qq.size() && more; ++l)
-                           more = sink(qq[l] - h.q_ref[j - 1][l]) &&
-                                  sink(vv[l] - h.qd_ref[j - 1][l]);
+                           more =
+                               sink(qq[l] - h.q_ref[j - 1][l]) && sink(vv[l] - h.qd_ref[j - 1][l]);
                          if (j == h.setup.steps) q = qq, qd = vv;
                          return more;
                        });
@@ -171,7 +170,8 @@ struct Shape {
 
 Shape window_shape(const FitOptions& opt, double dt) {
   Shape sh;
-  sh.every = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(opt.knot_spacing_s / dt)));
+  sh.every =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(opt.knot_spacing_s / dt)));
   sh.knots = std::max(1, static_cast<int>(std::lround(opt.window_s / (sh.every * dt))));
   return sh;
 }
@@ -250,8 +250,7 @@ nlopt::algorithm nlopt_global(GlobalAlgorithm g) {
 }
 
 WindowSearch search_moments_in_windows(const Model& model, const GaitEvents& events,
-                                       const KinematicSource& kin,
-                                       const std::vector<double>& times,
+                                       const KinematicSource& kin, const std::vector<double>& times,
                                        const FitOptions& opt, const RunControl& control) {
   const Problem p = prepare_problem(model, events, kin, times, opt);
   const std::size_t count = times.size();
@@ -289,8 +288,7 @@ WindowSearch search_moments_in_windows(const Model& model, const GaitEvents& eve
 WindowIdentifiability window_identifiability(const Model& model, const GaitEvents& events,
                                              const KinematicSource& kin,
                                              const std::vector<double>& times,
-                                             const FitOptions& opt, std::size_t first,
-                                             int knots) {
+                                             const FitOptions& opt, std::size_t first, int knots) {
   const Problem p = prepare_problem(model, events, kin, times, opt);
   const Shape sh = window_shape(opt, p.dt);
   WindowIdentifiability w;

@@ -26,7 +26,7 @@ namespace og {
 nlopt::algorithm nlopt_global(GlobalAlgorithm g);
 
 struct WindowSearch {
-  std::vector<TorqueRamp> start;     // per sample: chain-order torques and their rate
+  std::vector<TorqueRamp> start;    // per sample: chain-order torques and their rate
   std::vector<const Chain*> chain;  // per sample: the chain they are on
   long evaluations = 0;
   bool converged = true;  // every window's search stopped on its tolerance, not its budget

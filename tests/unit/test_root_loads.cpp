@@ -19,12 +19,13 @@ std::function<MeasuredGrf(double)> plates(const api::ForcePlateSet& set) {
   return [&set](double t) {
     MeasuredGrf m;
     const auto& time = set.angles.time_s;
-    const auto k = static_cast<std::size_t>(
-        std::lower_bound(time.begin(), time.end(), t - 1e-12) - time.begin());
+    const auto k = static_cast<std::size_t>(std::lower_bound(time.begin(), time.end(), t - 1e-12) -
+                                            time.begin());
     for (int side = 0; side < 2; ++side)
       if (!set.fx_n[side].empty() && k < time.size() && !set.cop_rel_ankle_x_m[side].empty())
-        m[side] = plate_reading(Vec2(set.fx_n[side][k], set.fy_n[side][k]),
-                                Vec2(set.cop_rel_ankle_x_m[side][k], set.cop_rel_ankle_y_m[side][k]));
+        m[side] =
+            plate_reading(Vec2(set.fx_n[side][k], set.fy_n[side][k]),
+                          Vec2(set.cop_rel_ankle_x_m[side][k], set.cop_rel_ankle_y_m[side][k]));
     return m;
   };
 }
@@ -53,7 +54,8 @@ TEST(RootLoads, TheChainWithThePlateAndTheResidualIsTheBottomUpLeg) {
           if (chain.link_of(joint, s.root) < 0) continue;
           const int j = joint_index(joint, s.root);
           EXPECT_NEAR(clinical[j], s.moment_nm[j], 1e-6 * set.body.mass_kg)
-              << set.name << " t " << s.time_s << " joint " << j << " preset " << static_cast<int>(preset);
+              << set.name << " t " << s.time_s << " joint " << j << " preset "
+              << static_cast<int>(preset);
         }
         if (preset == Preset::kFoot7) {
           EXPECT_NEAR(M[0], 0.0, 1e-6 * set.body.mass_kg) << set.name << " t " << s.time_s;
