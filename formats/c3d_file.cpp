@@ -523,6 +523,11 @@ C3dFile read_c3d(std::string_view bytes, const std::string& field) {
              std::to_string(section.blocks) + " blocks the section's third byte declares; read " +
              "to their end");
   const DataLayout layout = data_layout(b, section, reached, f);
+  if (section.declared_end > layout.start)
+    warn(f, "c3d_parameter_blocks",
+         "the section's third byte declares " + std::to_string(section.blocks) +
+             " parameter blocks, past the data section's start at " + at(layout.start) +
+             "; the parameters were read to the data");
   read_labels(layout, f);
   read_frames(b, layout, analog_scaling(b, layout, f), f);
   for (Warning& w : f.warnings) w.field = field;

@@ -161,9 +161,9 @@ def c3d_cases(req, kin_mot, readable=None):
 
     nan = math.nan
     if readable is not None:
-        # A section declared longer than the blocks before the data: read to the data, silently,
-        # as ezc3d does (the records' own offsets end it; writers miscount it often).
-        readable["reads-255_parameter_blocks_declared"] = c3d(patched(512 + 2, "<B", 255))
+        readable["warns-c3d_parameter_blocks"] = c3d(patched(512 + 2, "<B", 255))  # 255 declared
+        # One frame's NaN marker is a one-frame gap: filled as the labs' software fills it.
+        readable["warns-marker_gaps_filled"] = c3d(patched(data_start + frame_bytes * 30 + 16 * 4, "<f", nan))
         readable["warns-c3d_frame_count"] = c3d(patched(8, "<H", 65535))  # header: 65535 frames
         readable["warns-c3d_analog_layout"] = c3d(patched(4, "<H", 65535))  # 65535 analog values
         readable["warns-c3d_data_start"] = c3d(patched(parameter_data("POINT:DATA_START"), "<h", 2))
@@ -189,7 +189,6 @@ def c3d_cases(req, kin_mot, readable=None):
         c3d(patched(parameter_data("FORCE_PLATFORM:CORNERS"), "<12f", *[0.0] * 12)),
         c3d(patched(parameter_data("FORCE_PLATFORM:USED"), "<h", 30)),
         c3d(patched(parameter_data("ANALOG:SCALE"), "<f", nan)),
-        c3d(patched(data_start + frame_bytes * 30 + 16 * 4, "<f", nan)),        # NaN marker
         c3d(patched(data_start + frame_bytes * 30 + 16 * 4 + 4, "<f", 1e30)),   # marker at 1e27 m
         c3d(patched(data_start + frame_bytes * 60 + 176 + 4 * 8, "<f", nan)),   # NaN in Fz2
         c3d(patched(data_start + frame_bytes * 60 + 176 + 4 * 8, "<f", 1e12)),  # 1e12 N in Fz2

@@ -233,7 +233,7 @@ function analyses(ref) {
 
 before(async () => {
   server = spawn(bin, ["serve", "--port", "0", "--threads", "2", "--max-evaluations", "5000000",
-                       "--max-body-bytes", "400000"], { stdio: ["ignore", "pipe", "ignore"] });
+                       "--max-body-bytes", "2000000"], { stdio: ["ignore", "pipe", "ignore"] });
   base = await new Promise((resolve, reject) => {
     let out = "";
     server.stdout.on("data", (d) => {
@@ -256,7 +256,7 @@ before(async () => {
   const short = sample("winter_gait.csv").split("\n").slice(0, 20).join("\n");
   await analyse("422 short csv", { subject, kinematics: { format: "csv", text: short } });
   await analyse("422 truncated c3d", { subject, kinematics: { format: "c3d", data_base64: c3d.slice(0, 4000) } });
-  await analyse("413", { subject, kinematics: { format: "csv", text: "x".repeat(450000) } });
+  await analyse("413", { subject, kinematics: { format: "csv", text: "x".repeat(2100000) } });
   await call("405", "PUT", "/api/v1/analyses", "/api/v1/analyses", {});
 
   // The exports, from arrays, files and plates, and their errors; the CSV by Accept.
