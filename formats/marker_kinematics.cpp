@@ -10,12 +10,42 @@ namespace {
 
 constexpr double kFlatWithinM = 0.015;
 
-// The path of the first of the landmark's names the file has; nullptr when none.
-const std::vector<Vec2>* find(const MarkerTrajectories& m, Landmark l, Side side) {
+// The first of the landmark's names the file has; nullptr when none.
+const std::string* found_name(const MarkerTrajectories& m, Landmark l, Side side) {
   for (const auto& name : marker_names(l, side))
-    if (const auto it = m.xy_m.find(name); it != m.xy_m.end()) return &it->second;
+    if (m.xy_m.contains(name)) return &name;
   return nullptr;
 }
+
+// Its path; nullptr when none.
+const std::vector<Vec2>* find(const MarkerTrajectories& m, Landmark l, Side side) {
+  const std::string* name = found_name(m, l, side);
+  return name ? &m.xy_m.at(*name) : nullptr;
+}
+
+// Whether the forefoot marker found is a toe marker (the foot's front end), not the 5th
+// metatarsal head: only then does heel -> forefoot measure the foot.
+bool forefoot_is_toe(const MarkerTrajectories& m, Side side) {
+  const std::string* name = found_name(m, Landmark::kForefoot, side);
+  return name && (name->find("oe") != std::string::npos || name->find("OE") != std::string::npos);
+}
+
+// One leg's landmarks as the joint centres the lengths are measured on (types.hpp).
+LegCentres leg_centres(const MarkerTrajectories& m, Side side) {
+  const auto path = [&](Landmark l) {
+    const std::vector<Vec2>* p = find(m, l, side);
+    return p ? *p : std::vector<Vec2>{};
+  };
+  LegCentres leg;
+  leg.hip = path(Landmark::kHip), leg.knee = path(Landmark::kKnee);
+  leg.ankle = path(Landmark::kAnkle), leg.heel = path(Landmark::kHeel);
+  if (forefoot_is_toe(m, side)) leg.toe = path(Landmark::kForefoot);
+  return leg;
+}
+
+constexpr const char* kLandmarkCentres =
+    "landmark markers (greater trochanter, lateral femoral epicondyle, lateral malleolus, heel, "
+    "toe)";
 
 std::string accepted(Landmark l, Side side) {
   std::string out;
@@ -116,6 +146,7 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
   k.format = AngleFormat::kSegmentAngles;
   k.recording = true;
   k.time_s = m.time_s;
+  k.joint_centres = JointCentres{{}, kLandmarkCentres};
   for (Side side : {Side::kRight, Side::kLeft}) {
     std::string missing;
     const Landmarks p = side_landmarks(m, side, missing);
@@ -129,6 +160,9 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
                          ErrorKind::kBadRequest);
     }
     leg_series(p, side, m.time_s.size(), out);
+    for (int l = 0; l < kLandmarkCount; ++l)
+      if (p[l]) k.landmark_markers.push_back(*found_name(m, static_cast<Landmark>(l), side));
+    k.joint_centres->legs[right ? 0 : 1] = leg_centres(m, side);
     out.sides.push_back(right ? "right" : "left");
   }
   if (k.hip_x_m.size() > 1 && k.hip_x_m.back() < k.hip_x_m.front())
@@ -137,6 +171,22 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
                        "+X of the file's frame",
                        ErrorKind::kUnprocessable);
   return out;
+}
+
+JointCentres static_trial_centres(const MarkerTrajectories& m,
+                                  const std::vector<std::string>& walking_markers,
+                                  const std::string& field) {
+  for (const auto& name : walking_markers)
+    if (!m.xy_m.contains(name))
+      throw RequestError("static_marker_mismatch", field,
+                         "the static trial has no marker '" + name +
+                             "', which the walking trial's landmarks use: both trials must carry "
+                             "the same marker set",
+                         ErrorKind::kUnprocessable);
+  JointCentres c{{}, kLandmarkCentres};
+  for (Side side : {Side::kRight, Side::kLeft})
+    c.legs[side == Side::kRight ? 0 : 1] = leg_centres(m, side);
+  return c;
 }
 
 }  // namespace og::api

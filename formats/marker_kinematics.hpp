@@ -21,4 +21,11 @@ struct MarkerKinematics {
 MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides = true,
                                          const std::string& field = "kinematics.text");
 
+// A static trial's landmarks (OpenSim's Scale tool measures on one): every marker the walking
+// trial's landmarks used (KinematicsInput::landmark_markers) must be in it, else a RequestError
+// ("static_marker_mismatch") on `field` naming the first one missing.
+JointCentres static_trial_centres(const MarkerTrajectories& m,
+                                  const std::vector<std::string>& walking_markers,
+                                  const std::string& field);
+
 }  // namespace og::api
