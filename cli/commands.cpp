@@ -14,6 +14,7 @@
 #include "analysis/pipeline.hpp"
 #include "analysis/summary.hpp"
 #include "api/request_json.hpp"
+#include "formats/base64.hpp"
 #include "api/response_json.hpp"
 #include "formats/csv_export.hpp"
 #include "formats/registry.hpp"
