@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
       const auto m = og::api::markers_from_c3d(f, field);
       axes = m.axes;
-      og::api::kinematics_from_markers(m.markers);
+      og::api::kinematics_from_landmarks(m.time_s, m.landmarks, true, field);
     } catch (const og::api::RequestError&) {
     }
     og::api::plates_in_lab(f, field);
