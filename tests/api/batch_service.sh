@@ -7,19 +7,6 @@
 source "$(dirname "$0")/common.sh" "$@"
 mode="${2:-memory}"
 
-free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
-start_replica() {  # start_replica NAME FLAGS...: sets URL_<NAME>
-  local name="$1" base=""; shift
-  "$bin" serve --port 0 "$@" > "$work/$name.out" 2> "$work/$name.err" &
-  pids+=("$!")
-  for _ in $(seq 100); do
-    base=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/.*|\1|p' "$work/$name.out")
-    [ -n "$base" ] && break
-    sleep 0.05
-  done
-  [ -n "$base" ] || bad "$name did not start: $(cat "$work/$name.err")"
-  printf -v "URL_$name" '%s' "$base"
-}
 post_file() {  # post_file URL FILE -> $status, $work/body, Location in $location
   status=$(curl -s -o "$work/body" -D "$work/headers" -w '%{http_code}' -X POST \
     -H 'Content-Type: application/json' --data-binary "@$2" "$1")
@@ -47,14 +34,7 @@ PY
 total=$((n + 2))
 
 if [ "$mode" = redis ]; then
-  for tool in redis-server redis-cli; do
-    command -v "$tool" > /dev/null || { echo "FAIL: $tool is missing (tools/test.sh installs it)"; exit 1; }
-  done
-  redis_port=$(free_port)
-  redis-server --port "$redis_port" --bind 127.0.0.1 --save '' --appendonly no --dir "$work" \
-    > "$work/redis.log" 2>&1 &
-  pids+=("$!")
-  for _ in $(seq 100); do redis-cli -p "$redis_port" PING 2> /dev/null | grep -q PONG && break; sleep 0.05; done
+  start_redis
   store=(--job-store "redis://127.0.0.1:$redis_port/4")
   start_replica a --threads 1 --max-body-bytes 8000000 "${store[@]}"
   start_replica b --threads 1 --max-body-bytes 8000000 "${store[@]}"

@@ -39,3 +39,35 @@ watch_job() {
     sleep 0.05
   done
 }
+
+free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+
+# start_redis: a throwaway redis-server on a free loopback port, no persistence; sets $redis_port.
+start_redis() {
+  for tool in redis-server redis-cli; do
+    command -v "$tool" > /dev/null || { echo "FAIL: $tool is missing (tools/test.sh installs it)"; exit 1; }
+  done
+  redis_port=$(free_port)
+  redis-server --port "$redis_port" --bind 127.0.0.1 --save '' --appendonly no --dir "$work" \
+    > "$work/redis.log" 2>&1 &
+  redis_pid=$!
+  pids+=("$redis_pid")
+  for _ in $(seq 100); do redis-cli -p "$redis_port" PING 2> /dev/null | grep -q PONG && break; sleep 0.05; done
+}
+
+# start_replica NAME SERVE_FLAGS...: starts `orthogait serve --port 0 FLAGS` and waits for its
+# address; sets URL_<NAME> and PID_<NAME>.
+start_replica() {
+  local name="$1" base=""; shift
+  "$bin" serve --port 0 "$@" > "$work/$name.out" 2> "$work/$name.err" &
+  local pid=$!
+  pids+=("$pid")
+  for _ in $(seq 100); do
+    base=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/.*|\1|p' "$work/$name.out")
+    [ -n "$base" ] && break
+    sleep 0.05
+  done
+  [ -n "$base" ] || bad "$name did not start: $(cat "$work/$name.err")"
+  printf -v "URL_$name" '%s' "$base"
+  printf -v "PID_$name" '%s' "$pid"
+}

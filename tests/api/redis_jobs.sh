@@ -6,37 +6,17 @@
 # Usage: tests/api/redis_jobs.sh [path/to/orthogait]
 source "$(dirname "$0")/common.sh" "$@"
 
-for tool in redis-server redis-cli jq curl python3; do
+for tool in jq curl python3; do
   command -v "$tool" > /dev/null || { echo "FAIL: $tool is missing (tools/test.sh installs it)"; exit 1; }
 done
 
-free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
-redis_port=$(free_port)
-redis-server --port "$redis_port" --bind 127.0.0.1 --save '' --appendonly no \
-  --dir "$work" > "$work/redis.log" 2>&1 &
-redis_pid=$!
-pids+=("$redis_pid")
+start_redis
 rcli() { redis-cli -p "$redis_port" -n 3 "$@"; }
-for _ in $(seq 100); do rcli PING 2> /dev/null | grep -q PONG && break; sleep 0.05; done
 check "redis-server started" bash -c "redis-cli -p $redis_port PING | grep -q PONG"
 
 store="redis://127.0.0.1:$redis_port/3"
-# start_replica NAME: sets URL_<NAME> and PID_<NAME>. A 2 s lease keeps the test short.
-start_replica() {
-  local name="$1" base=""
-  "$bin" serve --port 0 --threads 1 --job-store "$store" --job-lease-s 2 --job-ttl-s 30 --max-evaluations 5000000 \
-    > "$work/$name.out" 2> "$work/$name.err" &
-  local pid=$!
-  pids+=("$pid")
-  for _ in $(seq 100); do
-    base=$(sed -n 's|.*listening on \(http://[0-9.]*:[0-9]*\)/.*|\1|p' "$work/$name.out")
-    [ -n "$base" ] && break
-    sleep 0.05
-  done
-  [ -n "$base" ] || bad "$name did not start: $(cat "$work/$name.err")"
-  printf -v "URL_$name" '%s' "$base"
-  printf -v "PID_$name" '%s' "$pid"
-}
+# A 2 s lease keeps the test short.
+replica_flags=(--threads 1 --job-store "$store" --job-lease-s 2 --job-ttl-s 30 --max-evaluations 5000000)
 submit() {  # submit BASE BODY -> job id in $job
   job=$(curl -s -X POST -H 'Content-Type: application/json' --data-binary "$2" "$1/api/v1/jobs" | jq -r .id)
 }
@@ -52,8 +32,8 @@ wait_status() {
   return 1
 }
 
-start_replica a
-start_replica b
+start_replica a "${replica_flags[@]}"
+start_replica b "${replica_flags[@]}"
 get "$URL_a/readyz"; check "replica a ready" [ "$status" = 200 ]
 get "$URL_b/readyz"; check "replica b ready" [ "$status" = 200 ]
 
@@ -105,7 +85,7 @@ check "with the reason (after $took s)" body_has '.error.code == "worker_lost" a
 check "failed within 3 lease periods ($took s)" awk "BEGIN { exit !($took < 6) }"
 
 # --- the worker killed mid-job, nobody polls: b's sweep fails it ------------------------------------
-start_replica c
+start_replica c "${replica_flags[@]}"
 submit "$URL_c" "$long"
 for _ in $(seq 200); do [ "$(rcli HGET "orthogait:job:$job" status)" = running ] && break; sleep 0.05; done
 kill -9 "$PID_c"; wait "$PID_c" 2> /dev/null
