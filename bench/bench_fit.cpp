@@ -119,6 +119,11 @@ int main(int argc, char** argv) {
   for (const auto& preset : {Preset::kFoot7, Preset::kPaper6}) {
     const Model model = make_model(g.body, preset);
     const auto id = inverse_dynamics(model, g.kin, g.times, {});
+    // The reference answer: local from inverse dynamics (the default fit), one thread.
+    FitOptions ref_opt;
+    ref_opt.support = &id;
+    const FitResult ref =
+        fit_moments(model, g.d.events, [&](double t) { return g.kin.at(t); }, g.times, ref_opt, {});
     for (const auto& c : cases) {
       for (int threads : {1, 2}) {
         RunControl control;
@@ -138,8 +143,13 @@ int main(int argc, char** argv) {
         }
         std::sort(ms.begin(), ms.end());
         const FitResult& r = by_seed.front();
-        double sq = 0, spread = 0;
+        double sq = 0, spread = 0, worst_vs_local = 0;
         int n = 0;
+        for (std::size_t k = 0; k < g.times.size(); ++k)
+          for (int j = 0; j < kJointCount; ++j)
+            worst_vs_local =
+                std::max(worst_vs_local,
+                         std::abs(r.samples[k].moment_nm[j] - ref.samples[k].moment_nm[j]) / 65.0);
         for (std::size_t k = 0; k < g.times.size(); ++k) {
           if (!g.single_support(k)) continue;
           for (int j = 0; j < kJointCount; ++j) {
@@ -166,6 +176,7 @@ int main(int argc, char** argv) {
                        {"rms_velocity_deg_s", r.rms_velocity_deg_s},
                        {"single_support_moment_rms_vs_id_nm_per_kg", std::sqrt(sq / n)},
                        {"seed_spread_max_nm_per_kg", spread},
+                       {"worst_vs_local_from_id_nm_per_kg", worst_vs_local},
                        {"max_constraint_drift_m", r.max_constraint_drift_m}});
         std::cerr << out.back().dump() << "\n";
       }

@@ -307,7 +307,9 @@ IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_
         opt.local == LocalAlgorithm::kSlsqp ? nlopt::LD_SLSQP : nlopt::LN_BOBYQA;
     return run_stage(local, o, x, lo, hi, stage_budget, opt, false);
   };
-  constexpr double kLocalBox = 100.0;  // rad/s^2 around the start
+  // A trust box around the start, wide enough that a start knowing nothing (zero_start) still
+  // reaches the interval's one minimum (docs/fit_windows.md §4); 100 rad/s^2 stopped it short.
+  constexpr double kLocalBox = 1000.0;  // rad/s^2
   switch (opt.method) {
     case FitMethod::kNone:
       break;
