@@ -503,7 +503,7 @@ FitResult fit_moments(const Model& model, const GaitEvents& events, const Kinema
                       intervals, results);
   FitResult r = check_tracking(kin, times, intervals, results);
   r.evaluations += search.evaluations;
-  if (opt.method == FitMethod::kGa) r.converged = search.converged;
+  if (searched && opt.method == FitMethod::kGa) r.converged = search.converged;
   r.wall_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return r;

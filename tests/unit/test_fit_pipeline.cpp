@@ -95,6 +95,8 @@ TEST(FitPipeline, GaTracksWithinOneDegreeButSaysItsMomentsAreNotIdentified) {
   const json r = run(request({{"method", "ga"}, {"max_evaluations", 30000}}));
   EXPECT_LE(r["kinematics"]["tracking"]["rms_angle_deg"].get<double>(), 1.0);
   EXPECT_TRUE(warns(r, "fitted_moments_not_identified"));
+  // Every interval's search stops on its budget, not its tolerance, and the fit says so.
+  EXPECT_FALSE(r["fit"]["converged"].get<bool>());
   EXPECT_FALSE(warns(run(request(json::object())), "fitted_moments_not_identified"));
 }
 
