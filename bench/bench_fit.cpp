@@ -24,6 +24,7 @@ struct Case {
   std::string name;
   FitOptions opt;
   int seeds = 1;
+  bool serial = false;  // the window search runs on one thread: timed once per seed, one thread
 };
 
 struct Gait {
@@ -109,11 +110,22 @@ int main(int argc, char** argv) {
                            std::pair{"ga_esch", GlobalAlgorithm::kEsch},
                            std::pair{"ga_isres", GlobalAlgorithm::kIsres}})
     add(name, FitMethod::kGa, 5, [alg](FitOptions& o) { o.global = alg; });
+  const std::size_t first_window_case = cases.size();
   add("ga_windows_esch", FitMethod::kGa, 5, [](FitOptions& o) { o.search_in_windows = true; });
+  // Windows of 0.2 s, the length from which the tracking determines the kept knot (windows()).
+  for (auto [name, alg] : {std::pair{"ga_windows_0.2s_crs2_lm", GlobalAlgorithm::kCrs2Lm},
+                           std::pair{"ga_windows_0.2s_esch", GlobalAlgorithm::kEsch},
+                           std::pair{"ga_windows_0.2s_isres", GlobalAlgorithm::kIsres}})
+    add(name, FitMethod::kGa, 5, [alg](FitOptions& o) {
+      o.search_in_windows = true;
+      o.window_s = 0.2;
+      o.global = alg;
+    });
   add("hybrid_windows_zero_start", FitMethod::kHybrid, 1, [](FitOptions& o) {
     o.search_in_windows = true;
     o.zero_start = true;
   });
+  for (std::size_t i = first_window_case; i < cases.size(); ++i) cases[i].serial = true;
 
   nlohmann::json out = nlohmann::json::array();
   for (const auto& preset : {Preset::kFoot7, Preset::kPaper6}) {
@@ -126,6 +138,7 @@ int main(int argc, char** argv) {
         fit_moments(model, g.d.events, [&](double t) { return g.kin.at(t); }, g.times, ref_opt, {});
     for (const auto& c : cases) {
       for (int threads : {1, 2}) {
+        if (threads == 2 && c.serial) continue;
         RunControl control;
         control.threads = threads;
         std::vector<double> ms;
@@ -134,7 +147,7 @@ int main(int argc, char** argv) {
           FitOptions o = c.opt;
           o.seed = static_cast<unsigned>(seed);
           o.support = &id;
-          for (int i = 0; i < (seed == 1 ? runs : 1); ++i) {
+          for (int i = 0; i < (seed == 1 && !c.serial ? runs : 1); ++i) {
             FitResult r = fit_moments(
                 model, g.d.events, [&](double t) { return g.kin.at(t); }, g.times, o, control);
             ms.push_back(r.wall_time_ms);

@@ -21,10 +21,10 @@ tables=$(jq -r '
   "| analysis step | median ms | p95 ms |", "|---|---|---|",
   (.analysis.results | to_entries[] | "| \(.key) | \(.value.median_ms | r(100)) | \(.value.p95_ms | r(100)) |"),
   "",
-  "| model | method | median ms, 1 thread (min-max) | 2 threads | speed-up | evaluations | converged | tracking deg | tracking deg/s | single-support moments vs ID, N m/kg |",
-  "|---|---|---|---|---|---|---|---|---|---|",
+  "| model | method | median ms, 1 thread (min-max) | 2 threads | speed-up | evaluations | converged | tracking deg | tracking deg/s | single-support moments vs ID, N m/kg | seed spread, largest, N m/kg | worst vs local from ID, N m/kg |",
+  "|---|---|---|---|---|---|---|---|---|---|---|---|",
   (.fit.results | group_by([.model, .method])[] | (map(select(.threads == 1))[0]) as $a | (map(select(.threads == 2))[0]) as $b |
-   "| \($a.model) | \($a.method) | \($a.median_ms | r(10)) (\($a.min_ms | r(10))-\($a.max_ms | r(10))) | \($b.median_ms | r(10)) | \($a.median_ms / $b.median_ms | r(100)) | \($a.evaluations) | \($a.converged) | \($a.rms_angle_deg | r(10000)) | \($a.rms_velocity_deg_s | r(1000)) | \($a.single_support_moment_rms_vs_id_nm_per_kg | r(10000)) |"),
+   "| \($a.model) | \($a.method) | \($a.median_ms | r(10)) (\($a.min_ms | r(10))-\($a.max_ms | r(10))) | \(if $b then $b.median_ms | r(10) else "(one thread)" end) | \(if $b then $a.median_ms / $b.median_ms | r(100) else "" end) | \($a.evaluations) | \($a.converged) | \($a.rms_angle_deg | r(10000)) | \($a.rms_velocity_deg_s | r(1000)) | \($a.single_support_moment_rms_vs_id_nm_per_kg | r(10000)) | \(if $a.seeds > 1 then $a.seed_spread_max_nm_per_kg | r(1000) else "" end) | \($a.worst_vs_local_from_id_nm_per_kg // "" | if type == "number" then r(10000) else . end) |"),
   "",
   "| HTTP (wrk, \(.http.duration_s) s) | requests/s | p50 | p90 | p99 | non-2xx | socket errors |", "|---|---|---|---|---|---|---|",
   (.http | [["1 compute thread", .one_thread], ["2 compute threads", .two_threads]][] |
