@@ -202,7 +202,8 @@ Stride recorded_stride(const KinematicsInput& k, const SegmentAngles& recorded, 
                              std::to_string(ev[0].heel_strike_s.size()) + " right and " +
                              std::to_string(ev[1].heel_strike_s.size()) +
                              " left heel strikes. Give 'kinematics.events' to name the stride; "
-                             "a file of one stride can use a percent_gait_cycle column",
+                             "a file of one stride can use a percent_gait_cycle column" +
+                             frames_left_out_note(k),
                          ErrorKind::kUnprocessable);
     if (index >= static_cast<int>(strides.size()))
       throw RequestError("no_complete_stride", "kinematics.stride_index",
@@ -672,6 +673,12 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   finish_report(r);
   require_finite(r);
   return r;
+}
+
+std::string frames_left_out_note(const KinematicsInput& k) {
+  for (const Warning& w : k.warnings)
+    if (w.code == "frames_left_out") return ". " + w.message;
+  return "";
 }
 
 }  // namespace og::api

@@ -7,4 +7,9 @@ namespace og::api {
 
 AnalysisResult analyze(const AnalysisRequest& request, const AnalysisControl& control = {});
 
+// Why a recording may be shorter than its file: the reader's frames_left_out warning (a gap on a
+// landmark cut it), as a sentence to end an error about a stride it does not hold; empty when
+// every frame was kept.
+std::string frames_left_out_note(const KinematicsInput& k);
+
 }  // namespace og::api

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "analysis/names.hpp"
+#include "analysis/pipeline.hpp"
 #include "core/anthropometry.hpp"
 #include "core/model.hpp"
 #include "core/moment_fit.hpp"
@@ -133,14 +134,16 @@ GaitEvents recording_events(GaitEvents e, const KinematicsInput& k) {
   const std::string span = " (" + json(first).dump() + " to " + json(last).dump() + " s)";
   if (e.heel_strike_r_s < first || e.heel_strike_r_s >= last)
     fail("kinematics.events.heel_strike_r_s",
-         "'kinematics.events.heel_strike_r_s' is outside the recording" + span);
+         "'kinematics.events.heel_strike_r_s' is outside the recording" + span +
+             frames_left_out_note(k));
   if (e.stride_time_s == 0)
     fail("kinematics.events.stride_time_s",
          "'kinematics.events.stride_time_s' (to the next right heel strike) is required with "
          "events in a recording",
          "missing_field");
   if (e.heel_strike_r_s + e.stride_time_s > last + 1e-6)
-    fail("kinematics.events.stride_time_s", "the stride ends after the recording" + span);
+    fail("kinematics.events.stride_time_s",
+         "the stride ends after the recording" + span + frames_left_out_note(k));
   check_event_order(e);
   return e;
 }

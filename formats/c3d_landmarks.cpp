@@ -73,35 +73,52 @@ bool frame_complete(const Landmarks3& p, std::size_t i) {
   return true;
 }
 
-// The frames from the first to the last at which every landmark is known.
+// The longest run of consecutive frames at which every landmark is known: a long gap on a
+// landmark outside that run costs the frames on its far side, not the whole trial.
 std::pair<std::size_t, std::size_t> kept_span(const Landmarks3& p, std::size_t frames) {
-  std::size_t a = 0, b = frames;
-  while (a < frames && !frame_complete(p, a)) ++a;
-  while (b > a && !frame_complete(p, b - 1)) --b;
-  return {a, b};
+  std::size_t best_a = 0, best_b = 0;
+  for (std::size_t a = 0; a < frames;) {
+    if (!frame_complete(p, a)) {
+      ++a;
+      continue;
+    }
+    std::size_t b = a;
+    while (b < frames && frame_complete(p, b)) ++b;
+    if (b - a > best_b - best_a) best_a = a, best_b = b;
+    a = b;
+  }
+  return {best_a, best_b};
 }
 
-// A landmark unknown inside the span: the error names the file's point and its gap.
-[[noreturn]] void refuse_inner_gap(const C3dFile& f, C3dPoints& points, const Landmarks3& p,
-                                   const MarkerSetReport& report, std::size_t a, std::size_t b,
-                                   const std::string& field) {
-  for (std::size_t i = a; i < b; ++i) {
+// The unfilled gap that leaves a landmark unknown at frame i, as a message names it; empty when
+// the frame's landmark could not be placed for another reason.
+std::string gap_at(const C3dFile& f, C3dPoints& points, const MarkerSetReport& report,
+                   std::size_t i) {
+  for (const auto& src : report.landmarks)
+    for (const std::string& name : src.points)
+      for (const MarkerGap& g :
+           points.gaps().count(name) ? points.gaps().at(name) : std::vector<MarkerGap>{})
+        if (!g.filled && g.first <= i && i < g.first + g.frames)
+          return "marker '" + points.label(name) + "' (point " +
+                 std::to_string(points.point_index(name) + 1) + ") at frame " +
+                 std::to_string(f.first_frame + static_cast<long>(g.first)) +
+                 " has no position (a gap of " + std::to_string(g.frames) + " frames; gaps up to " +
+                 std::to_string(kMaxFilledGapFrames) + " frames are filled)";
+  return "";
+}
+
+// Too few complete frames: the error names the file's point and its gap.
+[[noreturn]] void refuse_gap(const C3dFile& f, C3dPoints& points, const Landmarks3& p,
+                             const MarkerSetReport& report, const std::string& field) {
+  for (std::size_t i = 0; i < f.frames; ++i) {
     if (frame_complete(p, i)) continue;
-    for (const auto& src : report.landmarks)
-      for (const std::string& name : src.points)
-        for (const MarkerGap& g :
-             points.gaps().count(name) ? points.gaps().at(name) : std::vector<MarkerGap>{})
-          if (!g.filled && g.first <= i && i < g.first + g.frames)
-            fail(field, "marker '" + points.label(name) + "' (point " +
-                            std::to_string(points.point_index(name) + 1) + ") at frame " +
-                            std::to_string(f.first_frame + static_cast<long>(i)) +
-                            " has no position (a gap of " + std::to_string(g.frames) +
-                            " frames; gaps up to " + std::to_string(kMaxFilledGapFrames) +
-                            " frames are filled): fill it first");
-    fail(field, "frame " + std::to_string(f.first_frame + static_cast<long>(i)) +
-                    ": a landmark could not be placed (its markers in line)");
+    const std::string gap = gap_at(f, points, report, i);
+    if (!gap.empty()) fail(field, gap + ": fill it first");
   }
-  fail(field, "a landmark is missing");  // unreachable: the caller found a gap
+  fail(field,
+       "fewer than " + std::to_string(kMinFrames) +
+           " frames in which every landmark's markers are present",
+       "too_few_samples");
 }
 
 Eigen::Vector3d mean_offset(const Path3& from, const Path3& to, std::size_t a, std::size_t b) {
@@ -117,17 +134,28 @@ std::pair<int, double> dominant(const Eigen::Vector3d& v, std::initializer_list<
   return {best, v[best] < 0 ? -1.0 : 1.0};
 }
 
-// Up: the lab axis along which the hip lies above the heel; forward: the other along which the
-// forefoot lies ahead of the heel (both averaged over the kept frames).
+// The foot's rear landmark on one side: the heel, or without a heel marker the ankle (a Helen
+// Hayes dynamic trial).
+Landmark rear_of(const std::array<Path3, kLandmarkCount>& side) {
+  return side[static_cast<int>(Landmark::kHeel)].empty() ? Landmark::kAnkle : Landmark::kHeel;
+}
+
+// Up: the lab axis along which the hip lies above the heel (or ankle); forward: the other along
+// which the forefoot lies ahead of it (both averaged over the kept frames).
 LabAxes find_axes(const Landmarks3& p, std::size_t a, std::size_t b, const std::string& field) {
-  const auto& side = p[0][static_cast<int>(Landmark::kHeel)].empty() ? p[1] : p[0];
-  for (Landmark l : {Landmark::kHip, Landmark::kHeel, Landmark::kForefoot})
+  const auto has = [&](int k, Landmark l) { return !p[k][static_cast<int>(l)].empty(); };
+  const int k =
+      has(0, Landmark::kHeel) || (!has(1, Landmark::kHeel) && has(0, Landmark::kAnkle)) ? 0 : 1;
+  const auto& side = p[k];
+  const Landmark rear = rear_of(side);
+  for (Landmark l : {Landmark::kHip, rear, Landmark::kForefoot})
     if (side[static_cast<int>(l)].empty())
       fail(field,
            std::string("no marker for the ") + landmark_name(l) +
-               " (the lab's up and forward axes are found from the hip, heel and forefoot)",
+               " (the lab's up and forward axes are found from the hip, the heel or ankle, and "
+               "the forefoot)",
            "missing_column");
-  const auto& heel = side[static_cast<int>(Landmark::kHeel)];
+  const auto& heel = side[static_cast<int>(rear)];
   const Eigen::Vector3d up = mean_offset(heel, side[static_cast<int>(Landmark::kHip)], a, b);
   LabAxes axes;
   std::tie(axes.up, axes.up_sign) = dominant(up, {0, 1, 2});
@@ -170,9 +198,10 @@ std::string frames_text(long first, long last) {
                        : "frames " + std::to_string(first) + "-" + std::to_string(last);
 }
 
-// One warning for every gap filled within the kept frames, one for the frames left out.
-void gap_warnings(const C3dFile& f, const C3dPoints& points, std::size_t a, std::size_t b,
-                  const std::string& field, std::vector<Warning>& out) {
+// One warning for every gap filled within the kept frames, one for the frames left out (naming
+// the gap that bounds them where one does).
+void gap_warnings(const C3dFile& f, C3dPoints& points, const MarkerSetReport& report, std::size_t a,
+                  std::size_t b, const std::string& field, std::vector<Warning>& out) {
   std::string filled;
   for (const auto& [name, gaps] : points.gaps())
     for (const MarkerGap& g : gaps)
@@ -188,15 +217,20 @@ void gap_warnings(const C3dFile& f, const C3dPoints& points, std::size_t a, std:
                        "(as the labs' spline fill): " +
                        filled,
                    field});
-  if (a > 0 || b < f.frames)
+  if (a > 0 || b < f.frames) {
+    const std::string before = a > 0 ? gap_at(f, points, report, a - 1) : "";
+    const std::string after = b < f.frames ? gap_at(f, points, report, b) : "";
+    const std::string why = before + (before.empty() || after.empty() ? "" : "; ") + after;
     out.push_back({"frames_left_out",
                    "C3D file: only " +
                        frames_text(f.first_frame + static_cast<long>(a),
                                    f.first_frame + static_cast<long>(b) - 1) +
                        " of " +
                        frames_text(f.first_frame, f.first_frame + static_cast<long>(f.frames) - 1) +
-                       " are analysed: a landmark's markers are missing before or after them",
+                       " are analysed: a landmark's markers are missing before or after them" +
+                       (why.empty() ? "" : " (" + why + ")"),
                    field});
+  }
 }
 
 }  // namespace
@@ -258,15 +292,7 @@ C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field) {
   std::optional<ClinicalLandmarks> clinical;
   Landmarks3 p3 = landmarks_3d(f, points, out.marker_set, clinical);
   const auto [a, b] = kept_span(p3, f.frames);
-  if (b - a < kMinFrames) {
-    if (b > a) refuse_inner_gap(f, points, p3, out.marker_set, a, b, field);
-    fail(field,
-         "fewer than " + std::to_string(kMinFrames) +
-             " frames in which every landmark's markers are present",
-         "too_few_samples");
-  }
-  for (std::size_t i = a; i < b; ++i)
-    if (!frame_complete(p3, i)) refuse_inner_gap(f, points, p3, out.marker_set, a, b, field);
+  if (b - a < kMinFrames) refuse_gap(f, points, p3, out.marker_set, field);
   out.axes = find_axes(p3, a, b, field);
   if (clinical && clinical->trunk_from_pelvis)
     p3[0][static_cast<int>(Landmark::kTrunkTop)] =
@@ -283,7 +309,7 @@ C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field) {
       }
     }
   record_centres(p3, out.axes, a, b, out);
-  gap_warnings(f, points, a, b, field, out.warnings);
+  gap_warnings(f, points, out.marker_set, a, b, field, out.warnings);
   out.ignored_labels = points.unread_labels();
   if (const C3dParameter* p = f.parameter("PROCESSING:BODYMASS");
       p && !p->numbers.empty() && p->numbers[0] > 0)

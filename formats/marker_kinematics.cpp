@@ -105,16 +105,31 @@ LegCentres leg_centres(const Landmarks& p, const std::vector<std::string>& foref
 
 // The required landmarks missing from one side's paths (null where absent), as a message lists
 // them.
+// A missing heel is not missing: the foot's line then runs from the ankle (foot_rear).
 std::string missing_landmarks(const Landmarks& p, Side side) {
   std::string missing;
   for (int l = 0; l < kLandmarkCount; ++l) {
     const auto landmark = static_cast<Landmark>(l);
+    if (landmark == Landmark::kHeel && p[static_cast<int>(Landmark::kAnkle)]) continue;
     if (!p[l] && !landmark_optional(landmark, side))
       missing += std::string(missing.empty() ? "" : "; ") + landmark_name(landmark) + " (" +
                  accepted(landmark, side) + ")";
   }
   return missing;
 }
+
+// The foot line's rear end: the heel marker, or without one the ankle, as Plug-in Gait's foot runs
+// from the ankle centre to TOE (Helen Hayes dynamic trials often carry no heel marker). Either
+// line is zeroed where the foot is flattest, so only the angle's offset differs, and that is
+// removed by the zero.
+const std::vector<Vec2>& foot_rear(const Landmarks& p) {
+  const auto* heel = p[static_cast<int>(Landmark::kHeel)];
+  return heel ? *heel : *p[static_cast<int>(Landmark::kAnkle)];
+}
+
+constexpr const char* kNoHeelNote =
+    "marker set: no heel marker; the foot's angle is the ankle -> forefoot line's, zeroed where "
+    "the foot is flattest, and the foot's heel comes from the height";
 
 // One leg's segment angles, marker lengths and hip path (and, on the right, the trunk's angle).
 void leg_series(const Landmarks& p, Side side, std::size_t n, MarkerKinematics& out) {
@@ -125,7 +140,7 @@ void leg_series(const Landmarks& p, Side side, std::size_t n, MarkerKinematics& 
   const auto& ankle = *p[static_cast<int>(Landmark::kAnkle)];
   const auto& shank_top =
       p[static_cast<int>(Landmark::kShankTop)] ? *p[static_cast<int>(Landmark::kShankTop)] : knee;
-  const auto& heel = *p[static_cast<int>(Landmark::kHeel)];
+  const auto& heel = foot_rear(p);
   const auto& fore = *p[static_cast<int>(Landmark::kForefoot)];
   const std::string s = right ? "_r" : "_l";
   auto& thigh = k.angles_deg["thigh" + s];
@@ -175,6 +190,10 @@ MarkerKinematics from_landmarks(const std::vector<double>& time_s,
                          ErrorKind::kBadRequest);
     }
     leg_series(p, side, time_s.size(), out);
+    if (!p[static_cast<int>(Landmark::kHeel)])
+      k.warnings.push_back({"no_heel_marker",
+                            std::string(kNoHeelNote) + " (" + (right ? "right" : "left") + ")",
+                            field});
     const auto& names = points[static_cast<int>(side)];
     for (int l = 0; l < kLandmarkCount; ++l)
       if (p[l])

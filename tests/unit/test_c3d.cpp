@@ -271,7 +271,26 @@ TEST(C3d, BadFilesAreRefusedNamingWhatIsWrong) {
   p = {good};
   for (int frame = 30; frame < 30 + 11; ++frame)  // RHEE's x in frames 31-41: 11, one too many
     p.put_nan(p.data_start() + 224 * frame + 16 * 4);
-  expect(refused(p.bytes), "marker 'RHEE' (point 5) at frame 31 has no position (a gap of 11");
+  {  // The frames after the gap still hold the stride: analysed, the frames before it left out.
+    const auto cut = og::test::analysed(c3d_request(p.bytes));
+    const auto w = std::find_if(cut.warnings.begin(), cut.warnings.end(),
+                                [](const auto& w) { return w.code == "frames_left_out"; });
+    ASSERT_NE(w, cut.warnings.end());
+    EXPECT_NE(w->message.find("frames 42-139 of frames 1-139"), std::string::npos) << w->message;
+    EXPECT_NE(w->message.find("marker 'RHEE' (point 5) at frame 31 has no position (a gap of 11"),
+              std::string::npos)
+        << w->message;
+  }
+  for (int frame = 90; frame < 90 + 11; ++frame)  // and 91-101: the stride asked for is cut
+    p.put_nan(p.data_start() + 224 * frame + 16 * 4);
+  {  // refused on the stride's field, the gap that cut it named
+    const auto e = refused(p.bytes);
+    EXPECT_EQ(e.field, "kinematics.events.stride_time_s");
+    EXPECT_NE(std::string(e.what()).find("frames 42-90 of frames 1-139"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("at frame 91 has no position (a gap of 11"),
+              std::string::npos)
+        << e.what();
+  }
   // Ten frames are filled, and said so.
   p = {good};
   for (int frame = 30; frame < 30 + 10; ++frame) p.put_nan(p.data_start() + 224 * frame + 16 * 4);

@@ -193,6 +193,36 @@ TEST(ClinicalC3d, TheLabsRotatedFlexionAxesAreMeasuredAndSaid) {
   EXPECT_TRUE(said);
 }
 
+// Helen Hayes dynamic trials often carry no heel marker (Plug-in Gait uses it only in the static
+// trial). The same real trial with its RHEE and LHEE renamed away: the foot's line then runs from
+// the ankle centre to TOE, zeroed where the foot is flattest, and bottom-up from the plates the
+// moments still agree with the lab's own about as well as with the heels.
+TEST(ClinicalC3d, ATrialWithoutHeelMarkersIsAnalysedFromTheAnkleToToeLine) {
+  std::string bytes = real_trial("btk_pig_motion3_ff.c3d");
+  for (const std::string name : {"RHEE", "LHEE"})
+    for (std::size_t at = bytes.find(name); at != std::string::npos; at = bytes.find(name, at))
+      bytes[at + 3] = 'X';
+  json req = trial_request(bytes);
+  req["grf"] = {{"format", "c3d"}};
+  req["kinematics"]["stride_index"] = 1;  // both feet on plates
+  const auto no_heel = og::test::analysed(req);
+  req["kinematics"]["data_base64"] = og::test::base64(real_trial("btk_pig_motion3_ff.c3d"));
+  const auto heel = og::test::analysed(req);
+  int said = 0;
+  for (const auto& w : no_heel.warnings) said += w.code == "no_heel_marker";
+  EXPECT_EQ(said, 2);
+  ASSERT_TRUE(no_heel.lab_reference && heel.lab_reference);
+  for (const char* j : {"ankle_r", "knee_r", "hip_r", "ankle_l", "knee_l", "hip_l"}) {
+    const double a = no_heel.lab_reference->rms_difference_nm_per_kg.at(j);
+    const double b = heel.lab_reference->rms_difference_nm_per_kg.at(j);
+    const double angle = no_heel.lab_reference->angle_rms_difference_deg.at(j);
+    std::printf("%s vs Plug-in Gait: no heel %.3f, heel %.3f N m/kg RMS; angle %.2f deg\n", j, a, b,
+                angle);
+    EXPECT_LT(a, b + 0.01) << j;
+    EXPECT_LT(angle, 2.5) << j;  // measured 0.15-1.50: Plug-in Gait's foot is that line too
+  }
+}
+
 }  // namespace
 
 // The subject's own lengths on a real Plug-in Gait trial (issue 30): the file's joint centres
