@@ -30,6 +30,15 @@ tables=$(jq -r '
   (.http | [["1 compute thread", .one_thread], ["2 compute threads", .two_threads]][] |
    "| \(.[0]) | \(.[1].requests_per_s) | \(.[1].latency_p50) | \(.[1].latency_p90) | \(.[1].latency_p99) | \(.[1].non_2xx) | \(if .[1].socket_errors == "" then "none" else .[1].socket_errors end) |"),
   "",
-  "HTTP speed-up on 2 cores: \(.http.speed_up | r(100))x. Made with `\(.command)` (report: bench/report.json), load average \(.machine.load_average_1min.before) before and \(.machine.load_average_1min.after) after."' "$report")
+  "HTTP speed-up on 2 cores: \(.http.speed_up | r(100))x. Made with `\(.command)` (report: bench/report.json), load average \(.machine.load_average_1min.before) before and \(.machine.load_average_1min.after) after." + (if .fit.load_average_1min then " The fit rows were rerun on their own (`\(.fit.command)`), load average \(.fit.load_average_1min.before) before and \(.fit.load_average_1min.after) after, on 2 cores shared with other builds: their times are 3-5x the unloaded ones." else "" end)' "$report")
 printf '%s\n' "$tables"
 printf '%s\n' "$tables" | python3 tools/replace_between_markers.py docs/performance.md bench_tables
+
+# The evolutionary searches compared (docs/fit_windows.md section 3): one thread, foot7 and paper6.
+comparison=$(jq -r '
+  def r(n): . * n | round / n;
+  "| model | search | wall time, 1 thread, median (min-max) s | evaluations | tracking deg | single-support moments vs ID, N·m/kg RMS | seed spread, largest, N·m/kg | converged |",
+  "|---|---|---|---|---|---|---|---|",
+  (.fit.results[] | select(.threads == 1 and (.method | test("^ga_|windows"))) |
+   "| \(.model) | \(.method) | \(.median_ms / 1000 | r(100)) (\(.min_ms / 1000 | r(100))-\(.max_ms / 1000 | r(100))) | \(.evaluations) | \(.rms_angle_deg | r(1000)) | \(.single_support_moment_rms_vs_id_nm_per_kg | r(100)) | \(if .seeds > 1 then .seed_spread_max_nm_per_kg | r(10) else "(one seed)" end) | \(.converged) |")' "$report")
+printf '%s\n' "$comparison" | python3 tools/replace_between_markers.py docs/fit_windows.md fit_comparison
