@@ -35,7 +35,8 @@ set(EMBED_FILES
   winter_default_gait_csv=${CMAKE_SOURCE_DIR}/data/winter_default_gait.csv
   winter_appendix_a3_csv=${CMAKE_SOURCE_DIR}/data/winter_appendix_a3_stride.csv
   winter1991_csv=${CMAKE_SOURCE_DIR}/data/winter1991_normal_gait.csv
-  td_child_csv=${CMAKE_SOURCE_DIR}/data/td_child_gait.csv)
+  td_child_csv=${CMAKE_SOURCE_DIR}/data/td_child_gait.csv
+  jensen_child_csv=${CMAKE_SOURCE_DIR}/data/jensen_child_mass_fractions.csv)
 set(EMBED_DEPS)
 foreach(pair IN LISTS EMBED_FILES)
   string(REGEX REPLACE "^[^=]*=" "" path "${pair}")
@@ -74,6 +75,7 @@ add_library(og_api_objects OBJECT
   analysis/hip_centres.cpp analysis/lab_reference.cpp analysis/measured_feet.cpp
   analysis/moment_uncertainty.cpp analysis/names.cpp analysis/pipeline.cpp analysis/plate_grf.cpp analysis/report.cpp
   analysis/subject_model.cpp
+  analysis/foot_floor_points.cpp
   analysis/sampled_series.cpp analysis/summary.cpp
   ${FORMAT_SOURCES}
   validation/force_plate_sets.cpp validation/recordings.cpp validation/support_validation.cpp

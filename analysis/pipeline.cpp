@@ -599,6 +599,8 @@ void record_request(const AnalysisRequest& req, const SubjectModel& subject, Ana
   r.segment_lengths = subject.lengths;
   r.segment_lengths_mode = req.options.segment_lengths;
   r.mass_source = subject.mass_source;
+  r.mass_detail = subject.mass_detail;
+  r.foot_geometry = subject.foot_geometry;
 }
 
 // The plausibility of the inverse dynamics' hip path, CoP, feet, vertical force and moment rates,

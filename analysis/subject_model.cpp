@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <tuple>
+#include <utility>
+
+#include "foot_floor_points.hpp"
 
 namespace og::api {
 namespace {
@@ -122,6 +126,41 @@ Body with_lab_segments(Body b, const LabModel& m, bool lab_thigh, bool lab_shank
   return b;
 }
 
+// The heel and toe floor points: a static trial's, else the walking trial's foot markers
+// (foot_floor_points.hpp); Winter's foot shape scaled to the foot's length when the length was
+// given, or the markers do not give them (the reason in detail).
+FootGeometryUsed foot_geometry(
+    const Foot& scaled, bool length_given,
+    std::initializer_list<std::pair<const SagittalCentres*, const char*>> sources) {
+  FootGeometryUsed g;
+  g.heel_m = scaled.heel_m, g.toe_m = scaled.toe_m;
+  g.detail = length_given ? "Winter's foot shape scaled to subject.segment_lengths_m.foot"
+                          : "Winter's foot shape scaled to the foot's length";
+  if (length_given) return g;
+  std::string why;
+  for (const auto& [centres, source] : sources) {
+    if (!centres) continue;
+    std::string why_not;
+    const auto f = foot_floor_points(*centres, scaled.toe_m.x() - scaled.heel_m.x(), why_not);
+    if (!f) {
+      why += (why.empty() ? "" : "; ") + std::string(source) + ": " + why_not;
+      continue;
+    }
+    g.source = source;
+    g.heel_m = f->heel_m, g.toe_m = f->toe_m;
+    g.detail = "the heel" + std::string(f->toe_measured ? " and toe-tip markers" : " marker") +
+               " projected to the lab's floor at foot flat (" + std::to_string(f->frames) +
+               " samples, both legs), relative to the ankle, in the foot frame (" +
+               centres->source + ")" +
+               (f->toe_measured ? ""
+                                : "; the toe point is Winter's heel-to-toe span ahead of it: the "
+                                  "forefoot marker is on a metatarsal head, not the toe's tip");
+    return g;
+  }
+  if (!why.empty()) g.detail += " (" + why + ")";
+  return g;
+}
+
 }  // namespace
 
 SubjectModel subject_model(const AnalysisRequest& req) {
@@ -166,11 +205,30 @@ SubjectModel subject_model(const AnalysisRequest& req) {
     check_length(c->used, out.warnings);
   }
   out.body = scale_body(s.height_m, s.mass_kg, o);
+  out.foot_geometry = foot_geometry(out.body.foot, s.lengths.foot_m.has_value(),
+                                    {{still, "static_trial"}, {walking, "recording"}});
+  if (out.foot_geometry.source != "height") {
+    MeasuredGeometry g;
+    g.foot_heel_m = out.foot_geometry.heel_m, g.foot_toe_m = out.foot_geometry.toe_m;
+    out.body = scale_body(s.height_m, s.mass_kg, o, g);
+  }
   out.mass_source = "winter_fractions";
+  out.mass_detail = "Winter's adult fractions of subject.mass_kg";
+  if (const auto child = s.age_years ? paediatric_mass_fractions(*s.age_years) : std::nullopt;
+      child && !lab) {
+    out.body = with_mass_fractions(out.body, *child);
+    out.mass_source = "jensen_children";
+    out.mass_detail = child->source +
+                      " (segment masses; centres of mass and radii of gyration are Winter's "
+                      "fractions of length)";
+  }
   if (lab) {
     out.body =
         with_lab_segments(out.body, *lab, thigh.used.source == "osim", shank.used.source == "osim");
     out.mass_source = "osim";
+    out.mass_detail = "the lab's scaled model (" + lab->name +
+                      "); the HAT's centre of mass is the model's, not calibrated unless "
+                      "options.hat_com_calibration asks";
     const double rel = lab->total_mass_kg / s.mass_kg - 1;
     if (std::abs(rel) > kMassDisagreement)
       out.warnings.push_back({"mass_vs_osim",

@@ -20,7 +20,8 @@ inline constexpr double kMassDisagreement = 0.05;         // relative
 struct SubjectModel {
   Body body;
   std::vector<SegmentLengthUsed> lengths;  // thigh, shank, foot, hat
-  std::string mass_source;
+  std::string mass_source, mass_detail;
+  FootGeometryUsed foot_geometry;
   std::vector<Warning> warnings;
 };
 

@@ -51,6 +51,7 @@ struct Warning {
 struct SubjectInput {
   double height_m = 0, mass_kg = 0;
   SegmentLengthOverrides lengths;
+  std::optional<double> age_years;  // under 18: a paediatric mass table (analysis/subject_model)
 };
 
 enum class AngleFormat { kSegmentAngles, kJointAngles };
@@ -69,6 +70,7 @@ struct PelvisPose {
 // (analysis/subject_model.hpp).
 struct LegCentres {
   std::vector<Vec2> hip, knee, ankle, heel, toe;
+  std::vector<Vec2> forefoot;  // the forefoot marker that turns the foot (toe tip or metatarsal)
 };
 struct SagittalCentres {
   std::array<LegCentres, 2> legs;  // [right, left]
@@ -297,6 +299,14 @@ struct SegmentLengthUsed {
   std::optional<double> spread_m, height_scaled_m;
 };
 
+// The foot's heel and toe floor points used (foot frame, m) and where they came from
+// (analysis/foot_floor_points.hpp): "static_trial", "recording", or "height" (Winter's foot shape
+// scaled to the foot's length).
+struct FootGeometryUsed {
+  std::string source = "height", detail;
+  Vec2 heel_m{0, 0}, toe_m{0, 0};
+};
+
 // How an OpenSim .mot's pelvis origin became the hip joint centres: the offset (pelvis frame, m)
 // and whose it is ("osim": the request's model; "gait2392_scaled"/"rajagopal_scaled": the model
 // family's generic offset scaled by the stated height over the generic model's).
@@ -316,9 +326,11 @@ struct AnalysisResult {
   bool segments_follow_markers = false;         // the stretch of SegmentAngles::marker_length_m
   Body body;  // the subject's model as analysed (before HAT calibration)
   std::vector<SegmentLengthUsed> segment_lengths;  // per segment: its length and where it came from
+  FootGeometryUsed foot_geometry;
   SegmentLengthMode segment_lengths_mode = SegmentLengthMode::kRecording;
   std::optional<HipCentrePlacement> hip_centres;  // .mot: how the hip joint centres were placed
-  std::string mass_source = "winter_fractions";   // winter_fractions | osim
+  std::string mass_source = "winter_fractions";   // winter_fractions | osim | jensen_children
+  std::string mass_detail;                        // the table and ages, in words
   GaitEvents events;
   StrideOrigin stride;
   std::vector<PhaseOut> phases;

@@ -50,7 +50,7 @@ double subject_value(const json& j, const char* key, double lo, double hi,
 
 SubjectInput parse_subject(const json& j, KinematicsInput* k) {
   object_at(j, "subject");
-  only_keys(j, "subject", {"height_m", "mass_kg", "segment_lengths_m"});
+  only_keys(j, "subject", {"height_m", "mass_kg", "segment_lengths_m", "age_years"});
   SubjectInput s;
   s.height_m = subject_value(j, "height_m", kHeightBoundsM.lo, kHeightBoundsM.hi,
                              k ? k->file_height_m : std::nullopt, k);
@@ -68,6 +68,7 @@ SubjectInput parse_subject(const json& j, KinematicsInput* k) {
     get("thigh", s.lengths.thigh_m);
     get("hat", s.lengths.hat_m);
   }
+  if (j.contains("age_years")) s.age_years = number(j["age_years"], "subject.age_years", 1, 120);
   return s;
 }
 
@@ -666,6 +667,13 @@ AnalysisRequest parse_request(const json& body, const RequestFiles& files) {
   if (body.contains("model")) r.lab_model = parse_lab_model(body["model"]);
   if (body.contains("static")) r.static_trial = parse_static_trial(body["static"], r.kinematics);
   if (body.contains("options")) r.options = parse_options(body["options"]);
+  // A lab's scaled model gives the HAT's centre of mass: the calibration, which stands in for an
+  // unknown one, is then off unless asked for (docs/subject_model.md has what it cost).
+  const bool calibration_asked = body.contains("options") && body["options"].is_object() &&
+                                 body["options"].contains("hat_com_calibration");
+  if (r.lab_model && r.options.segment_lengths == SegmentLengthMode::kRecording &&
+      !calibration_asked)
+    r.options.calibrate_hat_com = false;
   require_usable_population(r);
   return r;
 }

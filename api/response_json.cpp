@@ -409,7 +409,13 @@ void subject_model_json(const AnalysisResult& r, json& model) {
     lengths[u.segment] = l;
   }
   model["segment_lengths_m"] = lengths;
+  const auto xy = [](const Vec2& v) { return json{{"x", v.x()}, {"y", v.y()}}; };
+  model["foot_geometry"] = {{"source", r.foot_geometry.source},
+                            {"detail", r.foot_geometry.detail},
+                            {"heel_m", xy(r.foot_geometry.heel_m)},
+                            {"toe_m", xy(r.foot_geometry.toe_m)}};
   model["segments"] = {{"source", r.mass_source},
+                       {"detail", r.mass_detail},
                        {"foot", segment_json(r.body.foot.body)},
                        {"shank", segment_json(r.body.shank)},
                        {"thigh", segment_json(r.body.thigh)},

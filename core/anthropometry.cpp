@@ -1,7 +1,9 @@
 #include "anthropometry.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "csv_table.hpp"
 #include "embedded_data.hpp"
@@ -77,6 +79,71 @@ Body scale_body(double height_m, double mass_kg, const SegmentLengthOverrides& l
   b.foot.body.length_m = foot_len;
   b.foot.body.inertia_kgm2 =
       b.foot.body.mass_kg * (foot.rg_com * foot_len) * (foot.rg_com * foot_len);
+  return b;
+}
+
+namespace {
+
+struct JensenRow {
+  double age_years;
+  std::string source;
+  MassFractions f;
+};
+
+std::vector<JensenRow> jensen_rows() {
+  const CsvTable t = parse_csv(embedded::jensen_child_csv());
+  std::vector<JensenRow> rows;
+  const auto pct = [&](const std::vector<std::string>& c, const char* name) {
+    return std::stod(c[t.column_index(name)]) / 100.0;
+  };
+  for (const auto& c : t.cells) {
+    JensenRow r{std::stod(c[t.column_index("age_years")]), c[t.column_index("source")], {}};
+    r.f.thigh = pct(c, "thigh"), r.f.shank = pct(c, "leg"), r.f.foot = pct(c, "foot");
+    r.f.hat = 1.0 - 2.0 * (r.f.thigh + r.f.shank + r.f.foot);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::string age_words(double a) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", a);
+  return b;
+}
+
+}  // namespace
+
+std::optional<MassFractions> paediatric_mass_fractions(double age_years) {
+  static const std::vector<JensenRow> rows = jensen_rows();
+  if (rows.empty() || age_years >= rows.back().age_years) return std::nullopt;
+  if (age_years <= rows.front().age_years) {
+    MassFractions f = rows.front().f;
+    f.source = rows.front().source + "'s boys at " + age_words(rows.front().age_years) +
+               " years (the youngest age tabulated)";
+    return f;
+  }
+  std::size_t i = 1;
+  while (rows[i].age_years < age_years) ++i;
+  const JensenRow &a = rows[i - 1], &b = rows[i];
+  const double w = (age_years - a.age_years) / (b.age_years - a.age_years);
+  const auto mix = [w](double x, double y) { return x + w * (y - x); };
+  MassFractions f{mix(a.f.foot, b.f.foot), mix(a.f.shank, b.f.shank), mix(a.f.thigh, b.f.thigh),
+                  mix(a.f.hat, b.f.hat), ""};
+  f.source = "Jensen's boys, linear in age between " + a.source + " at " + age_words(a.age_years) +
+             " and " + b.source + " at " + age_words(b.age_years) + " years";
+  return f;
+}
+
+Body with_mass_fractions(Body b, const MassFractions& f) {
+  const auto set = [&](Segment& s, double fraction) {
+    const double m = fraction * b.mass_kg;
+    if (s.mass_kg > 0) s.inertia_kgm2 *= m / s.mass_kg;
+    s.mass_kg = m;
+  };
+  set(b.foot.body, f.foot);
+  set(b.shank, f.shank);
+  set(b.thigh, f.thigh);
+  set(b.hat, f.hat);
   return b;
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "vec2.hpp"
@@ -58,5 +59,18 @@ struct MeasuredGeometry {
 // overrides replace them (the foot override scales the whole foot geometry).
 Body scale_body(double height_m, double mass_kg, const SegmentLengthOverrides& lengths = {},
                 const MeasuredGeometry& measured = {});
+
+// A child's segment masses as fractions of body mass (one leg's thigh, shank, foot; the HAT the
+// rest), from Jensen's tables of boys (data/jensen_child_mass_fractions.csv, its PROVENANCE),
+// linear in age between the tabulated ages (6, 12, 15, 18 years); below 6 the 6-year row.
+struct MassFractions {
+  double foot = 0, shank = 0, thigh = 0, hat = 0;
+  std::string source;  // in words: the table, the ages it was taken between
+};
+// nullopt for 18 years and over (an adult: Winter's table).
+std::optional<MassFractions> paediatric_mass_fractions(double age_years);
+// The body's masses set to the fractions of its mass; each inertia follows its mass (the radii of
+// gyration, fractions of length, stay Winter's, as do the centres of mass).
+Body with_mass_fractions(Body b, const MassFractions& f);
 
 }  // namespace og

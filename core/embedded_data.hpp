@@ -10,4 +10,5 @@ std::string_view winter_default_gait_csv();
 std::string_view winter_appendix_a3_csv();
 std::string_view winter1991_csv();
 std::string_view td_child_csv();
+std::string_view jensen_child_csv();
 }  // namespace og::embedded

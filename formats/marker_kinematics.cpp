@@ -99,7 +99,8 @@ LegCentres leg_centres(const Landmarks& p, const std::vector<std::string>& foref
   LegCentres leg;
   leg.hip = path(Landmark::kHip), leg.knee = path(Landmark::kKnee);
   leg.ankle = path(Landmark::kAnkle), leg.heel = path(Landmark::kHeel);
-  if (measures_foot(forefoot_points, clinical)) leg.toe = path(Landmark::kForefoot);
+  leg.forefoot = path(Landmark::kForefoot);
+  if (measures_foot(forefoot_points, clinical)) leg.toe = leg.forefoot;
   return leg;
 }
 

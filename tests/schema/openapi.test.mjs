@@ -211,6 +211,7 @@ function analyses(ref) {
     ["hat_com_calibration cop_on_foot", { subject, options: withQuick({ hat_com_calibration: "cop_on_foot" }) }],
     ["segment_lengths rigid", { subject, options: withQuick({ segment_lengths: "rigid" }) }],
     ["segment_lengths markers", { subject, options: withQuick({ segment_lengths: "markers" }) }],
+    ["a child's masses (Jensen)", { subject: { height_m: 1.4, mass_kg: 32, age_years: 10 }, options: withQuick({}) }],
     ["filter_cutoff_hz", { subject, kinematics: segments, options: withQuick({ filter_cutoff_hz: 4 }) }],
     ["stiffness bounded above", { subject, options: withQuick({ stiffness: { k_max_nm_per_rad: 1 } }) }],
     ["stiffness bounded below", { subject, options: withQuick({ stiffness: { k_min_nm_per_rad: 500, k_max_nm_per_rad: 2000 } }) }],

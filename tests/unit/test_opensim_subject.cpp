@@ -129,6 +129,22 @@ TEST(OpenSimSubject, WithoutTheModelTheFamilysHipOffsetIsUsed) {
   for (double v : rms) EXPECT_LT(v, 0.15);
 }
 
+// Kinematics only (no plates): the lab's model's masses and centres of mass, with the HAT
+// calibration off as a lab model sets it, must not do worse than Winter's fractions at knee and
+// hip, where the mass distribution acts (docs/subject_model.md has the rows).
+TEST(OpenSimSubject, KinematicsOnlyTheLabsModelDoesNoWorseAtKneeAndHip) {
+  json with = request(true), without = request(false);
+  with.erase("grf"), without.erase("grf");
+  const json rw = og::api::to_json(og::test::analysed(with));
+  const auto a = right_stance_rms(rw);
+  const auto b = right_stance_rms(og::api::to_json(og::test::analysed(without)));
+  std::printf("kinematics only: with the .osim %.3f / %.3f / %.3f, without %.3f / %.3f / %.3f\n",
+              a[0], a[1], a[2], b[0], b[1], b[2]);
+  EXPECT_FALSE(rw["model"].contains("hat_com_calibration"));
+  EXPECT_LT(a[1], b[1]);
+  EXPECT_LT(a[2], b[2]);
+}
+
 // The reader against what the scaled file says of itself: its pelvis was scaled by 1.02457704 from
 // gait2392's generic hip offset; its masses sum to the Scale tool's 72.6 kg.
 TEST(OpenSimSubject, TheReaderGivesTheScaledModelsOwnGeometry) {

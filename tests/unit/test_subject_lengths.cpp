@@ -199,3 +199,42 @@ TEST(SubjectLengths, AStaticTrialGivesTheLengthsAndMustCarryTheSameMarkers) {
 }
 
 }  // namespace
+
+namespace {
+
+// Jensen's boys (data/jensen_child_mass_fractions.csv): a 12-year-old's thigh is 11.0 % of his
+// mass, a 9-year-old's halfway between the 6- and 12-year rows (8.5 and 11.0 %); the segments
+// weigh the stated mass; each inertia keeps Winter's radius of gyration on the length used; an
+// adult, or no age, keeps Winter's fractions; a scaled .osim's masses win over the table.
+TEST(SubjectLengths, AChildsMassesComeFromJensensTableAndSaySo) {
+  const auto masses = [](const json& age) {
+    json req = {{"subject", {{"height_m", 1.45}, {"mass_kg", 36.0}}},
+                {"options", {{"fit", {{"method", "none"}}}}}};
+    if (!age.is_null()) req["subject"]["age_years"] = age;
+    return og::api::to_json(og::test::analysed(req))["model"]["segments"];
+  };
+  const json twelve = masses(12), nine = masses(9.0), adult = masses(30), none = masses(nullptr);
+  EXPECT_EQ(twelve["source"], "jensen_children");
+  EXPECT_NE(twelve["detail"].get<std::string>().find("Jensen 1986"), std::string::npos);
+  EXPECT_NEAR(twelve["thigh"]["mass_kg"].get<double>(), 0.110 * 36.0, 1e-9);
+  EXPECT_NEAR(twelve["shank"]["mass_kg"].get<double>(), 0.053 * 36.0, 1e-9);
+  EXPECT_NEAR(twelve["foot"]["mass_kg"].get<double>(), 0.021 * 36.0, 1e-9);
+  EXPECT_NEAR(nine["thigh"]["mass_kg"].get<double>(), 0.0975 * 36.0, 1e-9);
+  double total = twelve["hat"]["mass_kg"].get<double>();
+  for (const char* s : {"thigh", "shank", "foot"}) total += 2 * twelve[s]["mass_kg"].get<double>();
+  EXPECT_NEAR(total, 36.0, 1e-9);
+  for (const char* s : {"thigh", "shank", "foot", "hat"}) {
+    const double rg2_child =
+        twelve[s]["inertia_kgm2"].get<double>() / twelve[s]["mass_kg"].get<double>();
+    const double rg2_adult =
+        adult[s]["inertia_kgm2"].get<double>() / adult[s]["mass_kg"].get<double>();
+    EXPECT_NEAR(rg2_child, rg2_adult, 1e-12) << s;
+  }
+  EXPECT_EQ(adult["source"], "winter_fractions");
+  EXPECT_EQ(none["source"], "winter_fractions");
+  EXPECT_NEAR(adult["thigh"]["mass_kg"].get<double>(), 0.100 * 36.0, 1e-9);
+  json bad = {{"subject", {{"height_m", 1.45}, {"mass_kg", 36.0}, {"age_years", "ten"}}}};
+  EXPECT_EQ(og::test::error_of(bad).field, "subject.age_years");
+}
+
+}  // namespace
