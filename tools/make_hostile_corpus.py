@@ -220,7 +220,7 @@ def main():
         cases.append(with_path(["subject", "height_m"], v))
     for v in [-65, 0, 9.99, 300.1, "65", None, [65], {"kg": 65}, False, 1e308]:
         cases.append(with_path(["subject", "mass_kg"], v))
-    for field in ["heigth_m", "mass", "age_years", "name", "__proto__", "constructor"]:
+    for field in ["heigth_m", "mass", "age", "name", "__proto__", "constructor"]:
         cases.append(with_path(["subject", field], 1))
     for field in ["kinematic", "option", "grf_", "patient", "extra"]:
         cases.append(with_path([field], {}))

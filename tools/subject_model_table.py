@@ -65,6 +65,12 @@ def lengths(r):
     return " / ".join("%.3f" % s[k]["length_m"] for k in ("thigh", "shank", "foot"))
 
 
+def floor_points(r):
+    """The heel and toe floor points' x (foot frame, m) and their source."""
+    f = r["model"]["foot_geometry"]
+    return "%.3f / %.3f (%s)" % (f["heel_m"]["x"], f["toe_m"]["x"], f["source"])
+
+
 def fmt(v):
     return " / ".join("%.3f" % x for x in v)
 
@@ -77,7 +83,7 @@ def rows_for(cli, path):
         r, err = analyse(cli, data, "recording", True, stride)
         if err:
             if best is None and stride == 0:
-                return ["| %s | - | refused: %s | | | |" % (name, err.replace("|", "/"))]
+                return ["| %s | - | refused: %s | | | | |" % (name, err.replace("|", "/"))]
             break
         count = sum(plated(r, "r")) + sum(plated(r, "l"))
         if best is None or count > best[1]:
@@ -93,9 +99,9 @@ def rows_for(cli, path):
         if err:
             break
     if err:
-        return ["| %s | - | refused: %s | | | |" % (name, err.replace("|", "/"))]
+        return ["| %s | - | refused: %s | | | | |" % (name, err.replace("|", "/"))]
     if "lab" not in results[("recording", True)].get("reference", {}):
-        return ["| %s | - | no lab moments in the file | | | |" % name]
+        return ["| %s | - | no lab moments in the file | | | | |" % name]
     out = []
     for side in ("r", "l"):
         for mode in ("recording", "height"):
@@ -104,9 +110,10 @@ def rows_for(cli, path):
             without, _ = rms_against_lab(results[(mode, False)], side, mask)
             if n == 0:
                 continue
-            out.append("| %s, stride %d | %s | %s | %s (%d) | %s | %s |" % (
+            out.append("| %s, stride %d | %s | %s | %s (%d) | %s | %s | %s |" % (
                 name, stride, "right" if side == "r" else "left", mode,
-                fmt(with_plates), n, fmt(without), lengths(results[(mode, True)])))
+                fmt(with_plates), n, fmt(without), lengths(results[(mode, True)]),
+                floor_points(results[(mode, True)])))
     return out
 
 
@@ -116,7 +123,8 @@ def main():
                              for f in sorted(os.listdir("tests/data/c3d")) if f.endswith(".c3d")]
     cli = os.path.join(build, "bin", "orthogait")
     lines = ["| trial | leg | lengths | bottom-up with plates (samples) | kinematics only | "
-             "thigh / shank / foot (m) |", "|---|---|---|---|---|---|"]
+             "thigh / shank / foot (m) | heel / toe floor point x (m) |",
+             "|---|---|---|---|---|---|---|"]
     for f in files:
         lines += [row for row in rows_for(cli, f) if "refused" not in row and "no lab" not in row]
     text = "\n".join(lines) + "\n"

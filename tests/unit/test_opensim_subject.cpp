@@ -145,6 +145,21 @@ TEST(OpenSimSubject, KinematicsOnlyTheLabsModelDoesNoWorseAtKneeAndHip) {
   EXPECT_LT(a[2], b[2]);
 }
 
+// The model's total (72.6 kg, the Scale tool's) against the stated mass: 60 kg is 21 % off and
+// warned, naming subject.mass_kg; the model's own mass is not.
+TEST(OpenSimSubject, AStatedMassTheModelDisagreesWithIsWarned) {
+  const auto warned = [](double mass_kg) {
+    json req = request(true);
+    req["subject"]["mass_kg"] = mass_kg;
+    const json r = og::api::to_json(og::test::analysed(req));
+    for (const auto& w : r["warnings"])
+      if (w["code"] == "mass_vs_osim") return w["field"] == "subject.mass_kg";
+    return false;
+  };
+  EXPECT_TRUE(warned(60.0));
+  EXPECT_FALSE(warned(kMassKg));
+}
+
 // The reader against what the scaled file says of itself: its pelvis was scaled by 1.02457704 from
 // gait2392's generic hip offset; its masses sum to the Scale tool's 72.6 kg.
 TEST(OpenSimSubject, TheReaderGivesTheScaledModelsOwnGeometry) {

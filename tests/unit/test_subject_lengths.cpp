@@ -172,6 +172,25 @@ TEST(SubjectLengths, ATrcsLandmarksGiveTheLengthsAndSayWhere) {
   EXPECT_EQ(m["model"]["segment_lengths"], "markers");
 }
 
+// The floor points from the .trc's heel and toe-tip markers (analysis/foot_floor_points) against
+// Winter's foot shape as tools/derive_winter_data.py measured it on his own raw markers (the
+// default gait's geometry): the same definition on another path, within 2 mm. Sent with a given
+// foot length, Winter's shape is kept and said.
+TEST(SubjectLengths, TheFootMarkersGiveTheHeelAndToeFloorPoints) {
+  const json f = og::api::to_json(og::test::analysed(trc_request()))["model"]["foot_geometry"];
+  EXPECT_EQ(f["source"], "recording");
+  const auto& g = og::api::default_gait().geometry;
+  EXPECT_NEAR(f["heel_m"]["x"].get<double>(), g.foot_heel_m->x(), 0.002);
+  EXPECT_NEAR(f["heel_m"]["y"].get<double>(), g.foot_heel_m->y(), 0.002);
+  EXPECT_NEAR(f["toe_m"]["x"].get<double>(), g.foot_toe_m->x(), 0.002);
+  EXPECT_NEAR(f["toe_m"]["y"].get<double>(), g.foot_toe_m->y(), 0.002);
+  json req = trc_request();
+  req["subject"]["segment_lengths_m"] = {{"foot", 0.25}};
+  const json given = og::api::to_json(og::test::analysed(req))["model"]["foot_geometry"];
+  EXPECT_EQ(given["source"], "height");
+  EXPECT_NE(given["detail"].get<std::string>().find("segment_lengths_m.foot"), std::string::npos);
+}
+
 TEST(SubjectLengths, AHeightThatDisagreesWithTheMarkersIsWarned) {
   json req = trc_request();
   req["subject"]["height_m"] = 2.3;
