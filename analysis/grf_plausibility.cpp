@@ -43,9 +43,11 @@ std::string about(const MeasuredFoot& foot, const std::string& message) {
 }
 
 [[noreturn]] void refuse(const MeasuredFoot& foot, const std::string& field,
-                         const std::string& message) {
-  throw RequestError("implausible_grf", field, about(foot, message) + foot.refusal_hint,
-                     ErrorKind::kUnprocessable);
+                         const std::string& message, bool weight = false) {
+  const RequestError e("implausible_grf", field, about(foot, message) + foot.refusal_hint,
+                       ErrorKind::kUnprocessable);
+  if (!foot.nearest_plates.empty()) throw ImplausiblePlates(foot.nearest_plates, e, weight);
+  throw e;
 }
 
 // Braking in the first half of stance, propulsion in the second: stance_fx is (time into stance,
@@ -108,7 +110,8 @@ void check_foot(const MeasuredFoot& foot, Side side, const std::vector<MeasuredG
       refuse(foot, foot.fy_field,
              "the vertical force in single support averages " + fmt(ratio) +
                  " body weights; it must carry about one (is it in newtons, and is "
-                 "subject.mass_kg right?)");
+                 "subject.mass_kg right?)",
+             true);
     if (std::abs(ratio - 1) > kSingleSupportFyWarnBw)
       out.push_back({"fy_off_body_weight",
                      about(foot, "the vertical force in single support averages " + fmt(ratio) +

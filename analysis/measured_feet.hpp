@@ -28,6 +28,22 @@ struct MeasuredFoot {
   // A force-plate file's: which plates the series came from, in words (empty for the arrays),
   // put before a finding's message; and what to check, after a refusal's.
   std::string origin, refusal_hint;
+  // The plates the nearest-foot rule put under this foot (none given in grf.plate_to_foot): a
+  // finding that would refuse them leaves them out instead (ImplausiblePlates).
+  std::vector<std::string> nearest_plates;
+};
+
+// A finding that refuses plates no one mapped to a foot: analyze() then leaves them out (as a lab
+// marks a plate strike invalid) and runs again, saying so; a plate the request mapped stays
+// refused.
+// weight: the finding was the single-support force against the body weight, which a wrong
+// subject.mass_kg gives on every plate alike: if no plate is left under a foot, that refusal
+// stands.
+struct ImplausiblePlates : RequestError {
+  std::vector<std::string> plates;
+  bool weight = false;
+  ImplausiblePlates(std::vector<std::string> plates_, const RequestError& e, bool weight_ = false)
+      : RequestError(e), plates(std::move(plates_)), weight(weight_) {}
 };
 
 struct MeasuredFeet {

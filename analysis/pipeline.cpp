@@ -619,9 +619,7 @@ void check_inverse_dynamics(const std::vector<KinematicSample>& samples, const G
   for (auto& w : check_moment_rates(id, g.body.mass_kg, stride)) r.warnings.push_back(std::move(w));
 }
 
-}  // namespace
-
-AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& control) {
+AnalysisResult analyze_once(const AnalysisRequest& req, const AnalysisControl& control) {
   AnalysisResult r;
   const SubjectModel subject = subject_model(req);
   const Body& table_body = subject.body;
@@ -675,6 +673,42 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
   finish_report(r);
   require_finite(r);
   return r;
+}
+
+}  // namespace
+
+// Plates the nearest-foot rule mapped and a plausibility finding refuses are left out, each
+// round at most once per plate, and the analysis runs again without them.
+AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& control) {
+  std::optional<AnalysisRequest> without;
+  std::vector<Warning> left_out;
+  std::optional<RequestError> weight;  // the first body-weight finding
+  for (;;) {
+    const AnalysisRequest& current = without ? *without : req;
+    try {
+      AnalysisResult r = analyze_once(current, control);
+      const bool any_plate = std::any_of(r.plates.begin(), r.plates.end(),
+                                         [](const PlateAssignment& a) { return a.foot; });
+      if (weight && !any_plate) throw *weight;
+      r.warnings.insert(r.warnings.begin(), left_out.begin(), left_out.end());
+      return r;
+    } catch (const ImplausiblePlates& e) {
+      if (e.weight && !weight) weight = RequestError(e);
+      if (!current.grf_plates) throw;
+      if (!without) without = req;
+      auto& out = without->grf_plates->left_out;
+      for (const std::string& plate : e.plates) {
+        if (std::find(out.begin(), out.end(), plate) != out.end()) throw;  // never loop
+        out.push_back(plate);
+      }
+      std::string why = e.what();
+      if (!why.empty() && why.back() != '.' && why.back() != '?') why += '.';
+      left_out.push_back({"plate_left_out",
+                          why + " Left out: no grf.plate_to_foot mapped it, and the nearest foot "
+                                "cannot have stood on it as it reads; map it there to insist",
+                          e.field});
+    }
+  }
 }
 
 std::string frames_left_out_note(const KinematicsInput& k) {

@@ -105,7 +105,9 @@ PlateAssignment assign(const PlateGrfInput& in, const Contact& c, const GaitKine
           std::abs(plate.cop_x_m[i] - foot_centre_x(body, ks, side)) /
           static_cast<double>(c.in_last - c.in_first + 1);
   }
-  if (const auto it = in.plate_to_foot.find(plate.name); it != in.plate_to_foot.end()) {
+  if (std::find(in.left_out.begin(), in.left_out.end(), plate.name) != in.left_out.end()) {
+    a.decided_by = "left_out";
+  } else if (const auto it = in.plate_to_foot.find(plate.name); it != in.plate_to_foot.end()) {
     a.foot = it->second;
     a.decided_by = "given";
   } else {
@@ -239,7 +241,7 @@ void check_unloads(const PlateGrfInput& in, const Contact& c, const PlateAssignm
   const bool spans = in.time_s.front() <= t0 && in.time_s.back() >= t1;
   if (!a.foot || !spans || c.first != 0 || c.last + 1 != in.time_s.size()) return;
   const auto& fy = in.plates[c.plate].fy_n;
-  throw RequestError(
+  const RequestError e(
       "plate_never_unloaded", a.decided_by == "given" ? "grf.plate_to_foot" : in.field,
       "plate '" + a.plate + "' carries at least " + fmt(*std::min_element(fy.begin(), fy.end())) +
           " N in every frame of the file (" + fmt(in.time_s.front()) + " to " +
@@ -249,6 +251,8 @@ void check_unloads(const PlateGrfInput& in, const Contact& c, const PlateAssignm
           "feet (a treadmill's single plate, which cannot be split between them); map it to none "
           "in grf.plate_to_foot to leave it out",
       ErrorKind::kUnprocessable);
+  if (a.decided_by != "given") throw ImplausiblePlates({a.plate}, e);
+  throw e;
 }
 
 // Which plates a foot's series came from, whether the mapping put them there, and so the field a
@@ -261,7 +265,9 @@ void name_origin(MeasuredFoot& foot, Side side, const std::vector<PlateAssignmen
     if (c.foot == side && plates.find("'" + c.plate + "'") == std::string::npos) {
       plates += (plates.empty() ? "plate '" : ", '") + c.plate + "'";
       given = given || c.decided_by == "given";
+      foot.nearest_plates.push_back(c.plate);
     }
+  if (given) foot.nearest_plates.clear();
   foot.origin =
       plates + " (" + side_name(side) + " foot, " + (given ? "given" : "nearest foot") + ")";
   foot.fx_field = foot.fy_field = foot.cop_field = given ? "grf.plate_to_foot" : file_field;

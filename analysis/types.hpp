@@ -210,6 +210,8 @@ struct PlateGrfInput {
   std::vector<PlateSeries> plates;
   std::vector<std::string> ignored_columns;  // torques, out-of-plane components, unknown columns
   std::map<std::string, std::optional<Side>> plate_to_foot;  // nullopt: the plate is not used
+  // Plates the analysis left out itself: under no foot it could have carried (analyze()).
+  std::vector<std::string> left_out;
   std::string field = "grf.text";  // the request field holding the plates' file, for errors
   std::vector<Warning> warnings;   // found while reading the file
 };
@@ -218,7 +220,7 @@ struct PlateGrfInput {
 struct PlateAssignment {
   std::string plate;
   std::optional<Side> foot;       // nullopt: mapped to none
-  std::string decided_by;         // "given" (grf.plate_to_foot) or "nearest_foot"
+  std::string decided_by;         // "given" (grf.plate_to_foot), "nearest_foot" or "left_out"
   double start_s = 0, end_s = 0;  // in the stride's time (0 = its right heel strike)
   double mean_distance_m = 0;     // the CoP's mean fore-aft distance from that foot's centre
 };

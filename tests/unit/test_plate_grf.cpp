@@ -238,9 +238,10 @@ TEST(PlateGrf, AWrongMappingOrAMissingLabFrameIsRefused) {
 }
 
 // A plate that never unloads (here plate 1 with 30 N added to every row, as an unremoved zero
-// offset gives) carries no foot's stance, which ends within every stride: refused naming the
-// plate and its least force, not put under the nearest foot. Mapped to none, it is left out.
-TEST(PlateGrf, APlateLoadedInEveryFrameIsRefusedByName) {
+// offset gives) carries no foot's stance, which ends within every stride: not put under the
+// nearest foot, but left out, the warning naming the plate and its least force (the analysis
+// as with it mapped to none). Mapped to a foot by the request, it is refused.
+TEST(PlateGrf, APlateLoadedInEveryFrameIsLeftOutOrRefusedByName) {
   std::istringstream in(sample("winter_gait_grf.mot"));
   std::string text, line;
   std::size_t vy = std::string::npos;
@@ -259,15 +260,41 @@ TEST(PlateGrf, APlateLoadedInEveryFrameIsRefusedByName) {
     text += line + "\n";
   }
   ASSERT_NE(vy, std::string::npos);
-  const auto e = error_of(request(plate_file({{"text", text}})));
+  const auto r = og::test::analysed(request(plate_file({{"text", text}})));
+  const auto w = std::find_if(r.warnings.begin(), r.warnings.end(),
+                              [](const auto& w) { return w.code == "plate_left_out"; });
+  ASSERT_NE(w, r.warnings.end());
+  EXPECT_NE(w->message.find("plate '1_ground_force' carries at least 30.000 N"), std::string::npos)
+      << w->message;
+  for (const auto& a : r.plates)
+    if (a.plate == "1_ground_force") {
+      EXPECT_EQ(a.decided_by, "left_out");
+      EXPECT_FALSE(a.foot);
+    }
+  const auto none = og::test::analysed(request(
+      plate_file({{"text", text},
+                  {"plate_to_foot", {{"1_ground_force", "none"}, {"2_ground_force", "right"}}}})));
+  for (std::size_t i = 0; i < r.time_s.size(); ++i)
+    for (int j = 0; j < 6; ++j) ASSERT_DOUBLE_EQ(r.moments_nm[j][i], none.moments_nm[j][i]);
+  const auto e = error_of(request(
+      plate_file({{"text", text},
+                  {"plate_to_foot", {{"1_ground_force", "left"}, {"2_ground_force", "right"}}}})));
   EXPECT_EQ(e.code, "plate_never_unloaded") << e.what();
+  EXPECT_EQ(e.field, "grf.plate_to_foot");
   EXPECT_NE(std::string(e.what()).find("plate '1_ground_force' carries at least 30.000 N"),
             std::string::npos)
       << e.what();
-  const auto left_out = error_of(request(
-      plate_file({{"text", text},
-                  {"plate_to_foot", {{"1_ground_force", "none"}, {"2_ground_force", "right"}}}})));
-  EXPECT_EQ(left_out.code, "accepted") << left_out.what();
+}
+
+// A stated mass three times the subject's makes every plate carry a third of a body weight: that is
+// the request's fault, not one plate's, so the refusal stands (it is not turned into a
+// kinematics-only analysis with every plate left out).
+TEST(PlateGrf, AWrongBodyMassStillRefusesWhenNoPlateWouldBeLeft) {
+  json req = request(plate_file());
+  req["subject"]["mass_kg"] = 3 * winter().mass_kg;
+  const auto e = error_of(req);
+  EXPECT_EQ(e.code, "implausible_grf") << e.what();
+  EXPECT_NE(std::string(e.what()).find("is subject.mass_kg right?"), std::string::npos) << e.what();
 }
 
 TEST(PlateGrf, FileErrorsNameTheLineAndColumn) {
