@@ -4,8 +4,10 @@ own moments (tests/data/c3d), analysed with `options.segment_lengths` recording 
 landmarks' lengths) and height (Winter's fractions of its stated height), bottom-up with its plates
 and kinematics only, against the lab's moments.
 
-usage: tools/subject_model_table.py BUILD_DIR [C3D ...]   (no files: every one in tests/data/c3d,
-       and the table is written between docs/subject_model.md's subject_model_c3d markers)
+usage: tools/subject_model_table.py BUILD_DIR [--write] [C3D ...]
+       every C3D in tests/data/c3d and the files given (e.g. the fetched BTKData Plug-in Gait
+       trials with the lab's moments, docs/clinical_c3d.md); the table is written between
+       docs/subject_model.md's subject_model_c3d markers when no file is given or with --write
 
 The RMS per joint is over the stance samples the plated analysis solved bottom-up from a plate
 on that leg where the lab wrote a moment, the same samples with and without plates, so that the
@@ -119,8 +121,10 @@ def rows_for(cli, path):
 
 def main():
     build = sys.argv[1]
-    files = sys.argv[2:] or [os.path.join("tests/data/c3d", f)
-                             for f in sorted(os.listdir("tests/data/c3d")) if f.endswith(".c3d")]
+    args = [a for a in sys.argv[2:] if a != "--write"]
+    write = "--write" in sys.argv[2:] or not args
+    files = [os.path.join("tests/data/c3d", f)
+             for f in sorted(os.listdir("tests/data/c3d")) if f.endswith(".c3d")] + args
     cli = os.path.join(build, "bin", "orthogait")
     lines = ["| trial | leg | lengths | bottom-up with plates (samples) | kinematics only | "
              "thigh / shank / foot (m) | heel / toe floor point x (m) |",
@@ -129,7 +133,7 @@ def main():
         lines += [row for row in rows_for(cli, f) if "refused" not in row and "no lab" not in row]
     text = "\n".join(lines) + "\n"
     print(text, end="")
-    if not sys.argv[2:]:
+    if write:
         sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
         from replace_between_markers import replace_between_markers
         replace_between_markers("docs/subject_model.md", "subject_model_c3d", text)
