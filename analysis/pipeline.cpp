@@ -532,7 +532,7 @@ void record_inverse_dynamics(const std::vector<InverseDynamicsSample>& id, Analy
   for (const auto& s : id) {
     for (int j = 0; j < kJointCount; ++j) r.moments_nm[j].push_back(s.moment_nm[j]);
     for (int side = 0; side < 2; ++side) r.bottom_up[side].push_back(s.bottom_up[side]);
-    const bool on_plate = s.root_loads.active;
+    const bool on_plate = s.root_loads.root_measured;
     r.root_residual_fx_n.push_back(on_plate ? s.root_loads.residual_force_n.x() : std::nan(""));
     r.root_residual_fy_n.push_back(on_plate ? s.root_loads.residual_force_n.y() : std::nan(""));
     r.root_residual_moment_nm.push_back(on_plate ? s.root_loads.residual_moment_nm : std::nan(""));
@@ -670,6 +670,7 @@ AnalysisResult analyze_once(const AnalysisRequest& req, const AnalysisControl& c
   study_orthosis(req, study_samples, r);
   fit_and_refit(req, control, g.model, g.kin, id, study_samples, r);
   for (auto& w : check_fit_agreement(r)) r.warnings.push_back(std::move(w));
+  r.fit_identification = fit_identification(r, g.model, samples, id);
   finish_report(r);
   require_finite(r);
   return r;

@@ -317,6 +317,21 @@ struct HipCentrePlacement {
   Eigen::Vector3d right_m = Eigen::Vector3d::Zero(), left_m = Eigen::Vector3d::Zero();
 };
 
+// Per joint and leg phase, whether the fit's tracking determined its moments
+// (analysis/fit_agreement.hpp): medians over the phase's samples.
+struct FitIdentification {
+  int joint = 0;                     // kJointNames order
+  std::string phase;                 // single_support | double_support | swing (that leg's)
+  int samples = 0;                   // the phase's samples where the joint was simulated
+  double sensitivity_deg = 0;        // tracked angles' change per 1 N m/kg over one sample interval
+  double tracking_error_deg = 0;     // what the fit left of the tracking (forward check)
+  double resolution_nm_per_kg = 0;   // the moment change whose effect equals that error
+  double uncertainty_nm_per_kg = 0;  // the moments' validated uncertainty
+  double max_difference_nm_per_kg = 0;  // |fitted - inverse dynamics|, largest
+  int differing_samples = 0;            // where that difference exceeds the uncertainty
+  bool identified = false;              // resolution <= uncertainty
+};
+
 struct AnalysisResult {
   double body_mass_kg = 0, height_m = 0;
   double filter_cutoff_hz = 0;
@@ -359,7 +374,8 @@ struct AnalysisResult {
   // Each foot's lowest contact point (heel or toe) at time_s, the floor under a stance foot.
   std::array<std::vector<double>, 2> sole_y_m;
   FitOptions fit_options;
-  std::optional<FitResult> fit;  // absent with fit method "none"
+  std::optional<FitResult> fit;                       // absent with fit method "none"
+  std::vector<FitIdentification> fit_identification;  // with a fit: per joint and leg phase
   StiffnessOptions stiffness_options;
   // The default gait's ankle angle zero: Winter's published angle (A.4), frame by frame; its mean
   // difference from the model's foot - shank is reported (the refit's spring uses it). Zero for

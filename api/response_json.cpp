@@ -368,11 +368,52 @@ json fitted_grf_json(const FitResult& f, double bw) {
            "multiplier of eq. 14"}};
 }
 
+// Which fit ran, in words.
+std::string fit_description(const AnalysisResult& r) {
+  const FitOptions& o = r.fit_options;
+  const std::string local = std::string(local_name(o.local)) + " polish";
+  const std::string search =
+      std::string(global_name(o.global)) +
+      (o.search_in_windows ? " search over windows of knots" : " search per sample interval");
+  const std::string start = o.zero_start ? "all moments zero" : "inverse dynamics";
+  switch (o.method) {
+    case FitMethod::kLocal:
+      return "local: a " + local + " of each sample's interval, started from " + start;
+    case FitMethod::kGa:
+      return "ga: an evolutionary " + search + ", started from gravity compensation";
+    case FitMethod::kHybrid:
+      return "hybrid: an evolutionary " + search + " around " + start + ", then a " + local;
+    case FitMethod::kNone:
+      break;
+  }
+  return "none: no fit, the moments are inverse dynamics alone";
+}
+
+// Per joint and leg phase, whether the fit's tracking determined the moments.
+json identification_json(const AnalysisResult& r) {
+  json rows = json::array();
+  for (const FitIdentification& f : r.fit_identification)
+    rows.push_back({{"joint", kJointNames[f.joint]},
+                    {"phase", f.phase},
+                    {"samples", f.samples},
+                    {"tracking_sensitivity_deg_per_nm_per_kg", finite_or_null(f.sensitivity_deg)},
+                    {"tracking_error_deg", finite_or_null(f.tracking_error_deg)},
+                    {"resolution_nm_per_kg", finite_or_null(f.resolution_nm_per_kg)},
+                    {"uncertainty_nm_per_kg", finite_or_null(f.uncertainty_nm_per_kg)},
+                    {"max_difference_from_inverse_dynamics_nm_per_kg",
+                     finite_or_null(f.max_difference_nm_per_kg)},
+                    {"differing_samples", f.differing_samples},
+                    {"identified", f.identified}});
+  return rows;
+}
+
 json fit_json(const AnalysisResult& r) {
   json fit = {{"method", fit_method_name(r.fit_options.method)},
               {"deadline_hit", r.deadline_hit},
-              {"evaluation_cap_hit", r.evaluation_cap_hit}};
+              {"evaluation_cap_hit", r.evaluation_cap_hit},
+              {"description", fit_description(r)}};
   if (!r.fit) return fit;
+  fit["identification"] = identification_json(r);
   fit["evaluations"] = r.fit->evaluations;
   fit["wall_time_ms"] = r.fit->wall_time_ms;
   fit["converged"] = r.fit->converged;

@@ -16,7 +16,10 @@ LoadsAt measured_root_loads(
     std::pair<const InverseDynamicsSample*, const InverseDynamicsSample*> neighbours) {
   if (!support || !support->root_loads.active) return {};
   const auto usable = [&](const InverseDynamicsSample* s) {
-    return s && s->root == support->root && s->root_loads.active ? s : nullptr;
+    return s && s->root == support->root && s->root_loads.active &&
+                   s->root_loads.root_measured == support->root_loads.root_measured
+               ? s
+               : nullptr;
   };
   const InverseDynamicsSample* before = usable(neighbours.first);
   const InverseDynamicsSample* after = usable(neighbours.second);

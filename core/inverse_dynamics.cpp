@@ -162,6 +162,13 @@ std::vector<InverseDynamicsSample> inverse_dynamics(const Model& model, const Ga
           chain, whole_body, support.loop_closed ? support.end_force_n : Vec2(0, 0), *m,
           chain_moments(chain, r.chain_moment_nm), chain_moments(chain, r.moment_nm)[hat]);
     }
+    // The loop's end foot on a plate: its load acts at its centre of pressure, not at the toe
+    // that closes the loop (choose_support took the end force from it).
+    if (const auto& m = measured[static_cast<int>(other(r.root))]; m && r.loop_closed) {
+      if (!r.root_loads.active) r.root_loads = end_plate_only(*m);
+      r.root_loads.end_plate_force_n = m->force_n;
+      r.root_loads.end_plate_cop_rel_ankle_m = m->cop_rel_ankle_m;
+    }
     out.push_back(r);
   }
   return out;

@@ -277,8 +277,11 @@ void fitted_ground_reaction(const Interval& iv, const VecN& at0, ChainState& s, 
                         setup.constrained, setup.constrained ? setup.end_acc[0] : Vec2(0, 0), s, f);
   const int root = static_cast<int>(chain.root), end = 1 - root;
   out.total_grf_n = f.total_grf_n - residual_n;
-  out.grf_n[end] = f.lambda_n;
-  out.grf_n[root] = out.total_grf_n - f.lambda_n;
+  // The end foot's plate, where measured, is a load besides the loop's multipliers.
+  const Vec2 end_n =
+      f.lambda_n + (setup.root_loads.empty() ? Vec2(0, 0) : setup.root_loads[0].end_plate_force_n);
+  out.grf_n[end] = end_n;
+  out.grf_n[root] = out.total_grf_n - end_n;
 }
 
 IntervalResult solve_interval(const Model& model, const Interval& iv, std::size_t k,

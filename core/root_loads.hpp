@@ -1,27 +1,36 @@
 #pragma once
-// The loads on a chain besides its root pivot and its held end, where the root foot stands on a
-// force plate (docs/model.md §5): the plate's force on the root foot at its centre of pressure, as
-// OpenSim applies an external load, and the residual the chain then needs at its hips (OpenSim's
-// pelvis residual) so that the whole body balances with the plate alone on the ground. With
-// both on the chain its root pivot carries nothing, and the root leg's joint torques are that
-// leg's bottom-up inverse dynamics; the residual is how far the kinematics and the plate disagree.
+// The loads on a chain besides its root pivot and its held end, where a foot stands on a force
+// plate (docs/fit_windows.md §5), each as OpenSim applies an external load: the root foot's plate
+// at its centre of pressure with the residual the chain then needs at its hips (OpenSim's pelvis
+// residual) so that the whole body balances with the plates alone on the ground, and in double
+// support the loop's end foot's plate at its own centre of pressure. With them on the chain its
+// root pivot and its held end (the end foot's toe) carry nothing, and a measured leg's joint
+// torques are its bottom-up inverse dynamics; the residual is how far kinematics and plates
+// disagree.
 #include "chain_evaluation.hpp"
 #include "support.hpp"
 
 namespace og {
 
 struct RootLoads {
-  bool active = false;               // the root foot's load is measured
+  bool active = false;               // a load on the chain is measured (either foot's)
+  bool root_measured = false;        // the root foot's: its plate and the residual (else zero)
   Vec2 plate_force_n{0, 0};          // ground on the root foot
   Vec2 plate_cop_rel_ankle_m{0, 0};  // where, from the root ankle (world axes)
   Vec2 residual_force_n{0, 0};       // on the HAT at the hips
   double residual_moment_nm = 0;     // on the HAT, counter-clockwise +
+  // Double support with the end foot on a plate: ground on the end foot, and where, from the end
+  // ankle (world axes); zero otherwise. Held at the toe by the loop alone, the end foot would take
+  // its whole load there, not at its centre of pressure.
+  Vec2 end_plate_force_n{0, 0};
+  Vec2 end_plate_cop_rel_ankle_m{0, 0};
 };
 
 // The chain torques whose generalised forces equal the loads' at the state in `s`
 // (forward_kinematics done): the simulation adds them to the joint torques, so that the fitted
 // torques are the joints' own. The plate acts on the root foot only where that foot is a link
-// (foot7); paper6's root foot is not simulated, and its ankle is the chain's root joint.
+// (foot7); paper6's root foot is not simulated, and its ankle is the chain's root joint. The end
+// plate acts on the chain's last link, the end foot.
 VecN root_load_torques(const Chain& chain, const ChainState& s, const RootLoads& loads);
 
 // The residual at the hips for a chain with its end force (zero with the loop open), the root
@@ -32,6 +41,9 @@ VecN root_load_torques(const Chain& chain, const ChainState& s, const RootLoads&
 RootLoads root_residual(const Chain& chain, const Vec2& whole_body_n, const Vec2& end_force_n,
                         const MeasuredContact& root_plate, const VecN& top_down_nm,
                         double root_hip_bottom_up_nm);
+
+// The end foot's plate on a loop (double support) whose root foot is not measured.
+RootLoads end_plate_only(const MeasuredContact& end_plate);
 
 // Linear interpolation, a + w (b - a); both must be active.
 RootLoads interpolate(const RootLoads& a, const RootLoads& b, double w);

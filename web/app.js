@@ -175,6 +175,7 @@ function clearResult() {
    "reference-ranges", "gait-source", "fit-status", "warnings"]
     .forEach((id) => { $(id).textContent = ""; });
   $("quasi-stiffness").hidden = true;
+  $("fit-identification").hidden = true;
 }
 
 async function postJson(path, body) {
@@ -500,8 +501,38 @@ function fitStatus(fit) {
     return { warn: true, text: `The moment fit (${fit.method}) did NOT converge: the fitted moments are the best ` +
       `found in ${fit.evaluations} evaluations${fit.evaluation_cap_hit ? " (the evaluation limit)" : ""}, not an optimum. ` +
       "Compare them with inverse dynamics before relying on them." };
-  if (fit.converged === true) return { warn: false, text: `The moment fit (${fit.method}) converged in ${fit.evaluations} evaluations.` };
+  if (fit.converged === true) return { warn: false, text: `The moment fit (${fit.method}) converged in ${fit.evaluations} evaluations.` +
+    (fit.description ? ` It ran as ${fit.description}.` : "") };
   return { warn: false, text: `Moment fit: ${fit.method}.` };
+}
+
+// Per joint and leg phase, whether the fit's tracking determined the moment (fit.identification):
+// "yes" or "NO" with the smallest moment change the tracking tells apart, against the uncertainty.
+function renderFitIdentification(fit) {
+  const rows = (fit && fit.identification) || [];
+  const body = $("fit-identification").querySelector("tbody");
+  body.textContent = "";
+  const joints = ["ankle_r", "knee_r", "hip_r", "ankle_l", "knee_l", "hip_l"];
+  for (const joint of joints) {
+    const row = document.createElement("tr");
+    const head = document.createElement("th");
+    head.scope = "row";
+    head.textContent = joint.replace("_r", " right").replace("_l", " left");
+    row.appendChild(head);
+    for (const phase of ["single_support", "double_support", "swing"]) {
+      const td = document.createElement("td");
+      const x = rows.find((e) => e.joint === joint && e.phase === phase);
+      if (!x) td.textContent = "—";
+      else {
+        td.textContent = `${x.identified ? "yes" : "NO"}: ${fmt(x.resolution_nm_per_kg, 3)} vs ${fmt(x.uncertainty_nm_per_kg, 2)}`;
+        td.classList.toggle("not-identified", !x.identified);
+        td.title = `${x.samples} samples; fitted − inverse dynamics at most ${fmt(x.max_difference_from_inverse_dynamics_nm_per_kg, 3)} N·m/kg`;
+      }
+      row.appendChild(td);
+    }
+    body.appendChild(row);
+  }
+  $("fit-identification").hidden = rows.length === 0;
 }
 
 function render(r) {
@@ -512,6 +543,7 @@ function render(r) {
   const fit = fitStatus(r.fit || {});
   $("fit-status").textContent = fit.text;
   $("fit-status").classList.toggle("warning", fit.warn);
+  renderFitIdentification(r.fit);
   renderRecommendation(r);
   renderWarnings(r);
   renderMoments(r);

@@ -153,7 +153,8 @@ for (const [width, options] of WIDTHS) {
     assert.ok(await page.isVisible("#gait-source.notice"), "the default-gait notice is not highlighted");
     assert.match(await page.textContent("#support-method"),
       /^Double support is split by least effort within what the feet can transmit \(foot contact\)\. The HAT's fore-aft acceleration was corrected .* \d+\.\d\d m\/s² RMS/);
-    assert.match(await page.textContent("#fit-status"), /^The moment fit \(local\) converged in \d+ evaluations\.$/);
+    assert.match(await page.textContent("#fit-status"),
+      /^The moment fit \(local\) converged in \d+ evaluations\. It ran as local: a gauss_newton polish .*\.$/);
     await shot(page, `result-${width}`);
     for (const section of ["about", "moments", "grf", "stiffness", "tracking"])
       await page.locator(`#${section}-section`).screenshot({ path: path.join(artifacts, `${section}-${width}.png`) });
@@ -183,6 +184,30 @@ for (const [width, options] of WIDTHS) {
     assert.equal(await page.locator("#quasi-stiffness tbody tr").count(), 3);
     await page.locator("#recommendation-section").screenshot({ path: path.join(artifacts, `recommendation-${width}.png`) });
     await page.locator("#stiffness-section").screenshot({ path: path.join(artifacts, `stiffness-map-${width}.png`) });
+  });
+
+  test(`${width}: the fit's identification table says per joint and phase what the response says`, async () => {
+    const api = lastApi[width];
+    const rows = api.fit.identification;
+    assert.ok(rows.length >= 15, `${rows.length} joint-phase rows`);
+    assert.ok(await page.isVisible("#fit-identification"), "no identification table");
+    const cells = await page.evaluate(() => [...document.querySelectorAll("#fit-identification tbody tr")]
+      .map((tr) => [...tr.children].map((c) => ({ text: c.textContent, flagged: c.classList.contains("not-identified") }))));
+    assert.equal(cells.length, 6);
+    const joints = ["ankle_r", "knee_r", "hip_r", "ankle_l", "knee_l", "hip_l"];
+    const phases = ["single_support", "double_support", "swing"];
+    cells.forEach((row, i) => {
+      assert.equal(row.length, 4);
+      phases.forEach((phase, p) => {
+        const x = rows.find((e) => e.joint === joints[i] && e.phase === phase);
+        const cell = row[p + 1];
+        if (!x) { assert.equal(cell.text, "—"); return; }
+        assert.ok(cell.text.startsWith(x.identified ? "yes: " : "NO: "), `${joints[i]} ${phase}: ${cell.text}`);
+        assert.ok(cell.text.includes(x.resolution_nm_per_kg.toFixed(3)), `${joints[i]} ${phase}: ${cell.text}`);
+        assert.equal(cell.flagged, !x.identified);
+      });
+    });
+    await page.locator("#about-section").screenshot({ path: path.join(artifacts, `fit-identification-${width}.png`) });
   });
 
   test(`${width}: an optimum on a search bound the user set is said to be one`, async () => {

@@ -43,7 +43,7 @@ TEST(RootLoads, TheChainWithThePlateAndTheResidualIsTheBottomUpLeg) {
       const auto id = inverse_dynamics(model, kin, times, opt);
       ChainEvaluation e;
       for (const auto& s : id) {
-        if (!s.root_loads.active || s.phase != PhaseKind::kSingleSupport) continue;
+        if (!s.root_loads.root_measured || s.phase != PhaseKind::kSingleSupport) continue;
         evaluate_chain(model, kin.at(s.time_s), s.root, e);
         const Chain& chain = *e.chain;
         const VecN M = moments_from_generalised(e.s.B * e.qdd - e.s.c) -

@@ -14,6 +14,7 @@
 #include "analysis/pipeline.hpp"
 #include "analysis/sampled_series.hpp"
 #include "api/request_json.hpp"
+#include "recording_request.hpp"
 #include "request_helpers.hpp"
 #include "validation/force_plate_sets.hpp"
 
@@ -22,37 +23,8 @@ namespace {
 using namespace og;
 using namespace og::api;
 
-// One of the force-plate recordings as a request: its kinematics (segment angles, hip paths,
-// marker lengths, events) and the plates of the feet named in `plates`, as the per-foot arrays.
-AnalysisRequest recording_request(const ForcePlateSet& s, std::array<bool, 2> plates) {
-  AnalysisRequest req;
-  req.subject.height_m = s.height_m;
-  req.subject.mass_kg = s.body.mass_kg;
-  req.subject.lengths = s.lengths;
-  req.options.fit.method = FitMethod::kNone;
-  KinematicsInput k;
-  k.time_s = s.angles.time_s;
-  for (int seg = 0; seg < kSegmentCount; ++seg) {
-    for (double a : s.angles.angle_rad[seg]) k.angles_deg[kSegmentNames[seg]].push_back(deg(a));
-    if (!s.angles.marker_length_m[seg].empty())
-      k.marker_lengths_m[kSegmentNames[seg]] = s.angles.marker_length_m[seg];
-  }
-  k.hip_x_m = s.angles.hip_x_m, k.hip_y_m = s.angles.hip_y_m;
-  k.hip_l_x_m = s.angles.hip_l_x_m, k.hip_l_y_m = s.angles.hip_l_y_m;
-  k.events = s.events;
-  req.kinematics = k;
-  for (int side = 0; side < 2; ++side) {
-    if (!plates[side] || s.cop_rel_ankle_x_m[side].empty()) continue;
-    GrfInput g;
-    for (std::size_t i = 0; i < s.angles.time_s.size(); ++i)
-      g.percent_gait_cycle.push_back(100 * s.angles.time_s[i] / s.events.stride_time_s);
-    g.fx_n = s.fx_n[side], g.fy_n = s.fy_n[side];
-    g.cop_rel_ankle_x_m = s.cop_rel_ankle_x_m[side];
-    g.cop_rel_ankle_y_m = s.cop_rel_ankle_y_m[side];
-    req.grf[side] = g;
-  }
-  return req;
-}
+using og::test::recording_request;
+using og::test::set_named;
 
 // The fastest a joint's moment changes between the stride's first two and last two samples,
 // against the labs' limit for its kind (1: at the limit), over the legs solved from a plate at
@@ -82,12 +54,6 @@ EdgeRate measured_edge_rate(const AnalysisResult& r) {
       }
     }
   return out;
-}
-
-const ForcePlateSet& set_named(const std::string& name) {
-  for (const auto& s : force_plate_sets())
-    if (s.name == name) return s;
-  throw std::runtime_error("no set " + name);
 }
 
 TEST(StrideEdges, EveryRecordingsPlatesGiveEdgesWithinTheLabsMomentRate) {
