@@ -36,7 +36,15 @@ set(EMBED_FILES
   winter_appendix_a3_csv=${CMAKE_SOURCE_DIR}/data/winter_appendix_a3_stride.csv
   winter1991_csv=${CMAKE_SOURCE_DIR}/data/winter1991_normal_gait.csv
   td_child_csv=${CMAKE_SOURCE_DIR}/data/td_child_gait.csv
-  jensen_child_csv=${CMAKE_SOURCE_DIR}/data/jensen_child_mass_fractions.csv)
+  jensen_child_csv=${CMAKE_SOURCE_DIR}/data/jensen_child_mass_fractions.csv
+  corpus_leuven_cp_r1_csv=${CMAKE_SOURCE_DIR}/data/corpus/leuven_cp_r1.csv
+  corpus_leuven_cp_r2_csv=${CMAKE_SOURCE_DIR}/data/corpus/leuven_cp_r2.csv
+  corpus_leuven_cp_r3_csv=${CMAKE_SOURCE_DIR}/data/corpus/leuven_cp_r3.csv
+  corpus_leuven_cp_r4_csv=${CMAKE_SOURCE_DIR}/data/corpus/leuven_cp_r4.csv
+  corpus_leuven_cp_l1_csv=${CMAKE_SOURCE_DIR}/data/corpus/leuven_cp_l1.csv
+  corpus_leuven_cp_l2_csv=${CMAKE_SOURCE_DIR}/data/corpus/leuven_cp_l2.csv
+  corpus_leuven_cp_l3_csv=${CMAKE_SOURCE_DIR}/data/corpus/leuven_cp_l3.csv
+  corpus_leuven_adult_l1_csv=${CMAKE_SOURCE_DIR}/data/corpus/leuven_adult_l1.csv)
 set(EMBED_DEPS)
 foreach(pair IN LISTS EMBED_FILES)
   string(REGEX REPLACE "^[^=]*=" "" path "${pair}")
@@ -73,15 +81,15 @@ file(GLOB FORMAT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/formats/*.cpp)
 add_library(og_api_objects OBJECT
   analysis/default_gait.cpp analysis/fit_agreement.cpp analysis/grf_plausibility.cpp
   analysis/hip_centres.cpp analysis/lab_reference.cpp analysis/measured_feet.cpp
-  analysis/moment_uncertainty.cpp analysis/names.cpp analysis/pipeline.cpp analysis/plate_grf.cpp analysis/report.cpp
+  analysis/moment_uncertainty.cpp analysis/corpus_coverage.cpp analysis/names.cpp analysis/pipeline.cpp analysis/plate_grf.cpp analysis/report.cpp
   analysis/subject_model.cpp
   analysis/foot_floor_points.cpp
   analysis/sampled_series.cpp analysis/summary.cpp
   ${FORMAT_SOURCES}
   validation/force_plate_sets.cpp validation/recordings.cpp validation/support_validation.cpp
-  validation/table_derivation.cpp
+  validation/table_derivation.cpp validation/corpus_report.cpp
   api/batch_summary.cpp api/request_json.cpp api/request_fields.cpp api/response_json.cpp
-  api/model_request.cpp)
+  api/model_request.cpp api/corpus_json.cpp)
 target_link_libraries(og_api_objects PUBLIC og_core nlohmann_json::nlohmann_json pugixml::pugixml)
 
 add_executable(write_validated_tables tools/write_validated_tables.cpp

@@ -53,11 +53,14 @@ std::vector<std::array<double, kJointCount>> moment_uncertainty_nm_per_kg(
       const LegPhase leg = leg_phase(p.events, side, p.time_s[i]);
       const int phase = static_cast<int>(leg);
       const MomentSource source = source_at(p, s, i);
-      const bool unvalidated = source == MomentSource::kKinematicsOnly &&
-                               p.roll_over_unvalidated[s] && leg != LegPhase::kSwing;
+      const bool ko = source == MomentSource::kKinematicsOnly;
+      const bool unvalidated = ko && p.roll_over_unvalidated[s] && leg != LegPhase::kSwing;
       for (int j = 0; j < kLegJoints; ++j) {
-        const double figure = w.table[static_cast<int>(source)][phase][j];
-        out[i][3 * s + j] = unvalidated ? std::max(figure, w.without_cop_prior[phase][j]) : figure;
+        double figure = w.table[static_cast<int>(source)][phase][j];
+        if (unvalidated) figure = std::max(figure, w.without_cop_prior[phase][j]);
+        if (ko && p.no_hip_path) figure = std::max(figure, w.without_hip_path[phase][j]);
+        if (ko && p.outside_corpus) figure += w.margin[0][phase][j];
+        out[i][3 * s + j] = figure;
       }
     }
   return out;

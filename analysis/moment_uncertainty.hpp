@@ -1,9 +1,9 @@
 #pragma once
 // How far the analysis's moments can be trusted, per joint and per phase of each leg, from the
-// recordings with the lab's own inverse dynamics (Winter's subject, the typically developing
-// child: validation/force_plate_sets): the RMS error of kinematics-only moments under the default
-// policy, and of bottom-up moments where a leg's force plate was given; per cell the worst leg on
-// any recording, since two subjects cannot say which one a request resembles. Derived from
+// validation corpus (validation/force_plate_sets: three labs, a child with cerebral palsy among
+// them): the RMS error of kinematics-only moments under the default policy, and of bottom-up
+// moments where a leg's force plate was given; per cell the corpus's worst leg plus the margin by
+// which a lab left out exceeded the others' worst leg (docs/corpus.md). Derived from
 // validation/support_validation when the project is built (analysis/validated_tables.hpp), so it
 // always matches the model; a unit test holds the table against `orthogait validate`.
 #include <array>
@@ -27,13 +27,17 @@ LegPhase leg_phase(const GaitEvents& events, Side side, double t_s);
 // The moments' samples as the uncertainty needs them: times, events, which legs were solved
 // bottom-up at each sample ([right, left]), and which legs' stance the CoP prior's roll-over was
 // not validated for (a foot that never lands flat): there a kinematics-only moment gets the
-// larger of its figure and the one without the prior.
+// larger of its figure and the one without the prior. Without a hip path a kinematics-only moment
+// gets the larger of its figure and the corpus's without one; outside the corpus's speeds,
+// statures or stance knee flexion (corpus_coverage.hpp) it gets the held-out margin once more.
 struct MomentProvenance {
   Preset preset;
   GaitEvents events;
   std::vector<double> time_s;
   std::array<std::vector<bool>, 2> bottom_up;
   std::array<bool, 2> roll_over_unvalidated{};
+  bool no_hip_path = false;
+  bool outside_corpus = false;
 };
 
 // Per sample, per joint (kJointNames order): the RMS error that applies there (N m/kg).

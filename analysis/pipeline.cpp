@@ -369,7 +369,13 @@ void study_orthosis(const AnalysisRequest& req, const std::vector<InverseDynamic
   const StiffnessOptions& so = req.options.stiffness;
   r.stiffness_options = so;
   r.stiffness = stiffness_study(samples, so);
-  const MomentProvenance provenance{r.model, r.events, r.time_s, r.bottom_up, r.foot_never_flat};
+  const MomentProvenance provenance{r.model,
+                                    r.events,
+                                    r.time_s,
+                                    r.bottom_up,
+                                    r.foot_never_flat,
+                                    r.corpus_coverage.no_hip_path,
+                                    r.corpus_coverage.outside_range};
   r.moment_uncertainty_nm_per_kg = moment_uncertainty_nm_per_kg(provenance);
   for (int kind = 0; kind < 3; ++kind) {  // RMS over each leg's stance
     double sum = 0;
@@ -614,6 +620,8 @@ void check_inverse_dynamics(const std::vector<KinematicSample>& samples, const G
   r.foot_never_flat = feet_never_flat(gait, g.body, id);
   for (auto& w : check_foot_lands_flat(gait, g.body, id, r.foot_never_flat, g.model.preset))
     r.warnings.push_back(std::move(w));
+  r.corpus_coverage =
+      corpus_coverage(samples, id, r.events, r.time_s, r.height_m, r.foot_never_flat);
   for (auto& w : check_predicted_vertical_force(id, g.body.mass_kg, stride))
     r.warnings.push_back(std::move(w));
   for (auto& w : check_moment_rates(id, g.body.mass_kg, stride)) r.warnings.push_back(std::move(w));

@@ -18,6 +18,7 @@
 #include "core/moment_fit.hpp"
 #include "core/quasi_stiffness.hpp"
 #include "core/stiffness.hpp"
+#include "corpus_coverage.hpp"
 
 namespace og::api {
 
@@ -368,6 +369,9 @@ struct AnalysisResult {
   // RMS over each leg's stance per joint kind (ankle, knee, hip).
   std::vector<std::array<double, kJointCount>> moment_uncertainty_nm_per_kg;
   std::array<double, 3> stance_uncertainty_nm_per_kg{};
+  // Where the request lies against the validation corpus, and which widenings of the uncertainty
+  // applied (corpus_coverage.hpp).
+  CorpusCoverage corpus_coverage;
   std::array<std::vector<double>, kSegmentCount> reference_angle_rad;  // filtered, at time_s
   // Each ankle in the lab frame at time_s (model forward kinematics), when a hip path is known.
   std::array<std::vector<Vec2>, 2> ankle_position_m;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/gait_cycle.hpp"
+#include "corpus_coverage.hpp"
 #include "moment_uncertainty.hpp"
 
 namespace og::api {
@@ -26,6 +27,11 @@ using PhaseRms = std::array<std::array<double, kLegJoints>, 3>;
 // recording with the lab's moments, the swing's bottom-up figure being the kinematics-only one.
 struct ResidualPatterns {
   std::vector<double> time_s;
+  // What the response states (table, without_cop_prior, without_hip_path) is calibrated on the
+  // validation corpus by leaving one lab out (validation/table_derivation.cpp): per cell, the
+  // corpus's worst leg plus margin, the largest amount by which a lab's worst leg exceeded the
+  // worst leg of the other labs (at least 0). lab_worst_leg is the worst leg of Winter's subject
+  // and the child alone (`orthogait validate`'s support rows).
   GaitEvents events;
   std::array<std::array<std::vector<double>, kLegJoints>, 2> residual_nm_per_kg;  // [source][joint]
   std::array<PhaseRms, 2> own_rms_nm_per_kg{};                                    // [source]
@@ -33,12 +39,19 @@ struct ResidualPatterns {
   // Kinematics only with the CoP prior off, the worst leg: what applies where the prior's
   // roll-over was not validated (a foot that never lands flat).
   PhaseRms without_cop_prior{};
+  // Kinematics only without hip-centre paths (a request that gives none), the worst leg.
+  PhaseRms without_hip_path{};
+  UncertaintyTable lab_worst_leg{};
+  UncertaintyTable margin{};
 };
 
 struct ValidatedTables {
   std::array<ResidualPatterns, 2> patterns;  // [Preset]
   // Per joint (ankle, knee, hip): the largest |dM/dt| / mass of any lab's moments.
   std::array<double, kLegJoints> lab_moment_rate_limit_nm_per_kg_s{};
+  // The corpus's speeds, statures and stance knee flexion, over the strides with the lab's
+  // moments: outside them a request's kinematics-only figures get the margin once more.
+  CorpusRange corpus_range;
 };
 
 // The build's tables (generated/validated_tables.cpp); write_validated_tables itself links a

@@ -254,11 +254,30 @@ json uncertainty_by_phase_json(Preset model) {
     for (int ph = 0; ph < 3; ++ph)
       for (int j = 0; j < 3; ++j)
         by_phase[sources[src]][phase_names[ph]][joints[j]] = table[src][ph][j];
-  const PhaseRms& without = validated_tables().patterns[static_cast<int>(model)].without_cop_prior;
+  const ResidualPatterns& w = validated_tables().patterns[static_cast<int>(model)];
   for (int ph = 0; ph < 3; ++ph)
-    for (int j = 0; j < 3; ++j)
-      by_phase["kinematics_only_without_cop_prior"][phase_names[ph]][joints[j]] = without[ph][j];
+    for (int j = 0; j < 3; ++j) {
+      by_phase["kinematics_only_without_cop_prior"][phase_names[ph]][joints[j]] =
+          w.without_cop_prior[ph][j];
+      by_phase["kinematics_only_without_hip_path"][phase_names[ph]][joints[j]] =
+          w.without_hip_path[ph][j];
+      by_phase["kinematics_only_outside_corpus_margin"][phase_names[ph]][joints[j]] =
+          w.margin[0][ph][j];
+    }
   return by_phase;
+}
+
+// The request against the validation corpus's ranges, and which widenings applied.
+json corpus_coverage_json(const CorpusCoverage& c) {
+  const CorpusRange& range = validated_tables().corpus_range;
+  const auto pair = [](const std::array<double, 2>& v) { return json::array({v[0], v[1]}); };
+  const bool knee = std::isfinite(c.stance_knee_flexion_deg[0]);
+  return {{"speed_m_s", c.no_hip_path ? json(nullptr) : json(c.speed_m_s)},
+          {"height_m", c.height_m},
+          {"stance_knee_flexion_deg", knee ? pair(c.stance_knee_flexion_deg) : json(nullptr)},
+          {"corpus_speed_m_s", pair(range.speed_m_s)},
+          {"corpus_height_m", pair(range.height_m)},
+          {"corpus_stance_knee_flexion_deg", pair(range.stance_knee_flexion_deg)}};
 }
 
 json moments_json(const AnalysisResult& r) {
@@ -283,15 +302,20 @@ json moments_json(const AnalysisResult& r) {
           {"uncertainty_nm_per_kg", per_sample},
           {"uncertainty_by_phase_nm_per_kg", uncertainty_by_phase_json(r.model)},
           {"kinematics_only_stance_rms_error_nm_per_kg", stance},
+          {"uncertainty_widened_for", r.corpus_coverage.widened_for},
+          {"corpus_coverage", corpus_coverage_json(r.corpus_coverage)},
           {"note",
-           "uncertainty_nm_per_kg: per sample, the RMS error of this kind of moment (kinematics "
-           "only, or bottom-up where that leg's force plate was given) in that leg's phase, the "
-           "worst leg on the recordings with the lab's own inverse dynamics (Winter's subject, a "
-           "typically developing child: `orthogait validate`); for a leg whose foot never lands "
-           "flat (warning foot_never_flat) its stance takes the larger of that and "
-           "kinematics_only_without_cop_prior; "
-           "kinematics_only_stance_rms_error_nm_per_kg: its RMS over both legs' stance in this "
-           "request."}};
+           "uncertainty_nm_per_kg: per sample, an upper bound on the RMS error of this kind of "
+           "moment (kinematics only, or bottom-up where that leg's force plate was given) over "
+           "that leg's phase: the validation corpus's worst leg against the labs' own inverse "
+           "dynamics (3 labs, a child with cerebral palsy among them: `orthogait validate`, "
+           "docs/corpus.md) plus the largest amount by which a lab left out exceeded the other "
+           "labs' worst leg. Widened (uncertainty_widened_for) for a leg whose foot never lands "
+           "flat (its stance takes the larger of that and kinematics_only_without_cop_prior), "
+           "without a hip path (kinematics_only_without_hip_path), and outside the corpus's "
+           "speeds, statures or stance knee flexion (corpus_coverage; plus "
+           "kinematics_only_outside_corpus_margin); kinematics_only_stance_rms_error_nm_per_kg: "
+           "its RMS over both legs' stance in this request."}};
 }
 
 json kinematics_json(const AnalysisResult& r) {

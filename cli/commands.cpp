@@ -13,6 +13,7 @@
 #include "analysis/names.hpp"
 #include "analysis/pipeline.hpp"
 #include "analysis/summary.hpp"
+#include "api/corpus_json.hpp"
 #include "api/request_json.hpp"
 #include "api/response_json.hpp"
 #include "file_flags.hpp"
@@ -84,8 +85,9 @@ int validate(const std::vector<std::string>& args) {
   } catch (const api::RequestError& e) {
     return fail(e);
   }
-  std::cout << api::to_json(api::validate(cutoff_hz), api::support_validation(cutoff_hz)).dump(1)
-            << "\n";
+  nlohmann::json out = api::to_json(api::validate(cutoff_hz), api::support_validation(cutoff_hz));
+  out["corpus"] = api::corpus_json();  // at the analysis's own 6 Hz, as the table is derived
+  std::cout << out.dump(1) << "\n";
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "validation/table_derivation.hpp"
 
@@ -55,12 +56,17 @@ void write_patterns(std::ostream& out, const og::api::ResidualPatterns& p, int p
         out << name << ".own_rms_nm_per_kg" << cell << " = "
             << number(p.own_rms_nm_per_kg[source][phase][j]) << ";\n";
         out << name << ".table" << cell << " = " << number(p.table[source][phase][j]) << ";\n";
+        out << name << ".lab_worst_leg" << cell << " = "
+            << number(p.lab_worst_leg[source][phase][j]) << ";\n";
+        out << name << ".margin" << cell << " = " << number(p.margin[source][phase][j]) << ";\n";
       }
     }
   for (int phase = 0; phase < 3; ++phase)
     for (int j = 0; j < og::api::kLegJoints; ++j)
-      out << name << ".without_cop_prior" << brackets({phase, j}) << " = "
-          << number(p.without_cop_prior[phase][j]) << ";\n";
+      for (const auto& [field, figures] : {std::pair{".without_cop_prior", &p.without_cop_prior},
+                                           std::pair{".without_hip_path", &p.without_hip_path}})
+        out << name << field << brackets({phase, j}) << " = " << number((*figures)[phase][j])
+            << ";\n";
 }
 
 }  // namespace
@@ -80,6 +86,9 @@ int main(int argc, char** argv) {
   for (int preset = 0; preset < 2; ++preset) write_patterns(out, tables.patterns[preset], preset);
   out << "  t.lab_moment_rate_limit_nm_per_kg_s = "
       << list(tables.lab_moment_rate_limit_nm_per_kg_s) << ";\n"
+      << "  t.corpus_range = {" << list(tables.corpus_range.speed_m_s) << ", "
+      << list(tables.corpus_range.height_m) << ", "
+      << list(tables.corpus_range.stance_knee_flexion_deg) << "};\n"
       << "  return t;\n}\n\n}  // namespace\n\n"
       << "const ValidatedTables& validated_tables() {\n"
       << "  static const ValidatedTables tables = built();\n  return tables;\n}\n\n"

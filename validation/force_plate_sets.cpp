@@ -42,6 +42,7 @@ ForcePlateSet winter_appendix_a() {
   const DefaultGait& g = default_gait();
   ForcePlateSet s;
   s.name = "winter_a";
+  s.lab = "winter", s.condition = "healthy";
   s.body = scale_body(g.height_m, g.mass_kg, g.lengths, g.geometry);
   s.height_m = g.height_m, s.lengths = g.lengths;
   s.angles = g.angles;
@@ -60,6 +61,7 @@ ForcePlateSet winter1991() {
   const CsvTable t = parse_csv(embedded::winter1991_csv());
   ForcePlateSet s;
   s.name = "winter1991";
+  s.lab = "winter", s.condition = "healthy";
   const double mass = t.meta_number("subject_mass_kg");
   s.height_m = t.meta_number("subject_height_m");
   s.body = scale_body(s.height_m, mass);
@@ -76,13 +78,20 @@ ForcePlateSet winter1991() {
   return s;
 }
 
-// The child: leg lengths fitted to its kinematics, the height only for the other segments'
+bool all_nan(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isnan(x)) return false;
+  return true;
+}
+
+// A stride in the child's form (data/td_child_gait.csv, data/corpus/*.csv): leg lengths fitted to
+// its kinematics or taken from the lab's model, the height only for the other segments'
 // proportions; estimated hip-centre paths; the lab CoP made relative to each ankle with the
 // model's own leg geometry on that hip path.
-ForcePlateSet td_child() {
-  const CsvTable t = parse_csv(embedded::td_child_csv());
+ForcePlateSet from_stride_csv(const std::string& name, std::string_view csv) {
+  const CsvTable t = parse_csv(csv);
   ForcePlateSet s;
-  s.name = "td_child";
+  s.name = name;
   SegmentLengthOverrides lengths;
   lengths.thigh_m = t.meta_number("thigh_length_m");
   lengths.shank_m = t.meta_number("shank_length_m");
@@ -105,7 +114,7 @@ ForcePlateSet td_child() {
     const auto& hip_y = r ? s.angles.hip_y_m : s.angles.hip_l_y_m;
     const auto& thigh = s.angles.angle_rad[r ? kThighR : kThighL];
     const auto& shank = s.angles.angle_rad[r ? kShankR : kShankL];
-    for (std::size_t k = 0; k < cop.size(); ++k) {
+    for (std::size_t k = 0; k < cop.size() && !all_nan(cop); ++k) {
       const double ankle_x = hip_x[k] + s.body.thigh.length_m * std::sin(thigh[k]) +
                              s.body.shank.length_m * std::sin(shank[k]);
       const double ankle_y = hip_y[k] - s.body.thigh.length_m * std::cos(thigh[k]) -
@@ -115,9 +124,25 @@ ForcePlateSet td_child() {
       s.cop_rel_ankle_y_m[i].push_back(loaded ? -ankle_y : std::nan(""));  // plate at y = 0
     }
     int j = 0;
-    for (const char* joint : {"ankle_", "knee_", "hip_"})
-      s.moment_nm[i][j++] = t.numbers(joint + sx + "_moment_nm");
+    for (const char* joint : {"ankle_", "knee_", "hip_"}) {
+      auto m = t.numbers(joint + sx + "_moment_nm");
+      if (!all_nan(m)) s.moment_nm[i][j] = std::move(m);
+      ++j;
+    }
   }
+  return s;
+}
+
+ForcePlateSet td_child() {
+  ForcePlateSet s = from_stride_csv("td_child", embedded::td_child_csv());
+  s.lab = "leuven_clinical", s.condition = "healthy";
+  return s;
+}
+
+ForcePlateSet corpus_stride(const std::string& name, std::string_view csv) {
+  ForcePlateSet s = from_stride_csv(name, csv);
+  const CsvTable t = parse_csv(csv);
+  s.lab = t.meta.at("lab"), s.condition = t.meta.at("condition");
   return s;
 }
 
@@ -125,6 +150,15 @@ ForcePlateSet td_child() {
 
 const std::vector<ForcePlateSet>& force_plate_sets() {
   static const std::vector<ForcePlateSet> sets = {winter_appendix_a(), winter1991(), td_child()};
+  return sets;
+}
+
+const std::vector<ForcePlateSet>& corpus_sets() {
+  static const std::vector<ForcePlateSet> sets = [] {
+    std::vector<ForcePlateSet> out = force_plate_sets();
+    for (const auto& [name, csv] : embedded::corpus_csvs()) out.push_back(corpus_stride(name, csv));
+    return out;
+  }();
   return sets;
 }
 

@@ -13,8 +13,10 @@ namespace og::api {
 
 struct ForcePlateSet {
   std::string name;
-  Body body;                       // scaled from the set's subject, before any HAT calibration
-  double height_m = 0;             // the subject's, as a request gives it
+  std::string lab;        // who recorded it: the unit the uncertainty is calibrated by (held out)
+  std::string condition;  // healthy, cerebral_palsy, ...
+  Body body;              // scaled from the set's subject, before any HAT calibration
+  double height_m = 0;    // the subject's, as a request gives it
   SegmentLengthOverrides lengths;  // the lengths the body was scaled with (none: from height)
   SegmentAngles angles;
   GaitEvents events;
@@ -26,5 +28,11 @@ struct ForcePlateSet {
 };
 
 const std::vector<ForcePlateSet>& force_plate_sets();
+
+// The validation corpus (data/corpus/, tools/derive_corpus.py): force_plate_sets() and the
+// corpus's strides from other labs and pathologies. A stride whose source has no centre of
+// pressure has empty cop_rel_ankle_* vectors (no bottom-up solution); a leg without the lab's
+// moments (its stance not wholly on a plate) has empty moment_nm.
+const std::vector<ForcePlateSet>& corpus_sets();
 
 }  // namespace og::api

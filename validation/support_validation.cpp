@@ -105,7 +105,7 @@ std::vector<LegResiduals> leg_residuals_of(const ForcePlateSet& set,
   for (const Side side : {Side::kRight, Side::kLeft}) {
     const int f = static_cast<int>(side);
     if (set.moment_nm[f][0].empty()) continue;
-    LegResiduals leg{set.name, side, time_s, set.events, {}};
+    LegResiduals leg{set.name, set.lab, side, time_s, set.events, {}};
     for (int j = 0; j < 3; ++j)
       for (std::size_t i = 0; i < time_s.size(); ++i)
         leg.residual_nm_per_kg[j].push_back((id[i].moment_nm[3 * f + j] - set.moment_nm[f][j][i]) /
@@ -206,11 +206,23 @@ std::string policy_name(const SupportPolicy& p) {
 
 std::vector<LegResiduals> leg_residuals(Preset preset, const SupportPolicy& policy,
                                         double cutoff_hz) {
+  return leg_residuals(force_plate_sets(), preset, policy, false, cutoff_hz);
+}
+
+std::vector<LegResiduals> leg_residuals(const std::vector<ForcePlateSet>& sets, Preset preset,
+                                        const SupportPolicy& policy, bool without_hip_path,
+                                        double cutoff_hz) {
   std::vector<LegResiduals> out;
-  for (const auto& set : force_plate_sets()) {
-    if (set.moment_nm[0][0].empty() && set.moment_nm[1][0].empty()) continue;  // no lab moments
-    if (policy.measured_grf && set.cop_rel_ankle_y_m[0].empty() && set.cop_rel_ankle_y_m[1].empty())
+  for (const auto& given : sets) {
+    if (given.moment_nm[0][0].empty() && given.moment_nm[1][0].empty()) continue;  // no lab moments
+    if (policy.measured_grf && given.cop_rel_ankle_y_m[0].empty() &&
+        given.cop_rel_ankle_y_m[1].empty())
       continue;  // no centre of pressure: no bottom-up
+    ForcePlateSet set = given;
+    if (without_hip_path)
+      for (auto* path :
+           {&set.angles.hip_x_m, &set.angles.hip_y_m, &set.angles.hip_l_x_m, &set.angles.hip_l_y_m})
+        path->clear();
     const SetRun r = run(set, preset, policy, cutoff_hz);
     for (auto& leg : leg_residuals_of(set, r.time_s, r.id, r.body.mass_kg))
       out.push_back(std::move(leg));

@@ -9,6 +9,7 @@
 #include "core/chain.hpp"
 #include "core/gait_cycle.hpp"
 #include "core/support.hpp"
+#include "force_plate_sets.hpp"
 
 namespace og::api {
 
@@ -45,6 +46,7 @@ std::string policy_name(const SupportPolicy& p);
 // recording's samples over its stride.
 struct LegResiduals {
   std::string data_set;
+  std::string lab;
   Side side;
   std::vector<double> time_s;
   GaitEvents events;
@@ -53,6 +55,11 @@ struct LegResiduals {
 
 // Every leg with the lab's moments, on every recording (with plates' CoP where measured_grf).
 std::vector<LegResiduals> leg_residuals(Preset preset, const SupportPolicy& policy,
+                                        double cutoff_hz = 6.0);
+// The same on the given recordings (corpus_sets(): the whole validation corpus); without_hip_path
+// drops each recording's hip-centre paths first, as a request without them is analysed.
+std::vector<LegResiduals> leg_residuals(const std::vector<ForcePlateSet>& sets, Preset preset,
+                                        const SupportPolicy& policy, bool without_hip_path = false,
                                         double cutoff_hz = 6.0);
 
 }  // namespace og::api

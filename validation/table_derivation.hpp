@@ -2,10 +2,23 @@
 // Derives the tables the analysis compiles in (analysis/validated_tables.hpp) from the validation
 // recordings. Only the build's table writer, its fallback definition and the test that holds the
 // compiled-in tables equal to a fresh derivation call it.
+#include <string>
+#include <vector>
+
 #include "analysis/validated_tables.hpp"
 
 namespace og::api {
 
 ValidatedTables derive_validated_tables();
+
+// Leave one lab out, on the validation corpus (corpus_sets()): per lab with the lab's moments, its
+// worst leg's per-phase RMS error (N m/kg) under the analysis's default policy for that source,
+// and the worst leg of every other lab: what the table would state had this lab not been in it.
+struct HeldOutLab {
+  std::string lab;
+  int legs = 0;
+  PhaseRms actual_nm_per_kg{}, others_nm_per_kg{};
+};
+std::vector<HeldOutLab> held_out_labs(Preset preset, MomentSource source);
 
 }  // namespace og::api

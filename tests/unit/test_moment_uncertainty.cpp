@@ -36,8 +36,8 @@ TEST(MomentUncertainty, EachLegGetsTheFigureOfItsSourceAndPhase) {
         for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(u[i][3 * s + j], table[source][phase][j]);
       }
   }
-  // Bottom-up single-support moments are surer than kinematics-only ones at every joint (the
-  // worst legs: 0.09 / 0.03 / 0.15 against 0.26 / 0.21 / 0.26 N m/kg, all the child's).
+  // Bottom-up single-support moments are surer than kinematics-only ones at every joint (stated:
+  // 0.09 / 0.04 / 0.23 against 0.46 / 0.70 / 0.83 N m/kg, docs/corpus.md).
   const int ss = static_cast<int>(LegPhase::kSingleSupport);
   for (int j = 0; j < 3; ++j) EXPECT_LT(1.5 * table[1][ss][j], table[0][ss][j]);
 }
@@ -99,6 +99,9 @@ TEST(ValidatedTables, TheCompiledInTablesEqualAFreshDerivation) {
         for (int phase = 0; phase < 3; ++phase) {
           EXPECT_EQ(b.own_rms_nm_per_kg[source][phase][j], d.own_rms_nm_per_kg[source][phase][j]);
           EXPECT_EQ(b.table[source][phase][j], d.table[source][phase][j]);
+          EXPECT_EQ(b.lab_worst_leg[source][phase][j], d.lab_worst_leg[source][phase][j]);
+          EXPECT_EQ(b.margin[source][phase][j], d.margin[source][phase][j]);
+          EXPECT_EQ(b.without_hip_path[phase][j], d.without_hip_path[phase][j]);
           EXPECT_EQ(b.without_cop_prior[phase][j], d.without_cop_prior[phase][j]);
         }
       }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "analysis/moment_uncertainty.hpp"
+#include "analysis/validated_tables.hpp"
 #include "validation/recordings.hpp"
 #include "validation/support_validation.hpp"
 
@@ -108,14 +109,20 @@ TEST(DoubleSupport, SmoothTransitionMatchesWinterBetterThanMinEffort) {
 
 }  // namespace
 
-// The per-phase uncertainty table the analysis reports is the validation's own figures: per cell
-// the worst leg of any recording with the lab's moments (`orthogait validate`, "support"; derived
-// there by another path: the phases from the policy's phases, not leg_phase). Winter's figures in
-// it are the ones his own validation gives.
+// The per-phase worst-leg table of the force-plate recordings is the validation's own figures: per
+// cell the worst leg of any recording with the lab's moments (`orthogait validate`, "support";
+// derived there by another path: the phases from the policy's phases, not leg_phase). Winter's
+// figures in it are the ones his own validation gives. What the analysis states is calibrated on
+// the whole corpus (test_corpus.cpp) and is never below it.
 TEST_P(BothPresets, UncertaintyTableMatchesTheValidation) {
   const auto m = GetParam();
   const auto preset = m == "paper6" ? og::Preset::kPaper6 : og::Preset::kFoot7;
-  const auto& table = og::api::validated_uncertainty(preset);
+  const auto& w = og::api::validated_tables().patterns[static_cast<int>(preset)];
+  const auto& table = w.lab_worst_leg;
+  for (int source = 0; source < 2; ++source)
+    for (int phase = 0; phase < 3; ++phase)
+      for (int j = 0; j < 3; ++j)
+        EXPECT_GE(w.table[source][phase][j], table[source][phase][j]) << source << phase << j;
   static const auto support = og::api::support_validation();
   const auto worst = [&](const std::string& split, const std::string& reduction,
                          const std::string& interval, const std::string& joint) {

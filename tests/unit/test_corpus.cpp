@@ -1,0 +1,134 @@
+// The validation corpus (data/corpus/, docs/corpus.md) and the moment uncertainty calibrated on it
+// by leaving one lab out: what the response states per leg phase and joint must cover every lab's
+// worst leg, and hold the share of samples an RMS figure implies.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+
+#include "analysis/moment_uncertainty.hpp"
+#include "analysis/pipeline.hpp"
+#include "analysis/validated_tables.hpp"
+#include "validation/corpus_report.hpp"
+#include "validation/force_plate_sets.hpp"
+#include "validation/table_derivation.hpp"
+
+namespace {
+
+using namespace og;
+using namespace og::api;
+
+TEST(Corpus, HoldsStridesFromSeveralLabsAndPathologies) {
+  std::set<std::string> labs;
+  int strides = 0, pathological = 0, legs_with_moments = 0;
+  for (const ForcePlateSet& s : corpus_sets()) {
+    const int legs = !s.moment_nm[0][0].empty() + !s.moment_nm[1][0].empty();
+    if (legs == 0) continue;
+    ++strides, legs_with_moments += legs, labs.insert(s.lab);
+    pathological += s.condition != "healthy";
+    EXPECT_FALSE(s.lab.empty()) << s.name;
+    EXPECT_NEAR(s.events.heel_strike_r_s, 0.0, 1e-9) << s.name;
+    EXPECT_LT(s.events.toe_off_l_s, s.events.heel_strike_l_s) << s.name;
+    EXPECT_LT(s.events.heel_strike_l_s, s.events.toe_off_r_s) << s.name;
+  }
+  // Winter's subject, the two Leuven labs (the child with cerebral palsy's seven strides and the
+  // typically developing child in the clinical one, a healthy adult in the other).
+  EXPECT_EQ(strides, 10);
+  EXPECT_EQ(legs_with_moments, 11);
+  EXPECT_EQ(labs.size(), 3u);
+  EXPECT_EQ(pathological, 7);
+}
+
+// Independently of the derivation's own path (validation/corpus_report's per-leg figures): the
+// stated kinematics-only figure is the corpus's worst leg plus the largest held-out excess.
+TEST(Corpus, TheStatedFigureIsTheWorstLegPlusTheLargestHeldOutExcess) {
+  const auto figures = corpus_figures(Preset::kFoot7);
+  const UncertaintyTable& stated = validated_uncertainty(Preset::kFoot7);
+  for (int phase = 0; phase < 3; ++phase)
+    for (int j = 0; j < 3; ++j) {
+      std::map<std::string, double> lab_worst;
+      for (const auto& f : figures)
+        if (f.source == "kinematics_only")
+          lab_worst[f.lab] = std::max(lab_worst[f.lab], f.rms_nm_per_kg[phase][j]);
+      double all = 0, margin = 0;
+      for (const auto& [lab, worst] : lab_worst) {
+        all = std::max(all, worst);
+        double others = 0;
+        for (const auto& [other, w] : lab_worst)
+          if (other != lab) others = std::max(others, w);
+        margin = std::max(margin, worst - others);
+      }
+      EXPECT_NEAR(stated[0][phase][j], all + margin, 1e-9) << phase << " " << j;
+    }
+}
+
+// What the band means: per leg and phase an upper bound on the RMS error; on the corpus that
+// bound also holds at least 68 % of every leg's single-support samples within it and 95 % within
+// twice it (measured: at least 77 % and 100 %, docs/corpus.md).
+TEST(Corpus, EveryHeldOutLabIsCoveredAndTheBandHoldsItsShareOfSamples) {
+  const UncertaintyTable& stated = validated_uncertainty(Preset::kFoot7);
+  const int ss = static_cast<int>(LegPhase::kSingleSupport);
+  for (const MomentSource source : {MomentSource::kKinematicsOnly, MomentSource::kBottomUp})
+    for (const HeldOutLab& h : held_out_labs(Preset::kFoot7, source))
+      for (int phase = 0; phase < 2; ++phase)
+        for (int j = 0; j < 3; ++j)
+          EXPECT_LE(h.actual_nm_per_kg[phase][j], stated[static_cast<int>(source)][phase][j])
+              << h.lab << " " << phase << " " << j;
+  for (const auto& f : corpus_figures(Preset::kFoot7)) {
+    if (f.source != "kinematics_only") continue;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_GE(f.within_stated[ss][j], 0.68) << f.data_set << " " << j;
+      EXPECT_GE(f.within_twice_stated[ss][j], 0.95) << f.data_set << " " << j;
+    }
+  }
+}
+
+// Without the lab that was left out, the worst-leg rule alone would have understated the clinical
+// lab's kinematics-only single support (1.5-1.8 times; what the margin corrects): the calibration
+// is needed, not decoration.
+TEST(Corpus, TheWorstLegOfTheOtherLabsAloneWouldNotCoverEveryLab) {
+  double largest = 0;
+  const int ss = static_cast<int>(LegPhase::kSingleSupport);
+  for (const HeldOutLab& h : held_out_labs(Preset::kFoot7, MomentSource::kKinematicsOnly))
+    for (int j = 0; j < 3; ++j)
+      largest = std::max(largest, h.actual_nm_per_kg[ss][j] / h.others_nm_per_kg[ss][j]);
+  EXPECT_GT(largest, 1.0);
+}
+
+AnalysisResult default_analysis(double height_m) {
+  AnalysisRequest req;
+  req.subject.height_m = height_m;
+  req.subject.mass_kg = 70;
+  req.options.fit.method = FitMethod::kNone;
+  return analyze(req);
+}
+
+// Inside the corpus the figure is the table's; a stature beyond it (2.10 m against the corpus's
+// 1.56-1.66) adds the held-out margin to every kinematics-only figure, and the response says so.
+TEST(Corpus, AStatureOutsideTheCorpusWidensTheKinematicsOnlyFigure) {
+  const CorpusRange& range = validated_tables().corpus_range;
+  ASSERT_LT(range.height_m[1], 2.1);
+  const AnalysisResult inside = default_analysis(0.5 * (range.height_m[0] + range.height_m[1]));
+  const AnalysisResult tall = default_analysis(2.1);
+  const auto& w = validated_tables().patterns[static_cast<int>(tall.model)];
+  const auto has = [](const AnalysisResult& r, const std::string& code) {
+    const auto& v = r.corpus_coverage.widened_for;
+    return std::find(v.begin(), v.end(), code) != v.end();
+  };
+  EXPECT_FALSE(inside.corpus_coverage.outside_range);
+  EXPECT_FALSE(has(inside, "stature_outside_corpus"));
+  EXPECT_TRUE(has(tall, "stature_outside_corpus"));
+  ASSERT_EQ(inside.time_s.size(), tall.time_s.size());
+  for (std::size_t i = 0; i < tall.time_s.size(); ++i) {
+    const int phase = static_cast<int>(leg_phase(tall.events, Side::kRight, tall.time_s[i]));
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(
+          tall.moment_uncertainty_nm_per_kg[i][j] - inside.moment_uncertainty_nm_per_kg[i][j],
+          w.margin[0][phase][j], 1e-12)
+          << i << " " << j;
+  }
+}
+
+}  // namespace
