@@ -43,10 +43,10 @@ std::string about(const MeasuredFoot& foot, const std::string& message) {
 }
 
 [[noreturn]] void refuse(const MeasuredFoot& foot, const std::string& field,
-                         const std::string& message, bool weight = false) {
+                         const std::string& message) {
   const RequestError e("implausible_grf", field, about(foot, message) + foot.refusal_hint,
                        ErrorKind::kUnprocessable);
-  if (!foot.nearest_plates.empty()) throw ImplausiblePlates(foot.nearest_plates, e, weight);
+  if (!foot.nearest_plates.empty()) throw ImplausiblePlates(foot.nearest_plates, e);
   throw e;
 }
 
@@ -110,8 +110,7 @@ void check_foot(const MeasuredFoot& foot, Side side, const std::vector<MeasuredG
       refuse(foot, foot.fy_field,
              "the vertical force in single support averages " + fmt(ratio) +
                  " body weights; it must carry about one (is it in newtons, and is "
-                 "subject.mass_kg right?)",
-             true);
+                 "subject.mass_kg right?)");
     if (std::abs(ratio - 1) > kSingleSupportFyWarnBw)
       out.push_back({"fy_off_body_weight",
                      about(foot, "the vertical force in single support averages " + fmt(ratio) +

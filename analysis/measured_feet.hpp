@@ -34,16 +34,13 @@ struct MeasuredFoot {
 };
 
 // A finding that refuses plates no one mapped to a foot: analyze() then leaves them out (as a lab
-// marks a plate strike invalid) and runs again, saying so; a plate the request mapped stays
-// refused.
-// weight: the finding was the single-support force against the body weight, which a wrong
-// subject.mass_kg gives on every plate alike: if no plate is left under a foot, that refusal
-// stands.
+// marks a plate strike invalid) and runs again, saying so, as long as another plate is left under
+// a foot; a finding on every plate (millimetres for metres, a wrong subject.mass_kg) still
+// refuses, and so does one on a plate the request mapped.
 struct ImplausiblePlates : RequestError {
   std::vector<std::string> plates;
-  bool weight = false;
-  ImplausiblePlates(std::vector<std::string> plates_, const RequestError& e, bool weight_ = false)
-      : RequestError(e), plates(std::move(plates_)), weight(weight_) {}
+  ImplausiblePlates(std::vector<std::string> plates_, const RequestError& e)
+      : RequestError(e), plates(std::move(plates_)) {}
 };
 
 struct MeasuredFeet {

@@ -687,22 +687,24 @@ AnalysisResult analyze_once(const AnalysisRequest& req, const AnalysisControl& c
 }  // namespace
 
 // Plates the nearest-foot rule mapped and a plausibility finding refuses are left out, each
-// round at most once per plate, and the analysis runs again without them.
+// at most once, and the analysis runs again without them; if that leaves no plate under a foot,
+// the first finding stands (it then concerns every plate: the request's units or mass, or a file
+// whose plates cannot be read).
 AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& control) {
   std::optional<AnalysisRequest> without;
   std::vector<Warning> left_out;
-  std::optional<RequestError> weight;  // the first body-weight finding
+  std::optional<RequestError> first;
   for (;;) {
     const AnalysisRequest& current = without ? *without : req;
     try {
       AnalysisResult r = analyze_once(current, control);
       const bool any_plate = std::any_of(r.plates.begin(), r.plates.end(),
                                          [](const PlateAssignment& a) { return a.foot; });
-      if (weight && !any_plate) throw *weight;
+      if (first && !any_plate) throw *first;
       r.warnings.insert(r.warnings.begin(), left_out.begin(), left_out.end());
       return r;
     } catch (const ImplausiblePlates& e) {
-      if (e.weight && !weight) weight = RequestError(e);
+      if (!first) first = RequestError(e);
       if (!current.grf_plates) throw;
       if (!without) without = req;
       auto& out = without->grf_plates->left_out;
