@@ -110,11 +110,16 @@ std::string gap_at(const C3dFile& f, C3dPoints& points, const MarkerSetReport& r
 // Too few complete frames: the error names the file's point and its gap.
 [[noreturn]] void refuse_gap(const C3dFile& f, C3dPoints& points, const Landmarks3& p,
                              const MarkerSetReport& report, const std::string& field) {
+  std::optional<std::size_t> unplaced;  // a computed centre that failed, not a gap
   for (std::size_t i = 0; i < f.frames; ++i) {
     if (frame_complete(p, i)) continue;
     const std::string gap = gap_at(f, points, report, i);
     if (!gap.empty()) fail(field, gap + ": fill it first");
+    if (!unplaced) unplaced = i;
   }
+  if (unplaced)
+    fail(field, "frame " + std::to_string(f.first_frame + static_cast<long>(*unplaced)) +
+                    ": a landmark could not be placed (its markers in line)");
   fail(field,
        "fewer than " + std::to_string(kMinFrames) +
            " frames in which every landmark's markers are present",
