@@ -161,6 +161,37 @@ FootGeometryUsed foot_geometry(
   return g;
 }
 
+// The segments' masses, centres of mass and inertias, and where they came from: the lab's
+// scaled model, Jensen's children's fractions, or Winter's adult fractions of the stated mass.
+void choose_masses(const SubjectInput& s, const LabModel* lab, bool osim_thigh, bool osim_shank,
+                   SubjectModel& out) {
+  out.mass_source = "winter_fractions";
+  out.mass_detail = "Winter's adult fractions of subject.mass_kg";
+  if (const auto child = s.age_years ? paediatric_mass_fractions(*s.age_years) : std::nullopt;
+      child && !lab) {
+    out.body = with_mass_fractions(out.body, *child);
+    out.mass_source = "jensen_children";
+    out.mass_detail = child->source +
+                      " (segment masses; centres of mass and radii of gyration are Winter's "
+                      "fractions of length)";
+  }
+  if (lab) {
+    out.body = with_lab_segments(out.body, *lab, osim_thigh, osim_shank);
+    out.mass_source = "osim";
+    out.mass_detail = "the lab's scaled model (" + lab->name +
+                      "); the HAT's centre of mass is the model's, not calibrated unless "
+                      "options.hat_com_calibration asks";
+    const double rel = lab->total_mass_kg / s.mass_kg - 1;
+    if (std::abs(rel) > kMassDisagreement)
+      out.warnings.push_back({"mass_vs_osim",
+                              "the lab's model weighs " + std::to_string(lab->total_mass_kg) +
+                                  " kg but subject.mass_kg is " + std::to_string(s.mass_kg) +
+                                  " kg: the model's segment masses are used for the dynamics, "
+                                  "the stated mass for the N m/kg figures",
+                              "subject.mass_kg"});
+  }
+}
+
 }  // namespace
 
 SubjectModel subject_model(const AnalysisRequest& req) {
@@ -212,32 +243,7 @@ SubjectModel subject_model(const AnalysisRequest& req) {
     g.foot_heel_m = out.foot_geometry.heel_m, g.foot_toe_m = out.foot_geometry.toe_m;
     out.body = scale_body(s.height_m, s.mass_kg, o, g);
   }
-  out.mass_source = "winter_fractions";
-  out.mass_detail = "Winter's adult fractions of subject.mass_kg";
-  if (const auto child = s.age_years ? paediatric_mass_fractions(*s.age_years) : std::nullopt;
-      child && !lab) {
-    out.body = with_mass_fractions(out.body, *child);
-    out.mass_source = "jensen_children";
-    out.mass_detail = child->source +
-                      " (segment masses; centres of mass and radii of gyration are Winter's "
-                      "fractions of length)";
-  }
-  if (lab) {
-    out.body =
-        with_lab_segments(out.body, *lab, thigh.used.source == "osim", shank.used.source == "osim");
-    out.mass_source = "osim";
-    out.mass_detail = "the lab's scaled model (" + lab->name +
-                      "); the HAT's centre of mass is the model's, not calibrated unless "
-                      "options.hat_com_calibration asks";
-    const double rel = lab->total_mass_kg / s.mass_kg - 1;
-    if (std::abs(rel) > kMassDisagreement)
-      out.warnings.push_back({"mass_vs_osim",
-                              "the lab's model weighs " + std::to_string(lab->total_mass_kg) +
-                                  " kg but subject.mass_kg is " + std::to_string(s.mass_kg) +
-                                  " kg: the model's segment masses are used for the dynamics, "
-                                  "the stated mass for the N m/kg figures",
-                              "subject.mass_kg"});
-  }
+  choose_masses(s, lab, thigh.used.source == "osim", shank.used.source == "osim", out);
   return out;
 }
 
