@@ -92,6 +92,27 @@ def residual_bw(force_n, mass, idx):
     return f"{np.sqrt(np.mean(v ** 2)):.3f}", f"{v.max():.3f}"
 
 
+def stride_meta(comment, lab, condition, mass_kg, thigh_m, shank_m, speed_m_s, stride_s, ev,
+                event_from, residual_bw):
+    """One stride file's header: its source in words, subject, events (in s from the lead heel
+    strike, written as right) and where the other leg's events came from, and the pelvis residual
+    (RMS, largest) over single support in body weights."""
+    return {
+        "comment": comment,
+        "lab": lab, "condition": condition,
+        "subject_mass_kg": mass_kg,
+        "subject_height_m": round((thigh_m + shank_m) / 0.491, 3),
+        "thigh_length_m": thigh_m, "shank_length_m": shank_m,
+        "speed_m_s": round(speed_m_s, 3), "stride_time_s": f"{stride_s:.6f}",
+        "heel_strike_r_s": "0.000000", "toe_off_l_s": f"{ev['toe_off_other']:.6f}",
+        "heel_strike_l_s": f"{ev['heel_strike_other']:.6f}", "toe_off_r_s": f"{ev['toe_off_lead']:.6f}",
+        "toe_off_l_from": event_from["toe_off_other"],
+        "heel_strike_l_from": event_from["heel_strike_other"],
+        "pelvis_residual_single_support_rms_bw": residual_bw[0],
+        "pelvis_residual_single_support_max_bw": residual_bw[1],
+    }
+
+
 def cp_strides(git_dir, lead):
     m = scipy.io.loadmat(io.BytesIO(blob(git_dir, "PredictiveSimulations/ExperimentalData/"
                                                  f"ExperimentalData_{lead}.mat")),
@@ -160,27 +181,16 @@ def cp_write(strides, lead, out_dir, source_commit, percents):
         res_rms, res_max = residual_bw(np.hypot(tau[:, ix["lower_torso_TX"]],
                                                 tau[:, ix["lower_torso_TY"]]), CP_MASS_KG, ss)
         name = f"leuven_cp_{lead}{s['k']}"
-        meta = {
-            "comment": [
-                f"Stride {s['k']} from {'right' if lead == 'r' else 'left'} heel strike of a child with",
-                "cerebral palsy (antoinefalisse/predictcpgait, Falisse et al. 2020, MIT licence, Copyright (c)",
-                f"2020 Antoine Falisse; commit {source_commit}), ExperimentalData_{lead}.mat, by",
-                "tools/derive_corpus.py." + (" Mirrored: the left leg written as right." if lead == "l" else ""),
-                "Angles: hip flexion +, knee flexion +, ankle dorsiflexion + (deg), pelvis_tilt + posterior.",
-                "Moments: the lab's inverse dynamics, extensor / plantarflexor + (N m), the lead leg only.",
-                "GRF: ground on foot (N, from % body weight); no centre of pressure in the source."],
-            "lab": "leuven_clinical", "condition": "cerebral_palsy",
-            "subject_mass_kg": CP_MASS_KG,
-            "subject_height_m": round((CP_THIGH_M + CP_SHANK_M) / 0.491, 3),
-            "thigh_length_m": CP_THIGH_M, "shank_length_m": CP_SHANK_M,
-            "speed_m_s": round(s["speed"], 3), "stride_time_s": f"{stride_s:.6f}",
-            "heel_strike_r_s": "0.000000", "toe_off_l_s": f"{ev['toe_off_other']:.6f}",
-            "heel_strike_l_s": f"{ev['heel_strike_other']:.6f}",
-            "toe_off_r_s": f"{ev['toe_off_lead']:.6f}",
-            "toe_off_l_from": source["toe_off_other"], "heel_strike_l_from": source["heel_strike_other"],
-            "pelvis_residual_single_support_rms_bw": res_rms,
-            "pelvis_residual_single_support_max_bw": res_max,
-        }
+        comment = [
+            f"Stride {s['k']} from {'right' if lead == 'r' else 'left'} heel strike of a child with",
+            "cerebral palsy (antoinefalisse/predictcpgait, Falisse et al. 2020, MIT licence, Copyright (c)",
+            f"2020 Antoine Falisse; commit {source_commit}), ExperimentalData_{lead}.mat, by",
+            "tools/derive_corpus.py." + (" Mirrored: the left leg written as right." if lead == "l" else ""),
+            "Angles: hip flexion +, knee flexion +, ankle dorsiflexion + (deg), pelvis_tilt + posterior.",
+            "Moments: the lab's inverse dynamics, extensor / plantarflexor + (N m), the lead leg only.",
+            "GRF: ground on foot (N, from % body weight); no centre of pressure in the source."]
+        meta = stride_meta(comment, "leuven_clinical", "cerebral_palsy", CP_MASS_KG, CP_THIGH_M,
+                           CP_SHANK_M, s["speed"], stride_s, ev, source, (res_rms, res_max))
         write(os.path.join(out_dir, name + ".csv"), meta, cols)
         print(name, f"stride {stride_s:.3f} s, speed {s['speed']:.2f} m/s, events",
               {k: round(v / stride_s, 3) for k, v in ev.items()}, source,
@@ -269,27 +279,19 @@ def adult(git_dir, out_dir):
     res_rms, res_max = residual_bw(np.hypot(tau["pelvis_tx_force"], tau["pelvis_ty_force"]),
                                    ADULT_MASS_KG, ss)
     speed = (q["pelvis_tx"][-1] - q["pelvis_tx"][0]) / stride
-    meta = {
-        "comment": [
-            "One stride from left heel strike of a healthy adult (antoinefalisse/3dpredictsim, Falisse et al.",
-            f"2019, MIT licence, Copyright (c) 2019 antoinefalisse; commit {commit(git_dir)}),",
-            "OpenSimModel/subject1 IK_gait_1, GRF_gait_1, ID_gait_1 (.mat), by tools/derive_corpus.py.",
-            "Mirrored: the left leg written as right. Resampled to 101 samples over the stride.",
-            "Angles: hip flexion +, knee flexion +, ankle dorsiflexion + (deg), pelvis_tilt + posterior.",
-            "Moments: the lab's OpenSim inverse dynamics, extensor / plantarflexor + (N m), lead leg only.",
-            "GRF: ground on foot (N), CoP in the lab frame (m); the other leg's first stance is on no plate.",
-            "Stride end and the other leg's first toe-off estimated (equal double supports)."],
-        "lab": "leuven_movement_lab", "condition": "healthy",
-        "subject_mass_kg": ADULT_MASS_KG,
-        "subject_height_m": round((ADULT_THIGH_M + ADULT_SHANK_M) / 0.491, 3),
-        "thigh_length_m": ADULT_THIGH_M, "shank_length_m": ADULT_SHANK_M,
-        "speed_m_s": round(float(speed), 3), "stride_time_s": f"{stride:.6f}",
-        "heel_strike_r_s": "0.000000", "toe_off_l_s": f"{ev['toe_off_other']:.6f}",
-        "heel_strike_l_s": f"{ev['heel_strike_other']:.6f}", "toe_off_r_s": f"{ev['toe_off_lead']:.6f}",
-        "toe_off_l_from": "estimated", "heel_strike_l_from": "plate",
-        "pelvis_residual_single_support_rms_bw": res_rms,
-        "pelvis_residual_single_support_max_bw": res_max,
-    }
+    comment = [
+        "One stride from left heel strike of a healthy adult (antoinefalisse/3dpredictsim, Falisse et al.",
+        f"2019, MIT licence, Copyright (c) 2019 antoinefalisse; commit {commit(git_dir)}),",
+        "OpenSimModel/subject1 IK_gait_1, GRF_gait_1, ID_gait_1 (.mat), by tools/derive_corpus.py.",
+        "Mirrored: the left leg written as right. Resampled to 101 samples over the stride.",
+        "Angles: hip flexion +, knee flexion +, ankle dorsiflexion + (deg), pelvis_tilt + posterior.",
+        "Moments: the lab's OpenSim inverse dynamics, extensor / plantarflexor + (N m), lead leg only.",
+        "GRF: ground on foot (N), CoP in the lab frame (m); the other leg's first stance is on no plate.",
+        "Stride end and the other leg's first toe-off estimated (equal double supports)."]
+    meta = stride_meta(comment, "leuven_movement_lab", "healthy", ADULT_MASS_KG, ADULT_THIGH_M,
+                       ADULT_SHANK_M, float(speed), stride, ev,
+                       {"toe_off_other": "estimated", "heel_strike_other": "plate"},
+                       (res_rms, res_max))
     write(os.path.join(out_dir, "leuven_adult_l1.csv"), meta, cols)
     print("leuven_adult_l1", f"stride {stride:.3f} s speed {speed:.2f}", ev, res_rms, res_max)
 
