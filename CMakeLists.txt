@@ -67,10 +67,11 @@ add_library(og_core STATIC
   core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/support.cpp core/cop_prior.cpp core/vertical_force_deconvolution.cpp core/model.cpp
   core/foot_positions.cpp core/root_loads.cpp core/fit_sensitivity.cpp
   core/newton_euler.cpp core/passive_element.cpp core/periodic_lowpass.cpp core/quasi_stiffness.cpp
-  core/sin_cos.cpp core/sin_cos_avx.cpp
+  core/sin_cos.cpp core/sin_cos_avx.cpp core/sin_cos_avx512.cpp
   ${EMBED_OUT})
-# The one file with AVX code; core/sin_cos.cpp calls it only on a CPU that has AVX.
+# The only files with AVX and AVX-512 code; core/sin_cos.cpp calls each only on a CPU that has it.
 set_source_files_properties(core/sin_cos_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
+set_source_files_properties(core/sin_cos_avx512.cpp PROPERTIES COMPILE_OPTIONS -mavx512f)
 target_include_directories(og_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core)
 target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads PkgConfig::SLEEF)
 # pagmo (Debian libpagmo-dev) gives the window search CMA-ES (docs/fit_windows.md); without it

@@ -2,7 +2,9 @@
 // JSON on stdout (median over repeated batches). The cycle is timed in its two passes: sampling
 // the filtered kinematics at the 101 times (kinematics_cycle_us) and the dynamics from those
 // samples (inverse_dynamics_cycle_us); inverse_dynamics_with_sampling_cycle_us is both in one
-// call, as inverse_dynamics(model, kin, times, options) runs them.
+// call, as inverse_dynamics(model, kin, times, options) runs them. rk4_step_*_ns: one step of the
+// fit's forward simulation (integrate_interval: four stages, each a kinematics pass and the
+// dynamics), as ga's windows run it (48 steps of 2.5 ms from one state, root at rest).
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -39,6 +41,28 @@ int main() {
         sink = sink + f.qdd[0];
       });
     };
+    const auto rk4_step_ns = [&](bool constrained) {
+      IntervalSetup in;
+      in.chain = &c;
+      in.constrained = constrained;
+      in.step_s = 0.0025;
+      in.steps = 48;
+      LinkOffsets none;
+      none.fill(Vec2(0, 0));
+      in.root_acc.assign(2 * in.steps + 1, Vec2(0, 0));
+      in.offsets.assign(2 * in.steps + 1, none);
+      in.end_acc.assign(2 * in.steps + 1, Vec2(0, 0));
+      const TorqueRamp torque{M, VecN::Zero(c.size())};
+      return ns_per_call(15, 200,
+                         [&] {
+                           integrate_interval(in, q, qd, torque, s,
+                                              [&](int, const VecN& qq, const VecN&, double) {
+                                                sink = sink + qq[0];
+                                                return true;
+                                              });
+                         }) /
+             in.steps;
+    };
     out[name] = {
         {"eom_ns", ns_per_call(15, 20000,
                                [&] {
@@ -53,6 +77,8 @@ int main() {
                                        })},
         {"forward_single_support_ns", forward_ns(false)},
         {"forward_double_support_ns", forward_ns(true)},
+        {"rk4_step_single_support_ns", rk4_step_ns(false)},
+        {"rk4_step_double_support_ns", rk4_step_ns(true)},
         {"kinematics_cycle_us",
          ns_per_call(15, 200, [&] { sink = sink + kin.sample(times)[50].q[0]; }) / 1000},
         {"inverse_dynamics_cycle_us",

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "link_count.hpp"
 #include "sin_cos.hpp"
 
 namespace og {
@@ -62,43 +63,59 @@ VecN link_values(const Chain& chain, const double* v) {
   return q;
 }
 
-void forward_kinematics(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s) {
-  const int n = chain.size();
-  s.joint_pos[0] = Vec2(0, 0);
+namespace {
+
+template <int N>
+void forward_kinematics_n(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s) {
+  constexpr int n = N;
   s.J.resize(2, n);
-  s.Jdot_qd.setZero();
   double sin_q[kMaxSinCos], cos_q[kMaxSinCos];
   sin_cos(q.data(), n, sin_q, cos_q);
+  // Each vector is built in registers and stored once: writing its two halves to s and reading
+  // them back as one vector stalled on every link (a store the load cannot forward).
+  Vec2 joint(0, 0), jdot_qd(0, 0);
+  s.joint_pos[0] = joint;
+#pragma GCC unroll 8
   for (int p = 0; p < n; ++p) {
     const Link& L = chain.links[p];
     const double cs = cos_q[p], sn = sin_q[p];  // one pair per link, for both vectors
-    s.W[p] = Vec2(cs * L.next_m.x() - sn * L.next_m.y(), sn * L.next_m.x() + cs * L.next_m.y());
-    s.C[p] = Vec2(cs * L.com_m.x() - sn * L.com_m.y(), sn * L.com_m.x() + cs * L.com_m.y());
-    s.com_pos[p] = s.joint_pos[p] + s.C[p];
-    s.joint_pos[p + 1] = s.joint_pos[p] + s.W[p];
+    // rotate(q_p, v) = cos v + sin perp(v)
+    const Vec2 w = cs * L.next_m + sn * perp(L.next_m);
+    const Vec2 c = cs * L.com_m + sn * perp(L.com_m);
+    s.W[p] = w;
+    s.C[p] = c;
+    s.com_pos[p] = joint + c;
+    joint += w;
+    s.joint_pos[p + 1] = joint;
     // E_p = (mass outward of p) W_p + m_p C_p: the first moment of everything carried by link p.
-    s.E[p] = chain.mass_outward_kg[p] * s.W[p] + L.body.mass_kg * s.C[p];
-    s.J.col(p) = perp(s.W[p]);
-    s.Jdot_qd -= s.W[p] * qd[p] * qd[p];
+    s.E[p] = chain.mass_outward_kg[p] * w + L.body.mass_kg * c;
+    s.J.col(p) = perp(w);
+    jdot_qd -= w * qd[p] * qd[p];
   }
+  s.Jdot_qd = jdot_qd;
 }
 
-void mass_matrix(const Chain& chain, ChainState& s) {
-  const int n = chain.size();
+template <int N>
+void mass_matrix_n(const Chain& chain, ChainState& s) {
+  constexpr int n = N;
   s.B.resize(n, n);
+#pragma GCC unroll 8
   for (int p = 0; p < n; ++p) {
     const Segment& m = chain.links[p].body;
     s.B(p, p) = chain.mass_outward_kg[p] * s.W[p].squaredNorm() + m.mass_kg * s.C[p].squaredNorm() +
                 m.inertia_kgm2;
+#pragma GCC unroll 8
     for (int q2 = p + 1; q2 < n; ++q2) s.B(p, q2) = s.B(q2, p) = s.W[p].dot(s.E[q2]);
   }
 }
 
-void bias_forces(const Chain& chain, const VecN& qd, ChainState& s, const Vec2& gravity,
-                 const LinkOffsets* offsets) {
-  const int n = chain.size();
+template <int N>
+void bias_forces_n(const Chain& chain, const VecN& qd, ChainState& s, const Vec2& gravity,
+                   const LinkOffsets* offsets) {
+  constexpr int n = N;
   // Weight of each link in its field, and of everything outward of link p.
   LinkVectors weight;
+#pragma GCC unroll 8
   for (int p = 0; p < n; ++p)
     weight[p] = chain.links[p].body.mass_kg * (offsets ? gravity - (*offsets)[p] : gravity);
   s.c.resize(n);
@@ -106,11 +123,13 @@ void bias_forces(const Chain& chain, const VecN& qd, ChainState& s, const Vec2& 
   // q'_q^2) is E_p x (sum_{q<p} W_q q'_q^2) + W_p x (sum_{q>p} E_q q'_q^2): two running sums.
   LinkVectors inner;  // sum_{q<p} W_q q'_q^2
   Vec2 sum(0, 0);
+#pragma GCC unroll 8
   for (int p = 0; p < n; ++p) {
     inner[p] = sum;
     sum += s.W[p] * (qd[p] * qd[p]);
   }
   Vec2 weight_out(0, 0), outer(0, 0);  // outer: sum_{q>p} E_q q'_q^2
+#pragma GCC unroll 8
   for (int p = n - 1; p >= 0; --p) {
     // -dV/dq_p (= perp(E_p).g = -g E_p.x for plain gravity)
     s.c[p] = perp(s.W[p]).dot(weight_out) + perp(s.C[p]).dot(weight[p]) + cross(s.E[p], inner[p]) +
@@ -118,6 +137,22 @@ void bias_forces(const Chain& chain, const VecN& qd, ChainState& s, const Vec2& 
     weight_out += weight[p];
     outer += s.E[p] * (qd[p] * qd[p]);
   }
+}
+
+}  // namespace
+
+void forward_kinematics(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s) {
+  with_link_count(chain.size(), [&](auto N) { forward_kinematics_n<N()>(chain, q, qd, s); });
+}
+
+void mass_matrix(const Chain& chain, ChainState& s) {
+  with_link_count(chain.size(), [&](auto N) { mass_matrix_n<N()>(chain, s); });
+}
+
+void bias_forces(const Chain& chain, const VecN& qd, ChainState& s, const Vec2& gravity,
+                 const LinkOffsets* offsets) {
+  with_link_count(chain.size(),
+                  [&](auto N) { bias_forces_n<N()>(chain, qd, s, gravity, offsets); });
 }
 
 void compute_eom(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s,

@@ -3,23 +3,31 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "link_count.hpp"
+
 namespace og {
 namespace {
 
 // B = L D L^T for a mass matrix (symmetric positive definite, at most kMaxLinks): a plain
 // unblocked factorisation without square roots, with D's reciprocals kept, so that the solves
-// multiply; at this size the latency of the divisions is most of the cost.
+// multiply; at this size the latency of the divisions is most of the cost. N: the link count
+// (link_count.hpp).
+template <int N>
 class MassFactor {
  public:
-  explicit MassFactor(const MatN& B) : n_(static_cast<int>(B.rows())) {
-    const int n = n_;
+  explicit MassFactor(const MatN& B) {
+    constexpr int n = N;
     double U[kMaxLinks][kMaxLinks];  // U[j][k] = L[j][k] D[k]
+#pragma GCC unroll 8
     for (int j = 0; j < n; ++j) {
       double d = B(j, j);
+#pragma GCC unroll 8
       for (int k = 0; k < j; ++k) d -= L_[j][k] * U[j][k];
       inv_d_[j] = 1.0 / d;
+#pragma GCC unroll 8
       for (int i = j + 1; i < n; ++i) {
         double v = B(i, j);
+#pragma GCC unroll 8
         for (int k = 0; k < j; ++k) v -= L_[i][k] * U[j][k];
         U[i][j] = v;
         L_[i][j] = v * inv_d_[j];
@@ -29,26 +37,30 @@ class MassFactor {
   // x <- B^-1 x
   template <class V>
   void solve_in_place(V& x) const {
-    const int n = n_;
+    constexpr int n = N;
+#pragma GCC unroll 8
     for (int i = 0; i < n; ++i) {
       double v = x[i];
+#pragma GCC unroll 8
       for (int k = 0; k < i; ++k) v -= L_[i][k] * x[k];
       x[i] = v;
     }
+#pragma GCC unroll 8
     for (int i = n - 1; i >= 0; --i) {
       double v = x[i] * inv_d_[i];
+#pragma GCC unroll 8
       for (int k = i + 1; k < n; ++k) v -= L_[k][i] * x[k];
       x[i] = v;
     }
   }
 
  private:
-  int n_;
-  double L_[kMaxLinks][kMaxLinks]{};
+  double L_[kMaxLinks][kMaxLinks];  // below the diagonal, each written before it is read
   double inv_d_[kMaxLinks]{};
 };
 
-void solve_with(const MassFactor& B, const ChainState& s, bool constrained, const Vec2& root_acc,
+template <int N>
+void solve_with(const MassFactor<N>& B, const ChainState& s, bool constrained, const Vec2& root_acc,
                 const LinkOffsets* offsets, const Vec2& end_target_acc, ForwardStep& out) {
   const int n = static_cast<int>(s.B.rows());
   B.solve_in_place(out.qdd);
@@ -80,7 +92,9 @@ void accelerations_from_kinematics(const Chain& chain, const VecN& qd, const Vec
   mass_matrix(chain, s);
   bias_forces(chain, qd, s, Vec2(0, -kGravity) - root_acc, offsets);
   out.qdd = s.c + generalised_from_moments(M);
-  solve_with(MassFactor(s.B), s, constrained, root_acc, offsets, end_target_acc, out);
+  with_link_count(chain.size(), [&](auto N) {
+    solve_with(MassFactor<N()>(s.B), s, constrained, root_acc, offsets, end_target_acc, out);
+  });
 }
 
 void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, const VecN& M,
