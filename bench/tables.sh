@@ -6,9 +6,9 @@ report=$(realpath "${1:-$(dirname "$0")/report.json}")
 cd "$(dirname "$0")/.."
 tables=$(jq -r '
   def r(n): . * n | round / n;
-  "| chain | EOM (ns) | mass matrix (ns) | forward, single support (ns) | forward, double support (ns) | kinematics of 101 samples (µs) | inverse dynamics of 101 samples (µs) | both in one call (µs) |",
-  "|---|---|---|---|---|---|---|---|",
-  (.eom.results | to_entries[] | "| \(.key) | \(.value.eom_ns | r(10)) | \(.value.mass_matrix_ns | r(10)) | \(.value.forward_single_support_ns | r(10)) | \(.value.forward_double_support_ns | r(10)) | \(.value.kinematics_cycle_us | r(10)) | \(.value.inverse_dynamics_cycle_us | r(10)) | \(.value.inverse_dynamics_with_sampling_cycle_us | r(10)) |"),
+  "| chain | EOM (ns) | mass matrix (ns) | forward, single support (ns) | forward, double support (ns) | RK4 step of the fit, single support (ns) | RK4 step, double support (ns) | kinematics of 101 samples (µs) | inverse dynamics of 101 samples (µs) | both in one call (µs) |",
+  "|---|---|---|---|---|---|---|---|---|---|",
+  (.eom.results | to_entries[] | "| \(.key) | \(.value.eom_ns | r(10)) | \(.value.mass_matrix_ns | r(10)) | \(.value.forward_single_support_ns | r(10)) | \(.value.forward_double_support_ns | r(10)) | \(.value.rk4_step_single_support_ns // "" | if type == "number" then r(10) else . end) | \(.value.rk4_step_double_support_ns // "" | if type == "number" then r(10) else . end) | \(.value.kinematics_cycle_us | r(10)) | \(.value.inverse_dynamics_cycle_us | r(10)) | \(.value.inverse_dynamics_with_sampling_cycle_us | r(10)) |"),
   "",
   "| chain, ns per call | mass matrix: ours / Simbody (ratio) | inverse dynamics | forward, single support | forward, loop closed | largest relative difference |",
   "|---|---|---|---|---|---|",
@@ -30,7 +30,7 @@ tables=$(jq -r '
   (.http | [["1 compute thread", .one_thread], ["2 compute threads", .two_threads]][] |
    "| \(.[0]) | \(.[1].requests_per_s) | \(.[1].latency_p50) | \(.[1].latency_p90) | \(.[1].latency_p99) | \(.[1].non_2xx) | \(if .[1].socket_errors == "" then "none" else .[1].socket_errors end) |"),
   "",
-  "HTTP speed-up on 2 cores: \(.http.speed_up | r(100))x. Made with `\(.command)` (report: bench/report.json), load average \(.machine.load_average_1min.before) before and \(.machine.load_average_1min.after) after." + (if .fit.load_average_1min then " The fit rows were rerun on their own (`\(.fit.command)`), load average \(.fit.load_average_1min.before) before and \(.fit.load_average_1min.after) after, on 2 cores shared with other builds: their times are 3-5x the unloaded ones." else "" end)' "$report")
+  "HTTP speed-up on 2 cores: \(.http.speed_up | r(100))x. Made with `\(.command)` (report: bench/report.json), load average \(.machine.load_average_1min.before) before and \(.machine.load_average_1min.after) after." + (if .eom.load_average_1min then " The EOM rows were rerun on their own (`\(.eom.command)`), load average \(.eom.load_average_1min.before) before and \(.eom.load_average_1min.after) after." else "" end) + (if .fit.load_average_1min then " The fit rows were rerun on their own (`\(.fit.command)`), load average \(.fit.load_average_1min.before) before and \(.fit.load_average_1min.after) after, on 2 cores shared with other builds: their times are 3-5x the unloaded ones." else "" end)' "$report")
 printf '%s\n' "$tables"
 printf '%s\n' "$tables" | python3 tools/replace_between_markers.py docs/performance.md bench_tables
 
