@@ -137,6 +137,43 @@ PlateAssignment assign(const PlateGrfInput& in, const Contact& c, const GaitKine
   return a;
 }
 
+// A contact the nearest-foot rule placed whose centre of pressure lies, on average over the
+// contact, further from that foot's centre than the foot is long (heel to toe) is no foot's: the
+// CoP of a load on a foot lies on it, within half that length of its centre. Summed with the
+// foot's own plate it passes every check on the foot's series, as a far load only pulls the sum's
+// CoP a little: gait-pig-nz's plate_3, its zero offset left in the file (20-140 N, the CoP at the
+// plate's 0.38 m from the right foot), added its drift to the right foot's plate_2 from 0.31 s,
+// after the left foot's real contact on it at the stride's start (docs/clinical_c3d.md). Such a
+// contact alone is left out (the plate's others stand), as a lab marks a plate strike invalid,
+// while another contact stays under a foot; when every placed contact is that far the finding is
+// the file's or the request's (millimetres for metres, another lab frame) and the checks on the
+// feet refuse it as before. A plate the request mapped is taken as given.
+void leave_out_far_contacts(const PlateGrfInput& in, std::vector<PlateAssignment>& contacts,
+                            const Body& body, std::vector<Warning>& warnings) {
+  const double foot_m = (body.foot.toe_m - body.foot.heel_m).norm();
+  const auto far = [&](const PlateAssignment& a) {
+    return a.foot && a.decided_by == "nearest_foot" && a.mean_distance_m > foot_m;
+  };
+  if (std::none_of(contacts.begin(), contacts.end(),
+                   [&](const PlateAssignment& a) { return a.foot && !far(a); }))
+    return;
+  for (PlateAssignment& a : contacts) {
+    if (!far(a)) continue;
+    warnings.push_back(
+        {"plate_left_out",
+         "plate '" + a.plate + "' from " + fmt(a.start_s) + " to " + fmt(a.end_s) +
+             " s: its centre of pressure lies on average " + fmt(a.mean_distance_m) +
+             " m from the nearest foot's (" + side_name(*a.foot) +
+             ") centre, further than the foot is long (" + fmt(foot_m) +
+             " m), so no foot stands on it as it reads (a zero offset left in the file, or "
+             "another body's load). Left out: no grf.plate_to_foot mapped it; map it there to "
+             "insist",
+         in.field});
+    a.foot.reset();
+    a.decided_by = "left_out";
+  }
+}
+
 // A series over one stretch of the file, low-pass filtered as the kinematics are (the same gain),
 // its ends not wrapped onto each other: it is extended beyond each end for two cutoff periods (or
 // the stretch's length), by zeros where the series is known to be zero there (a plate before its
@@ -412,8 +449,13 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
   const auto contacts = contacts_in(in, t0, t1);
   std::array<std::vector<Contact>, 2> per_foot;
   for (const Contact& c : contacts) {
-    PlateAssignment a = assign(in, c, kin, body, t0);
-    check_unloads(in, c, a, t0, t1);
+    out.contacts.push_back(assign(in, c, kin, body, t0));
+    check_unloads(in, c, out.contacts.back(), t0, t1);
+  }
+  leave_out_far_contacts(in, out.contacts, body, out.warnings);
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const Contact& c = contacts[k];
+    const PlateAssignment& a = out.contacts[k];
     const auto named = foot_in_name(a.plate);
     if (named && a.foot && *named != *a.foot && a.decided_by == "nearest_foot")
       out.warnings.push_back({"plate_name_disagrees",
@@ -424,7 +466,6 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
                                   " foot: map it in grf.plate_to_foot if the name is right",
                               "grf.plate_to_foot"});
     if (a.foot) per_foot[static_cast<int>(*a.foot)].push_back(c);
-    out.contacts.push_back(std::move(a));
   }
   if (contacts.empty())
     out.warnings.push_back({"grf_no_contact",

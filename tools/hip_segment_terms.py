@@ -102,7 +102,7 @@ def plate_series(c, sag, dt, raw):
     for pl in pig.plates(c):
         rows = []
         for f in range(len(next(iter(c["points"].values())))):
-            v = pig.plate_at(c, pl, f)
+            v = pig.plate_at(c, pl, f, mean=True)  # this table's reading, as written
             if v is None:
                 rows.append((0.0, 0.0, 0.0))
                 continue

@@ -2,7 +2,10 @@
 """An independent check of where our knee and hip stance moments part from Plug-in Gait's
 (issue 27; the table in docs/clinical_c3d.md, "Where the knee and hip gap comes from").
 
-usage: tools/pig_axis_check.py BUILD_DIR FILE.c3d right,left [recording|height [STRIDE]]
+usage: tools/pig_axis_check.py [--processing NAME] BUILD_DIR FILE.c3d right,left
+                               [recording|height [STRIDE]]
+
+--processing: the request's options.processing (e.g. plug_in_gait, docs/plate_filtering.md).
 
 Standard library only, and outside the product: the C3D is read here (float data only, Intel or
 DEC), the plates' 3-D force and centre of pressure computed from FORCE_PLATFORM (type 2, corners,
@@ -152,10 +155,15 @@ def plates(c):
     return out
 
 
-def plate_at(c, pl, f):
-    """The frame's mean over its analog samples: the force on the body and the CoP, lab axes."""
+def plate_at(c, pl, f, mean=False):
+    """The plate at frame f's own (first) analog sample, at the frame's time, as Plug-in Gait reads
+    it (tools/hip_segment_terms.py --candidates: the file's GroundReactionForce is this sample);
+    mean: the mean of the frame's samples, (ratio - 1) / 2 samples late (4.5 ms at 10 a frame),
+    this tool's reading before 2026-12-24's sixth session. The force on the body and the CoP,
+    lab axes."""
     r = c["ratio"]
-    v = [sum(c["analog"][pl["ch"][i]][f * r + s] for s in range(r)) / r for i in range(6)]
+    v = [sum(c["analog"][pl["ch"][i]][f * r + s] for s in range(r)) / r if mean
+         else c["analog"][pl["ch"][i]][f * r] for i in range(6)]
     F = v[:3]
     if abs(F[2]) < 20:
         return None
@@ -169,6 +177,9 @@ def plate_at(c, pl, f):
     return (mul(Fl, -1) if Fl[2] < 0 else Fl), add(lab(cop), pl["centre"])
 
 
+PROCESSING = None  # main's --processing
+
+
 def analyse(build, path, subject=None, lengths=None, stride=None):
     """Our response, as tools/clinical_c3d_table.py asks for it (1.70 m, 70 kg only where the
     file's PROCESSING gives no height or mass)."""
@@ -178,6 +189,8 @@ def analyse(build, path, subject=None, lengths=None, stride=None):
         req["options"]["segment_lengths"] = lengths
     if stride is not None:
         req["kinematics"]["stride_index"] = stride
+    if PROCESSING:
+        req["options"]["processing"] = PROCESSING
     if subject:
         req["subject"] = subject
     p = subprocess.run([os.path.join(build, "bin", "orthogait"), "analyze", "-"],
@@ -259,16 +272,21 @@ def corr(a, b):
     return sum((x - ma) * (y - mb) for x, y in zip(a, b)) / (sa * sb) if sa and sb else float("nan")
 
 
-def loading_split(s, dt):
+def loading_split(s, dt, stride_s):
     """Ours minus the lab's about the lateral axis over the first 60 ms of each run of compared
-    samples (the loading response, where the plate's force rises) and over the rest."""
+    samples (the loading response, where the plate's force rises) and over the rest; and over
+    every compared sample but the stride's first and last (where the stride's own low-pass meets
+    its wrap, docs/stride_edges.md), whole and after the first 60 ms."""
     if s[0][6] is None:
         return ""
     starts = [a[9] for i, a in enumerate(s) if i == 0 or a[9] - s[i - 1][9] > 1.5 * dt]
-    early = [a[0] - a[6] for a in s if any(0 <= a[9] - t0 < 0.06 for t0 in starts)]
-    rest = [a[0] - a[6] for a in s if not any(0 <= a[9] - t0 < 0.06 for t0 in starts)]
-    return " | ours - lab about the lateral axis: first 60 ms of stance %.3f (%d), the rest %.3f (%d)" % (
-        rms(early), len(early), rms(rest), len(rest))
+    early = lambda a: any(0 <= a[9] - t0 < 0.06 for t0 in starts)
+    inner = lambda a: 0.5 * dt < a[9] < stride_s - 0.5 * dt
+    d = lambda keep: [a[0] - a[6] for a in s if keep(a)]
+    cut = [d(early), d(lambda a: not early(a)), d(inner), d(lambda a: inner(a) and not early(a))]
+    return (" | ours - lab about the lateral axis: first 60 ms of stance %.3f (%d), the rest %.3f"
+            " (%d); without the stride's first and last sample %.3f (%d), of it after the first"
+            " 60 ms %.3f (%d)" % sum(((rms(c), len(c)) for c in cut), ()))
 
 
 def check_lateral(s, axis):
@@ -401,9 +419,13 @@ def swing(c, r, side, joint):
 
 
 def main():
-    build, path, legs = sys.argv[1], sys.argv[2], sys.argv[3].split(",")
-    lengths = sys.argv[4] if len(sys.argv) > 4 else None
-    stride = int(sys.argv[5]) if len(sys.argv) > 5 else None
+    global PROCESSING
+    args = sys.argv[1:]
+    if args[:1] == ["--processing"]:
+        PROCESSING, args = args[1], args[2:]
+    build, path, legs = args[0], args[1], args[2].split(",")
+    lengths = args[3] if len(args) > 3 else None
+    stride = int(args[4]) if len(args) > 4 else None
     c, r = read_c3d(path), analyse(build, path, None, lengths, stride)
     for side in legs:
         for joint in ("knee", "hip"):
@@ -421,7 +443,8 @@ def main():
                       side, joint, len(s), tilt, rms([a[0] - a[1] for a in s]), rms(axis),
                       rms([a[0] + e - a[1] for a, e in zip(s, axis)]),
                       rms([s3 * a[2] - a[1] for a in s]), rms([sp * a[3] - a[1] for a in s])))
-            print("    " + check_lateral(s, axis) + loading_split(s, r["time_s"][1] - r["time_s"][0]))
+            print("    " + check_lateral(s, axis) +
+                  loading_split(s, r["time_s"][1] - r["time_s"][0], r["time_s"][-1]))
             print("    the lab's frame: " + frame_check(c, r, side, joint))
         for joint in ("ankle", "knee", "hip"):
             sw = swing(c, r, side, joint)

@@ -286,6 +286,50 @@ TEST(PlateGrf, APlateLoadedInEveryFrameIsLeftOutOrRefusedByName) {
       << e.what();
 }
 
+// A contact whose centre of pressure lies further from the nearest foot than a foot is long is no
+// foot's (gait-pig-nz's plate_3, its zero offset left in the file, next to the right foot's own
+// plate): here plate 1 carries 60 N 1.5 m behind the right foot's plate-2 stance for 0.15 s of
+// the second stride. Put under the nearest foot, it passed every check on that foot's summed
+// series; now that contact alone is left out, said so, and the analysis is the one with it
+// mapped to none.
+TEST(PlateGrf, AContactFurtherFromEveryFootThanAFootIsLongIsLeftOut) {
+  std::istringstream in(sample("winter_gait_grf.mot"));
+  std::string text, line;
+  bool data = false;
+  const double t0 = winter().events.stride_time_s + 0.2;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream cut(line);
+    for (std::string c; std::getline(cut, c, '\t');) cells.push_back(c);
+    if (data && cells.size() == 19 && std::stod(cells[0]) >= t0 &&
+        std::stod(cells[0]) <= t0 + 0.15) {
+      cells[2] = "60", cells[4] = std::to_string(std::stod(cells[10]) - 1.5);
+      line.clear();
+      for (const auto& c : cells) line += (line.empty() ? "" : "\t") + c;
+    }
+    data = data || line.starts_with("time\t");
+    text += line + "\n";
+  }
+  const auto r = og::test::analysed(request(plate_file({{"text", text}})));
+  const auto w = std::find_if(r.warnings.begin(), r.warnings.end(),
+                              [](const auto& w) { return w.code == "plate_left_out"; });
+  ASSERT_NE(w, r.warnings.end());
+  EXPECT_NE(w->message.find("plate '1_ground_force' from"), std::string::npos) << w->message;
+  EXPECT_NE(w->message.find("further than the foot is long"), std::string::npos) << w->message;
+  int left_out = 0;
+  for (const auto& a : r.plates)
+    if (a.plate == "1_ground_force") left_out += a.decided_by == "left_out" && !a.foot;
+  EXPECT_EQ(left_out, 1);
+  const auto none = og::test::analysed(request(
+      plate_file({{"text", text},
+                  {"plate_to_foot", {{"1_ground_force", "none"}, {"2_ground_force", "right"}}}})));
+  for (std::size_t i = 0; i < r.time_s.size(); ++i)
+    for (int j = 0; j < 6; ++j) ASSERT_DOUBLE_EQ(r.moments_nm[j][i], none.moments_nm[j][i]);
+  // Without the far load, nothing is left out.
+  const auto plain = og::test::analysed(request(plate_file()));
+  for (const auto& a : plain.plates) EXPECT_NE(a.decided_by, "left_out") << a.plate;
+}
+
 // A stated mass three times the subject's makes every plate carry a third of a body weight: that is
 // the request's fault, not one plate's, so the refusal stands (it is not turned into a
 // kinematics-only analysis with every plate left out).
