@@ -141,9 +141,10 @@ PlateAssignment assign(const PlateGrfInput& in, const Contact& c, const GaitKine
 // contact, further from that foot's centre than the foot is long (heel to toe) is no foot's: the
 // CoP of a load on a foot lies on it, within half that length of its centre. Summed with the
 // foot's own plate it passes every check on the foot's series, as a far load only pulls the sum's
-// CoP a little: gait-pig-nz's plate_3, its zero offset left in the file (20-140 N, the CoP at the
-// plate's 0.38 m from the right foot), added its drift to the right foot's plate_2 from 0.31 s,
-// after the left foot's real contact on it at the stride's start (docs/clinical_c3d.md). Such a
+// CoP a little: gait-pig-nz's plate_3, loaded with no foot on it (20-140 N, cross-talk from
+// plate_2 by docs/c3d_reader.md; its CoP 0.38 m from the right foot), added that load to the right
+// foot's plate_2 from 0.31 s, after the left foot's real contact on it at the stride's start
+// (docs/clinical_c3d.md). Such a
 // contact alone is left out (the plate's others stand), as a lab marks a plate strike invalid,
 // while another contact stays under a foot; when every placed contact is that far the finding is
 // the file's or the request's (millimetres for metres, another lab frame) and the checks on the
@@ -165,7 +166,8 @@ void leave_out_far_contacts(const PlateGrfInput& in, std::vector<PlateAssignment
              " s: its centre of pressure lies on average " + fmt(a.mean_distance_m) +
              " m from the nearest foot's (" + side_name(*a.foot) +
              ") centre, further than the foot is long (" + fmt(foot_m) +
-             " m), so no foot stands on it as it reads (a zero offset left in the file, or "
+             " m), so no foot stands on it as it reads (cross-talk from another plate, a zero "
+             "offset, or "
              "another body's load). Left out: no grf.plate_to_foot mapped it; map it there to "
              "insist",
          in.field});

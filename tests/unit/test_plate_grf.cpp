@@ -287,8 +287,8 @@ TEST(PlateGrf, APlateLoadedInEveryFrameIsLeftOutOrRefusedByName) {
 }
 
 // A contact whose centre of pressure lies further from the nearest foot than a foot is long is no
-// foot's (gait-pig-nz's plate_3, its zero offset left in the file, next to the right foot's own
-// plate): here plate 1 carries 60 N 1.5 m behind the right foot's plate-2 stance for 0.15 s of
+// foot's (gait-pig-nz's plate_3, loaded by cross-talk with no foot on it, beside the right foot's
+// own plate): here plate 1 carries 60 N 1.5 m behind the right foot's plate-2 stance for 0.15 s of
 // the second stride. Put under the nearest foot, it passed every check on that foot's summed
 // series; now that contact alone is left out, said so, and the analysis is the one with it
 // mapped to none.
