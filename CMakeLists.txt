@@ -61,7 +61,7 @@ add_custom_command(OUTPUT ${EMBED_OUT}
   COMMENT "Embedding data/")
 
 add_library(og_core STATIC
-  core/anthropometry.cpp core/chain.cpp core/chain_evaluation.cpp core/csv_table.cpp
+  core/anthropometry.cpp core/chain.cpp core/chain_stretch.cpp core/chain_evaluation.cpp core/csv_table.cpp
   core/hat_com_calibration.cpp
   core/forward_dynamics.cpp core/fit_interval.cpp core/moment_fit.cpp core/window_fit.cpp core/stiffness.cpp core/gait_cycle.cpp
   core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/support.cpp core/cop_prior.cpp core/vertical_force_deconvolution.cpp core/model.cpp

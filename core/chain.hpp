@@ -83,8 +83,8 @@ struct ChainState {
 // Prescribed accelerations of links relative to the rigid chain, one per link (m/s^2): with both
 // hips measured, the HAT and the other leg follow their own hips' paths while the chain keeps one
 // hip point, foot7's stance foot stays on the floor, and stretching thighs and shanks carry what
-// lies outward of them (chain_evaluation.hpp). Positions are the chain's; only accelerations are
-// offset.
+// lies outward of them (chain_evaluation.hpp). Positions are the chain's (its stretched link
+// vectors where its links stretch: chain_stretch.hpp); only accelerations are offset.
 using LinkOffsets = LinkVectors;
 
 // Positions, link vectors, first moments and the end point's Jacobian (and J' q') at (q, q').

@@ -1,52 +1,54 @@
 #include "chain_evaluation.hpp"
 
+#include "chain_stretch.hpp"
+
 namespace og {
 
 SegmentId foot_of(Side s) { return s == Side::kRight ? kFootR : kFootL; }
 
 namespace {
 
-// The motion the segments' stretch adds to the rigid chain (gait_kinematics.hpp): link p's
-// vectors scale by 1 + e_p, so its root-side joint moves by D_p = sum_{k<p} e_k W_k and its COM by
-// D_p + e_p C_p, with V' = q' perp(V) and V'' = q'' perp(V) - q'^2 V for a link vector V.
+// The motion the segments' stretch adds beyond the stretched chain's own (chain_stretch.hpp):
+// link p's root-side joint moves by D_p, the sum over k < p of link k's stretch terms, its COM by
+// D_p and its own link's term for C_p.
 struct StretchMotion {
   std::array<Vec2, kMaxLinks + 1> joint_vel, joint_acc;  // D_p' and D_p''
   LinkOffsets com_acc;
 };
 
-// Needs forward_kinematics at the sample (the link vectors W and C).
-StretchMotion stretch_motion(const Chain& c, const KinematicSample& ks, const ChainState& s) {
+// Needs the stretched kinematics at the sample (the link vectors W and C).
+StretchMotion stretch_motion(const Chain& c, const KinematicSample& ks, const LinkStretch& k,
+                             const ChainState& s) {
   StretchMotion m;
   m.com_acc.fill(Vec2(0, 0));
   Vec2 v(0, 0), a(0, 0);
   for (int p = 0; p < c.size(); ++p) {
     m.joint_vel[p] = v;
     m.joint_acc[p] = a;
-    const int seg = c.links[p].segment;
-    const double e = ks.stretch[seg], ed = ks.stretch_rate_1_s[seg], edd = ks.stretch_acc_1_s2[seg];
-    const double w = ks.qd[seg], al = ks.qdd[seg];
-    const auto acc = [&](const Vec2& V) {
-      return Vec2(edd * V + 2 * ed * w * perp(V) + e * (al * perp(V) - w * w * V));
-    };
-    m.com_acc[p] = a + acc(s.C[p]);
-    const Vec2& W = s.W[p];
-    v += ed * W + e * w * perp(W);
-    a += acc(W);
+    if (k.any) {
+      const double w = ks.qd[c.links[p].segment];
+      m.com_acc[p] = a + stretch_rate_terms(k, p, s.C[p], w).acc;
+      const StretchTerms t = stretch_rate_terms(k, p, s.W[p], w);
+      v += t.vel;
+      a += t.acc;
+    }
   }
   m.joint_vel[c.size()] = v;
   m.joint_acc[c.size()] = a;
   return m;
 }
 
-// The sample's link coordinates and one kinematics pass.
+// The sample's link coordinates and one kinematics pass of the chain stretched at the sample.
 struct LinkState {
   VecN q, qd, qdd;
+  LinkStretch stretch;
 };
 
 LinkState sample_kinematics(const Chain& c, const KinematicSample& ks, ChainState& s) {
   LinkState l{link_values(c, ks.q.data()), link_values(c, ks.qd.data()),
-              link_values(c, ks.qdd.data())};
+              link_values(c, ks.qdd.data()), link_stretch(c, ks)};
   forward_kinematics(c, l.q, l.qd, s);
+  stretch_kinematics(c, l.stretch, l.qd, s);
   return l;
 }
 
@@ -89,18 +91,20 @@ Vec2 end_frame_vel_of(const Chain& c, const KinematicSample& ks, const ChainStat
 
 PrescribedMotion prescribed_motion(const Chain& c, const KinematicSample& ks, ChainState& s) {
   const LinkState l = sample_kinematics(c, ks, s);
-  const StretchMotion m = stretch_motion(c, ks, s);
+  const StretchMotion m = stretch_motion(c, ks, l.stretch, s);
   PrescribedMotion out;
   out.root_acc = root_acc_of(c, ks, s, m, l.qd, l.qdd);
   out.offsets = offsets_of(c, ks, m, out.root_acc);
   out.end_acc = out.root_acc + out.offsets[c.size() - 1] + s.J * l.qdd + s.Jdot_qd;
   out.end_frame_vel = end_frame_vel_of(c, ks, s, m, l.qd);
+  out.stretch = l.stretch;
+  out.end_stretch_acc = m.joint_acc[c.size() - 1];
   return out;
 }
 
 Vec2 end_frame_velocity(const Chain& c, const KinematicSample& ks, ChainState& s) {
   const LinkState l = sample_kinematics(c, ks, s);
-  return end_frame_vel_of(c, ks, s, stretch_motion(c, ks, s), l.qd);
+  return end_frame_vel_of(c, ks, s, stretch_motion(c, ks, l.stretch, s), l.qd);
 }
 
 void evaluate_chain(const Model& model, const KinematicSample& ks, Side root, ChainEvaluation& e) {
@@ -110,7 +114,7 @@ void evaluate_chain(const Model& model, const KinematicSample& ks, Side root, Ch
 void evaluate_chain(const Chain& chain, const KinematicSample& ks, ChainEvaluation& e) {
   e.chain = &chain;
   LinkState l = sample_kinematics(chain, ks, e.s);
-  const StretchMotion m = stretch_motion(chain, ks, e.s);
+  const StretchMotion m = stretch_motion(chain, ks, l.stretch, e.s);
   e.root_acc = root_acc_of(chain, ks, e.s, m, l.qd, l.qdd);
   e.offsets = offsets_of(chain, ks, m, e.root_acc);
   mass_matrix(chain, e.s);

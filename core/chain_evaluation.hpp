@@ -4,6 +4,7 @@
 // hip follows its path, which enters the EOM as the effective gravity g - a_root (chain.hpp).
 #include <vector>
 
+#include "chain_stretch.hpp"
 #include "gait_kinematics.hpp"
 #include "model.hpp"
 
@@ -39,8 +40,10 @@ void evaluate_chain(const Chain& chain, const KinematicSample& ks, ChainEvaluati
 // when one path stands for both hips. The stance foot (foot7's root link) rolls on the floor: it
 // does not take the root's acceleration (root_acc), which only carries the hip path's mismatch with
 // the chain. Thighs and shanks with marker lengths stretch as the markers do (gait_kinematics.hpp):
-// everything outward of a stretching link moves with it, and the root accelerates so that the
-// stretched chain's hip follows the path.
+// the chain's own link vectors are the stretched ones at the sample (chain_stretch.hpp), so its
+// positions, Jacobian, mass matrix and bias forces are the stretched chain's; the lengths' rates
+// add offsets (everything outward of a stretching link moves with it), and the root accelerates
+// so that the stretched chain's hip follows the path.
 struct PrescribedMotion {
   // The root pivot's acceleration that makes the chain's hip follow the root leg's hip path (zero
   // without a hip path).
@@ -49,11 +52,16 @@ struct PrescribedMotion {
   // The end point's absolute acceleration on the reference: a0 + o_end + J q'' + J' q'.
   Vec2 end_acc{0, 0};
   Vec2 end_frame_vel{0, 0};  // end_frame_velocity
+  // The links' stretch at the sample (the scales a simulation applies to its kinematics), and the
+  // part of offsets' end link that is the stretch's, not the frame's (its hip path's).
+  LinkStretch stretch;
+  Vec2 end_stretch_acc{0, 0};
 };
 PrescribedMotion prescribed_motion(const Chain& chain, const KinematicSample& ks, ChainState& s);
 
 // The velocity of the frame the chain's end link moves in: the root's plus the end link's offset,
-// that is the other leg's hip path plus that leg's stretch (zero for rigid links and no hip path).
+// that is the other leg's hip path plus the stretch's rates (the end link's root-side joint's
+// velocity less the stretched chain's own J q'; zero for rigid links and no hip path).
 // `scratch` is overwritten.
 Vec2 end_frame_velocity(const Chain& chain, const KinematicSample& ks, ChainState& scratch);
 

@@ -81,6 +81,8 @@ Half make_half(const KinematicSource& kin, const Chain& chain, bool constrained,
     if (loads_at) s.root_loads.push_back(loads_at(tc + j * s.step_s / 2));
     s.root_acc.push_back(m.root_acc);
     s.offsets.push_back(m.offsets);
+    s.stretch.push_back(m.stretch);
+    s.end_stretch_acc.push_back(m.end_stretch_acc);
     if (constrained) s.end_acc.push_back(m.end_acc);
     if (j == 0) s.end_frame_vel0 = m.end_frame_vel;
     if (j > 0 && j % 2 == 0) {

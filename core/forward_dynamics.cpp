@@ -99,9 +99,11 @@ void accelerations_from_kinematics(const Chain& chain, const VecN& qd, const Vec
 
 void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, const VecN& M,
                            const Vec2& root_acc, const LinkOffsets* offsets, bool constrained,
-                           const Vec2& end_target_acc, ChainState& s, ForwardStep& out) {
+                           const Vec2& end_target_acc, ChainState& s, ForwardStep& out,
+                           const LinkStretch* stretch) {
   const int n = chain.size();
   forward_kinematics(chain, q, qd, s);
+  if (stretch) stretch_kinematics(chain, *stretch, qd, s);
   accelerations_from_kinematics(chain, qd, M, root_acc, offsets, constrained, end_target_acc, s,
                                 out);
   const auto acc = com_accelerations(chain, s, qd, out.qdd);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "chain.hpp"
+#include "chain_stretch.hpp"
 #include "passive_element.hpp"
 #include "root_loads.hpp"
 
@@ -27,9 +28,11 @@ struct ForwardStep {
 // Accelerations at one state, all passes. root_acc: the root pivot's acceleration (gravity
 // becomes g - a0); offsets: the links' prescribed accelerations relative to the chain (chain.hpp;
 // null: none); end_target_acc: the end point's wanted absolute acceleration (double support).
+// stretch: the links' scales at this state (null: rigid).
 void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, const VecN& M,
                            const Vec2& root_acc, const LinkOffsets* offsets, bool constrained,
-                           const Vec2& end_target_acc, ChainState& s, ForwardStep& out);
+                           const Vec2& end_target_acc, ChainState& s, ForwardStep& out,
+                           const LinkStretch* stretch = nullptr);
 
 // The same from the kinematics already in `s` (forward_kinematics at this q, q'), as the
 // integrator has them from the constraint's target: fills B and c, out.qdd and out.lambda_n, not
@@ -50,6 +53,11 @@ struct IntervalSetup {
   std::vector<LinkOffsets> offsets;  // same times
   std::vector<Vec2> end_acc;         // the end point's path to follow (double support), same times
   Vec2 end_frame_vel0{0, 0};  // velocity of the frame the end link moves in (root + its offset)
+  // Stretching links (chain_stretch.hpp), same times; empty: rigid. With them each stage's
+  // kinematics is the stretched chain's, and end_stretch_acc, the stretch's part of the end
+  // link's offset, moves the end point through the chain's own stretched positions, not the frame.
+  std::vector<LinkStretch> stretch;
+  std::vector<Vec2> end_stretch_acc;
   double baumgarte_per_s = 40.0;
   double ramp_t0_s = 0;  // the start's time relative to the torque ramp's reference time
   // The passive element inside the simulation: at each side it acts on (an attachment), the chain

@@ -17,13 +17,26 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
   // End point p(t) = r(t) + P(q(t)): the prescribed motion r of the frame the end link moves in
   // (the root's, plus the end link's offset) is integrated alongside the chain, and so is the end
   // point's wanted path e(t) (from in.end_acc).
-  forward_kinematics(c, q0, qd0, s);
+  // Stretching links (chain_stretch.hpp): the stage's kinematics is the stretched chain's, whose
+  // positions carry the stretch, so the frame r moves without it and the end point's velocity
+  // gains the stretch's rate term.
+  const bool stretching = !in.stretch.empty();
+  const auto kinematics = [&](const VecN& qq, const VecN& vv, int stage) {
+    forward_kinematics(c, qq, vv, s);
+    if (stretching) stretch_kinematics(c, in.stretch[stage], vv, s);
+  };
+  const auto stretch_vel = [&](int stage) {
+    return stretching ? end_stretch_velocity(c, in.stretch[stage], s) : Vec2(0, 0);
+  };
+  kinematics(q0, qd0, 0);
   VecN q = q0, qd = qd0;
-  Vec2 r(0, 0), v = in.end_frame_vel0;
+  Vec2 r(0, 0), v = in.end_frame_vel0 - stretch_vel(0);
   const Vec2 p0 = s.joint_pos[n];
   Vec2 e = p0, ev = in.end_frame_vel0 + s.J * qd0;  // wanted end path: starts where the chain is
   const auto frame_acc = [&](int stage) -> Vec2 {
-    return in.root_acc[stage] + (in.offsets.empty() ? Vec2(0, 0) : in.offsets[stage][n - 1]);
+    const Vec2 a =
+        in.root_acc[stage] + (in.offsets.empty() ? Vec2(0, 0) : in.offsets[stage][n - 1]);
+    return stretching ? Vec2(a - in.end_stretch_acc[stage]) : a;
   };
   ForwardStep f;
   // One kinematics pass per stage serves the constraint's target and the dynamics; the first
@@ -31,11 +44,11 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
   bool kinematics_at_state = true;
   const auto deriv = [&](const VecN& qq, const VecN& vv, const Vec2& rr, const Vec2& rv,
                          const Vec2& ee, const Vec2& eev, int stage, VecN& dq, VecN& dv) {
-    if (!kinematics_at_state) forward_kinematics(c, qq, vv, s);
+    if (!kinematics_at_state) kinematics(qq, vv, stage);
     kinematics_at_state = false;
     Vec2 target(0, 0);
     if (in.constrained) {
-      const Vec2 p = rr + s.joint_pos[n], pv = rv + s.J * vv;
+      const Vec2 p = rr + s.joint_pos[n], pv = rv + s.J * vv + stretch_vel(stage);
       target = in.end_acc[stage] - 2 * a * (pv - eev) - a * a * (p - ee);
     }
     VecN M = torque.at0 + (in.ramp_t0_s + 0.5 * h * stage) * torque.slope;
@@ -80,7 +93,7 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
     advance(e, ev, E, ea0, eam, ea1);
     double drift = 0;
     if (in.constrained) {
-      forward_kinematics(c, q, qd, s);
+      kinematics(q, qd, s1);
       kinematics_at_state = true;
       drift = (r + s.joint_pos[n] - e).norm();
     }

@@ -267,15 +267,18 @@ void fitted_ground_reaction(const Interval& iv, const VecN& at0, ChainState& s, 
   const IntervalSetup& setup = iv.fwd.setup;
   const Chain& chain = *setup.chain;
   ForwardStep f;
+  const LinkStretch* stretch = setup.stretch.empty() ? nullptr : &setup.stretch[0];
   VecN applied = at0 + element_torques(setup, iv.q0, 0);
   Vec2 residual_n(0, 0);  // on the hips, not the ground's
   if (!setup.root_loads.empty()) {
     forward_kinematics(chain, iv.q0, iv.qd0, s);
+    if (stretch) stretch_kinematics(chain, *stretch, iv.qd0, s);
     applied += root_load_torques(chain, s, setup.root_loads[0]);
     residual_n = setup.root_loads[0].residual_force_n;
   }
   forward_accelerations(chain, iv.q0, iv.qd0, applied, setup.root_acc[0], &setup.offsets[0],
-                        setup.constrained, setup.constrained ? setup.end_acc[0] : Vec2(0, 0), s, f);
+                        setup.constrained, setup.constrained ? setup.end_acc[0] : Vec2(0, 0), s, f,
+                        stretch);
   const int root = static_cast<int>(chain.root), end = 1 - root;
   out.total_grf_n = f.total_grf_n - residual_n;
   // The end foot's plate, where measured, is a load besides the loop's multipliers.
@@ -369,6 +372,8 @@ void forward_check(const Interval& prev, const TorqueRamp& M_prev, const Interva
   std::reverse(second.offsets.begin(), second.offsets.end());
   std::reverse(second.end_acc.begin(), second.end_acc.end());
   std::reverse(second.root_loads.begin(), second.root_loads.end());
+  std::reverse(second.stretch.begin(), second.stretch.end());
+  std::reverse(second.end_stretch_acc.begin(), second.end_stretch_acc.end());
   second.end_frame_vel0 = cur.end_frame_vel_start;
   second.ramp_t0_s = -std::abs(second.step_s) * second.steps;  // starts half an interval early
   integrate_interval(second, link_values(cc, q7.data()), link_values(cc, qd7.data()), M_cur, s,

@@ -20,6 +20,7 @@ add_executable(unit_tests
   unit/test_c3d.cpp unit/test_c3d_variants.cpp unit/test_c3d_plate_zero.cpp unit/test_clinical_c3d.cpp unit/test_marker_names.cpp
   unit/test_robustness.cpp
   unit/test_segment_stretch.cpp
+  unit/test_stretching_chain.cpp
   unit/test_stride_edges.cpp unit/test_corpus.cpp unit/test_kinematics_only_defaults.cpp)
 target_link_libraries(unit_tests PRIVATE og_api GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ORTHOGAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
