@@ -37,10 +37,11 @@ least-squares slope on the plate's fore-aft force (N m/kg per N/kg, in cm) of th
 hip - the lab's and of the height's hip - the file's centres' (where they are opposite, the
 height's error cancels part of one that is in neither chain).
 The stretch's lever: with `recording` lengths the product places the plate's CoP relative to the
-ankle stretched as the markers are (core/foot_positions: the file's ankle), while its chain's knee
-and hip are the rigid links' (the stretch moves accelerations only, chain_evaluation.hpp); the hip
-moment that costs, the CoP shifted by the rigid ankle's offset from the file's, is the column, and
-the product's own column includes it, this script's own does not.
+ankle stretched as the markers are (core/foot_positions: the file's ankle); until the sixth
+session its chain's knee and hip were the rigid links' (the stretch moved accelerations only),
+and the column is what that cost at the hip (the CoP shifted by the rigid ankle's offset from the
+file's). Now the chain's own positions stretch (core/chain_stretch) with the markers, to the
+file's centres, so the product's own is modelled here by the file's centres.
 A sample whose plate force here differs from the product's by more than 5 %
 of body weight (two feet on one plate, another plate) is left out and counted.
 """
@@ -237,7 +238,8 @@ def leg_report(c, P, plates, resp, side, dt, mass):
         d["p_own"].append(ours["recording"][k] - ref[k])
         d["p_height"].append(ours["height"][k] - ref[k])
         d["p_diff"].append(ours["recording"][k] - ours["height"][k])
-        d["f_diff"].append(d["p_diff"][-1] - (placed - m["height"]))
+        # The product's stretching chain holds its segments at the file's centres.
+        d["f_diff"].append(d["p_diff"][-1] - (m["file"] - m["height"]))
         d["fx"].append(force[0] / mass)
         d["res_file"].append(m["file"] - ref[k])
         d["h_minus_f"].append(m["height"] - m["file"])

@@ -73,11 +73,15 @@ TEST(FootContactSplit, IsTheLeastEffortForceTheFeetCanTransmit) {
     const Vec2 chosen = foot_contact_end_force(model, e, e.s.B * e.qdd - e.s.c, ks);
     const auto [lo, hi] = contact_interval_rel_ankle_m(model.body.foot, ks.q[foot_of(phase.root)]);
     const Vec2 F = e.total;
+    // The grid (slack 0) holds the CoP within the contact exactly, as the split does: with a
+    // millimetre's slack there, a grid point just outside the contact beat the split's optimum on
+    // its bound (51 %, the chain's positions stretched: 6416.9 against 6420.5).
     const auto feasible = [&](const Vec2& f, double slack) {
       const SplitOutcome o = outcome(e, f);
+      const double cop_slack = slack > 0 ? 1e-3 : 0.0;
       return f.y() >= -slack && f.y() <= F.y() + slack && std::abs(f.x()) <= 0.8 * f.y() + slack &&
              std::abs(F.x() - f.x()) <= 0.8 * (F.y() - f.y()) + slack &&
-             o.cop_root_rel_ankle_m >= lo - 1e-3 && o.cop_root_rel_ankle_m <= hi + 1e-3;
+             o.cop_root_rel_ankle_m >= lo - cop_slack && o.cop_root_rel_ankle_m <= hi + cop_slack;
     };
     double best = std::numeric_limits<double>::infinity();
     constexpr int kGrid = 400;
