@@ -1,5 +1,7 @@
 #include "chain_stretch.hpp"
 
+#include "link_count.hpp"
+
 namespace og {
 
 LinkStretch link_stretch(const Chain& c, const KinematicSample& ks) {
@@ -17,19 +19,34 @@ LinkStretch link_stretch(const Chain& c, const KinematicSample& ks) {
   return k;
 }
 
+namespace {
+
+// The link count a compile-time constant so that the loop unrolls, as forward_kinematics' does
+// (link_count.hpp); each vector built in registers and stored once.
+template <int N>
+void stretch_kinematics_n(const Chain& c, const LinkStretch& k, const VecN& qd, ChainState& s) {
+  Vec2 joint = s.joint_pos[0], jdot_qd(0, 0);
+#pragma GCC unroll 8
+  for (int p = 0; p < N; ++p) {
+    const Vec2 w = s.W[p] * k.scale[p];
+    const Vec2 cm = s.C[p] * k.scale[p];
+    s.W[p] = w;
+    s.C[p] = cm;
+    s.com_pos[p] = joint + cm;
+    joint += w;
+    s.joint_pos[p + 1] = joint;
+    s.E[p] = c.mass_outward_kg[p] * w + c.links[p].body.mass_kg * cm;
+    s.J.col(p) = perp(w);
+    jdot_qd -= w * qd[p] * qd[p];
+  }
+  s.Jdot_qd = jdot_qd;
+}
+
+}  // namespace
+
 void stretch_kinematics(const Chain& c, const LinkStretch& k, const VecN& qd, ChainState& s) {
   if (!k.any) return;
-  const int n = c.size();
-  s.Jdot_qd.setZero();
-  for (int p = 0; p < n; ++p) {
-    s.W[p] *= k.scale[p];
-    s.C[p] *= k.scale[p];
-    s.com_pos[p] = s.joint_pos[p] + s.C[p];
-    s.joint_pos[p + 1] = s.joint_pos[p] + s.W[p];
-    s.E[p] = c.mass_outward_kg[p] * s.W[p] + c.links[p].body.mass_kg * s.C[p];
-    s.J.col(p) = perp(s.W[p]);
-    s.Jdot_qd -= s.W[p] * qd[p] * qd[p];
-  }
+  with_link_count(c.size(), [&](auto N) { stretch_kinematics_n<N()>(c, k, qd, s); });
 }
 
 StretchTerms stretch_rate_terms(const LinkStretch& k, int p, const Vec2& V, double w) {
