@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <set>
 
 #include "analysis/types.hpp"
 
@@ -206,15 +207,15 @@ std::vector<std::string> labels(const C3dFile& f, const std::string& group,
 }
 
 // A per-channel numeric parameter (ANALOG:SCALE, ANALOG:OFFSET and their continuations),
-// `fallback` when absent.
+// `fallback` when absent. Writers that list fewer values than ANALOG:USED (c3d.org's EVaRT
+// sample: 24 scales for 28 channels) leave the rest to the parameter's absent value, as ezc3d
+// reads them; those channels go to `short_of` (0-based) for the warning and the plates.
 std::vector<double> per_channel(const C3dFile& f, const std::string& name, std::size_t channels,
-                                double fallback, const Bytes& b) {
+                                double fallback, const Bytes& b, std::set<std::size_t>& short_of) {
   if (!f.parameter("ANALOG:" + name)) return std::vector<double>(channels, fallback);
-  const std::vector<double> v = continued(f, "ANALOG", name, &C3dParameter::numbers);
-  if (v.size() < channels)
-    b.fail("parameter ANALOG:" + name + " (with " + name + "2, ...) has " +
-           std::to_string(v.size()) + " values for " + std::to_string(channels) +
-           " analog channels (ANALOG:USED)");
+  std::vector<double> v = continued(f, "ANALOG", name, &C3dParameter::numbers);
+  for (std::size_t c = v.size(); c < channels; ++c) short_of.insert(c);
+  v.resize(std::max(v.size(), channels), fallback);
   for (std::size_t c = 0; c < channels; ++c)
     if (!std::isfinite(v[c]))
       b.fail("parameter ANALOG:" + name + " value " + std::to_string(c + 1) +
@@ -301,9 +302,9 @@ struct FrameCount {
 };
 
 // What the file says of its frames, most trusted first: TRIAL:ACTUAL_START/END_FIELD (Vicon's
-// 32-bit frame numbers), POINT:FRAMES (integer or float), the header's first and last frame
-// (16-bit, 1-based; a first frame of 0, which some writers put, is frame 1 with the count as
-// ezc3d takes it).
+// 32-bit frame numbers), POINT:LONG_FRAMES (Qualisys' float), POINT:FRAMES (integer or float), the
+// header's first and last frame (16-bit, 1-based; a first frame of 0, which some writers put, is
+// frame 1 with the count as ezc3d takes it).
 std::vector<FrameCount> frame_counts(const Bytes& b, const C3dFile& f) {
   const int first = b.u16(6), last = b.u16(8);
   if (last < first)
@@ -316,6 +317,11 @@ std::vector<FrameCount> frame_counts(const Bytes& b, const C3dFile& f) {
                    "TRIAL:ACTUAL_START_FIELD/ACTUAL_END_FIELD (frames " + std::to_string(*start) +
                        " to " + std::to_string(*end) + ")"});
   const std::uint64_t header_first = first == 0 ? 1 : static_cast<std::uint64_t>(first);
+  // Qualisys writes the count again as a float, POINT:LONG_FRAMES, which goes past 65535.
+  if (const auto n = scalar(f, "POINT:LONG_FRAMES", b);
+      n && *n >= 1 && *n <= 1e9 && *n == std::floor(*n))
+    out.push_back({header_first, static_cast<std::uint64_t>(*n),
+                   "POINT:LONG_FRAMES (" + std::to_string(static_cast<std::uint64_t>(*n)) + ")"});
   if (const auto n = scalar(f, "POINT:FRAMES", b)) {
     const double v = *n < 0 && f.parameter("POINT:FRAMES")->type == 2 ? *n + 65536 : *n;
     if (!(v >= 0 && v <= 1e9) || v != std::floor(v))
@@ -330,9 +336,27 @@ std::vector<FrameCount> frame_counts(const Bytes& b, const C3dFile& f) {
   return out;
 }
 
+// A file that ends before the frames every count declares (an export cut short: ezc3d-testFiles'
+// Optotrak.c3d declares 1149 frames and holds 29): its whole frames are read, and a warning
+// names what is missing, since a lab wants the frames it has, flagged, rather than nothing.
+void truncated_frames(const FrameCount& declared, std::uint64_t whole, std::size_t start,
+                      std::uint64_t frame_bytes, const Bytes& b, C3dFile& f) {
+  warn(f, "c3d_truncated",
+       "the file (" + std::to_string(b.size()) + " bytes) ends inside frame " +
+           std::to_string(declared.first + whole) + " of the " + std::to_string(declared.frames) +
+           " frames " + declared.source + " declares (their data need bytes " +
+           std::to_string(start) + " to " + std::to_string(start + frame_bytes * declared.frames) +
+           "): truncated; its " + std::to_string(whole) + " whole frames (frames " +
+           std::to_string(declared.first) + " to " + std::to_string(declared.first + whole - 1) +
+           ") were read, the other " + std::to_string(declared.frames - whole) + " are missing");
+  f.first_frame = static_cast<long>(declared.first);
+  f.frames = static_cast<std::size_t>(whole);
+}
+
 // The most trusted count whose frames the data section holds (a writer's POINT:FRAMES one too
-// many is not trusted over a header that fits); with none, the most trusted, which the caller
-// then finds truncated. Where the choice is not the header's, a warning says so.
+// many is not trusted over a header that fits); with none, the whole frames the file holds
+// (truncated_frames), or the most trusted where not one frame is whole, which the caller then
+// refuses as truncated. Where the choice is not the header's, a warning says so.
 void frame_range(const Bytes& b, std::size_t start, std::uint64_t frame_bytes, C3dFile& f) {
   const std::vector<FrameCount> counts = frame_counts(b, f);
   const std::uint64_t room = b.size() > start ? b.size() - start : 0;
@@ -340,8 +364,12 @@ void frame_range(const Bytes& b, std::size_t start, std::uint64_t frame_bytes, C
     return frame_bytes == 0 ? c.frames <= 65536 : c.frames <= room / frame_bytes;
   };
   const auto chosen = std::find_if(counts.begin(), counts.end(), fits);
-  const FrameCount& c = chosen == counts.end() ? counts.front() : *chosen;
   const FrameCount& header = counts.back();
+  if (chosen == counts.end() && frame_bytes > 0 && room >= frame_bytes) {
+    truncated_frames(counts.front(), room / frame_bytes, start, frame_bytes, b, f);
+    return;
+  }
+  const FrameCount& c = chosen == counts.end() ? counts.front() : *chosen;
   if (c.frames != header.frames || c.first != header.first)
     warn(f, "c3d_frame_count",
          std::to_string(c.frames) + " frames from frame " + std::to_string(c.first) + " read (" +
@@ -475,16 +503,75 @@ struct AnalogScaling {
   bool is_unsigned = false;
 };
 
-AnalogScaling analog_scaling(const Bytes& b, const DataLayout& d, const C3dFile& f) {
+std::string channel_list(const C3dFile& f, const std::set<std::size_t>& channels) {
+  std::string out;
+  for (std::size_t c : channels)
+    out += (out.empty() ? "" : ", ") + std::to_string(c + 1) + " ('" + f.analog_labels[c] + "')";
+  return out;
+}
+
+// ANALOG:FORMAT UNSIGNED says the counts are unsigned. So does an offset beyond what a signed
+// ADC of ANALOG:BITS (12 where absent) can hold, past 2^14: a 16-bit unsigned ADC's mid-scale
+// (BTK's reading; c3d.org's 16bitanalog.c3d has no FORMAT and offsets 32767). Either way the
+// offsets, a 16-bit integer parameter, are unsigned: its mid-scale 32768 is stored as -32768.
+bool unsigned_counts(const Bytes& b, const C3dFile& f, const std::vector<double>& offset) {
+  if (const C3dParameter* fmt = f.parameter("ANALOG:FORMAT"); fmt && !fmt->strings.empty())
+    if (upper(fmt->strings[0]) == "UNSIGNED") return true;
+  const double bits = scalar(f, "ANALOG:BITS", b).value_or(12);
+  double largest = 0;
+  for (double o : offset) largest = std::max(largest, std::abs(o));
+  return bits < 16 && largest > std::exp2(std::max(bits, 14.0));
+}
+
+// Float data whose channel holds values above 32767 are not signed 16-bit counts: a negative
+// offset there is an unsigned one (BTKData's Analysis.c3d: FORMAT SIGNED, BITS 16, offsets
+// -32768 and every sample 32768.0, which reads 0 V as unsigned and 65536 V as signed).
+std::set<std::size_t> unsigned_float_channels(const Bytes& b, const DataLayout& d,
+                                              const std::vector<double>& offset, const C3dFile& f) {
+  std::set<std::size_t> out;
+  if (!d.floats()) return out;
+  for (std::size_t c = 0; c < d.channels; ++c) {
+    if (offset[c] >= 0) continue;
+    for (std::size_t frame = 0; frame < f.frames && !out.contains(c); ++frame)
+      for (std::size_t s = c; s < d.analog_total; s += d.channels)
+        if (b.f32(d.start + frame * d.frame_bytes + (d.points * 4 + s) * 4) > 32767) {
+          out.insert(c);
+          break;
+        }
+  }
+  return out;
+}
+
+AnalogScaling analog_scaling(const Bytes& b, const DataLayout& d, C3dFile& f) {
   AnalogScaling a;
-  a.scale = per_channel(f, "SCALE", d.channels, 1.0, b);
-  a.offset = per_channel(f, "OFFSET", d.channels, 0.0, b);
+  std::set<std::size_t> short_of;
+  a.scale = per_channel(f, "SCALE", d.channels, 1.0, b, short_of);
+  a.offset = per_channel(f, "OFFSET", d.channels, 0.0, b, short_of);
+  if (!short_of.empty()) {
+    f.channels_without_scale.assign(short_of.begin(), short_of.end());
+    warn(f, "c3d_analog_scale",
+         "ANALOG:SCALE or ANALOG:OFFSET lists fewer values than the " + std::to_string(d.channels) +
+             " channels of ANALOG:USED: channel " + channel_list(f, short_of) +
+             " read with scale 1 and offset 0, in raw counts; a force plate using one is not read");
+  }
   a.gen_scale = scalar(f, "ANALOG:GEN_SCALE", b).value_or(1.0);
   if (!std::isfinite(a.gen_scale)) b.fail("parameter ANALOG:GEN_SCALE is not a finite number");
-  if (const C3dParameter* fmt = f.parameter("ANALOG:FORMAT"); fmt && !fmt->strings.empty())
-    a.is_unsigned = upper(fmt->strings[0]) == "UNSIGNED";
-  if (a.is_unsigned)
-    for (double& o : a.offset) o = o < 0 ? o + 65536 : o;
+  a.is_unsigned = unsigned_counts(b, f, a.offset);
+  const C3dParameter* fmt = f.parameter("ANALOG:FORMAT");
+  const bool said = fmt && !fmt->strings.empty() && upper(fmt->strings[0]) == "UNSIGNED";
+  if (a.is_unsigned && !said)
+    warn(f, "c3d_analog_format",
+         "ANALOG:OFFSET holds values beyond a signed ADC of ANALOG:BITS (12 where absent): the "
+         "analog counts and offsets were read as 16-bit unsigned");
+  std::set<std::size_t> float_unsigned;
+  if (!a.is_unsigned) float_unsigned = unsigned_float_channels(b, d, a.offset, f);
+  if (!float_unsigned.empty())
+    warn(f, "c3d_analog_format",
+         "channel " + channel_list(f, float_unsigned) +
+             " holds values above 32767, which no signed 16-bit count reaches: its negative "
+             "ANALOG:OFFSET was read as unsigned (plus 65536)");
+  for (std::size_t c = 0; c < d.channels; ++c)
+    if ((a.is_unsigned || float_unsigned.contains(c)) && a.offset[c] < 0) a.offset[c] += 65536;
   return a;
 }
 

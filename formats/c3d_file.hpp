@@ -39,6 +39,8 @@ struct C3dFile {
   // analogs[sample * analog_labels.size() + channel], sample = frame * analog_per_frame + subframe:
   // (raw - ANALOG:OFFSET) * ANALOG:SCALE * ANALOG:GEN_SCALE, in the channel's ANALOG:UNITS.
   std::vector<double> analogs;
+  // 0-based channels that ANALOG:SCALE or OFFSET lists no value for (read unscaled, in counts)
+  std::vector<std::size_t> channels_without_scale;
   std::vector<Warning> warnings;  // the header and the parameters disagreeing, and how it was read
 
   const C3dParameter* parameter(const std::string& group_colon_name) const;

@@ -131,6 +131,11 @@ void read_channels(const C3dFile& f, const PlateParameters& pp, std::size_t k,
       fail(field, "FORCE_PLATFORM:CHANNEL" + r.of + " names analog channel " + text::num(v) +
                       "; the file has channels 1 to " + std::to_string(channels));
     const std::size_t ch = static_cast<std::size_t>(v) - 1;
+    const auto& unscaled = f.channels_without_scale;
+    if (std::find(unscaled.begin(), unscaled.end(), ch) != unscaled.end())
+      fail(field, "analog channel " + std::to_string(ch + 1) + " ('" + f.analog_labels[ch] + "')" +
+                      r.of + " has no ANALOG:SCALE or ANALOG:OFFSET value (the file " +
+                      "lists fewer than ANALOG:USED): its force cannot be scaled");
     r.channel.push_back(ch);
     const std::string& u = f.analog_units[ch];
     const double factor = unit_factor(u, kinds[c], r.to_m);

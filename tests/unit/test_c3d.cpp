@@ -253,7 +253,9 @@ TEST(C3d, BadFilesAreRefusedNamingWhatIsWrong) {
     EXPECT_EQ(e.kind, og::api::ErrorKind::kUnprocessable) << e.what();
     EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
   };
-  expect(refused(good.substr(0, good.size() / 2)), "truncated?");
+  // Cut inside its first frame: not one whole frame to read (a cut later reads the whole frames:
+  // C3dVariants.ATruncatedFileReadsItsWholeFramesWithAWarning).
+  expect(refused(good.substr(0, Patched{good}.data_start() + 100)), "truncated?");
   expect(refused(good.substr(0, 300)), "the header block");
   Patched p{good};
   p.bytes[1] = 0x51;
@@ -264,7 +266,13 @@ TEST(C3d, BadFilesAreRefusedNamingWhatIsWrong) {
   p = {good};
   p.put_u16(8, 65535);  // the last frame: 65535 frames announced, by POINT:FRAMES too
   p.put_u16(p.bytes.find("FRAMES") + 10, 65535);
-  expect(refused(p.bytes), "65535 frames");
+  {  // Read as a truncated file: its 139 whole frames, the warning naming the 65535.
+    const auto f = og::api::read_c3d(p.bytes, field);
+    EXPECT_EQ(f.frames, 139u);
+    ASSERT_FALSE(f.warnings.empty());
+    EXPECT_EQ(f.warnings.back().code, "c3d_truncated");
+    EXPECT_NE(f.warnings.back().message.find("65535 frames"), std::string::npos);
+  }
   p = {good};
   p.put_u16(2, 60000);  // the header's point count against POINT:USED
   expect(refused(p.bytes), "POINT:USED is 11 but the header");

@@ -2,7 +2,9 @@
 // force-plate types 1 to 4 and their channels' unit labels, moments labelled N·m that hold N·mm,
 // a plate the request does not use, long trials past the header's 16-bit frame numbers, a first
 // frame of 0, a header whose analog count disagrees with the parameters, more than 255 analog
-// channels, and parameter sections longer or shorter than their declared block count.
+// channels, parameter sections longer or shorter than their declared block count, truncated
+// files, signed and unsigned analog counts and offsets, ANALOG:SCALE shorter than the channels,
+// ANALOG:GEN_SCALE, POINT:LONG_FRAMES and locked parameters.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -218,6 +220,11 @@ TEST(C3dVariants, ATrialPastTheHeaders65535FramesTakesItsFramesFromTheParameters
   EXPECT_EQ(f.frames, static_cast<std::size_t>(n));
   ASSERT_TRUE(has_warning(f.warnings, "c3d_frame_count"));
   EXPECT_EQ(f.warnings[0].field, kField);
+  // Qualisys: POINT:FRAMES stops at 65535 (stored -1), POINT:LONG_FRAMES a float.
+  t.extra = {{"FRAMES", 1, 2, {}, {-1}, {}}, {"LONG_FRAMES", 1, 4, {}, {1.0 * n}, {}}};
+  f = og::api::read_c3d(og::test::c3d_file(t), kField);
+  EXPECT_EQ(f.frames, static_cast<std::size_t>(n));
+  EXPECT_DOUBLE_EQ(f.points.back()[0], n - 1.0);
 }
 
 TEST(C3dVariants, AHeaderFirstFrameOfZeroIsFrameOne) {
@@ -338,6 +345,152 @@ TEST(C3dVariants, ForceChannelsLabelledInVoltsAreReadAsNewtonsWithAWarning) {
       plate_trial(floor_plate(2), og::test::plate_channels, {"V", "V", "V", "V", "V", "V"}));
   expect_the_load(g);
   EXPECT_TRUE(has_warning(g.warnings, "plate_channel_units"));
+}
+
+// A file cut short (ezc3d-testFiles' Optotrak.c3d: 1149 frames declared, 29 there): the whole
+// frames it holds are read, and the warning names the truncation; the cut frame is not read.
+TEST(C3dVariants, ATruncatedFileReadsItsWholeFramesWithAWarning) {
+  std::string bytes = og::test::c3d_file(three_point_trial());
+  const std::size_t frame_bytes = (3 * 4 + 2 * 3) * 4;
+  const auto data = static_cast<std::size_t>(static_cast<unsigned char>(bytes[16]) - 1) * 512;
+  bytes.resize(data + 10 * frame_bytes + frame_bytes / 2);  // ten frames and half the eleventh
+  const auto f = og::api::read_c3d(bytes, kField);
+  ASSERT_EQ(f.frames, 10u);
+  ASSERT_TRUE(has_warning(f.warnings, "c3d_truncated"));
+  const auto w = std::find_if(f.warnings.begin(), f.warnings.end(),
+                              [](const auto& x) { return x.code == "c3d_truncated"; });
+  EXPECT_NE(w->message.find("frames 1 to 10"), std::string::npos) << w->message;
+  EXPECT_NE(w->message.find("other 15 are missing"), std::string::npos) << w->message;
+  EXPECT_NEAR(f.points[3 * 9 + 1][1], 5.0 * 9, 1e-4);  // the last whole frame's markers
+  EXPECT_NEAR(f.analogs[2 * 29 + 1], -2.0 * 29, 1e-4);
+}
+
+// Raw float counts of an unsigned 16-bit ADC, `raw[sample][channel]`, with per-channel ANALOG:
+// OFFSET and more ANALOG parameters as the file gives them.
+C3dTrial count_trial(std::vector<std::vector<double>> raw, std::vector<double> offsets,
+                     std::vector<og::test::C3dParam> more) {
+  C3dTrial t;
+  t.point_labels = {"A"};
+  for (std::size_t c = 0; c < offsets.size(); ++c) {
+    t.analog_labels.push_back("ch" + std::to_string(c + 1));
+    t.analog_units.push_back("V");
+  }
+  for (auto& r : raw) {
+    t.frames.push_back({Vec{1, 2, 3}});
+    t.analogs.push_back(r);
+  }
+  t.extra = {{"OFFSET", 2, 2, {static_cast<int>(offsets.size())}, offsets, {}}};
+  t.extra.insert(t.extra.end(), more.begin(), more.end());
+  return t;
+}
+
+// c3d.org's 16bitanalog.c3d: float counts of a 16-bit ADC, no ANALOG:FORMAT nor BITS, offsets
+// 32767 (beyond any 12-bit signed ADC: the counts are unsigned) and, on its foot switches,
+// -32768: the stored form of 32768, so a switch reading 32750 is -18 counts, not 65518.
+TEST(C3dVariants, OffsetsBeyondTheAnalogBitsMakeTheCountsUnsigned) {
+  const C3dTrial t = count_trial({{32790, 32750}, {32767, 32768}}, {32767, -32768}, {});
+  const auto f = og::api::read_c3d(og::test::c3d_file(t), kField);
+  EXPECT_TRUE(has_warning(f.warnings, "c3d_analog_format"));
+  EXPECT_DOUBLE_EQ(f.analogs[0], 23);
+  EXPECT_DOUBLE_EQ(f.analogs[1], -18);
+  EXPECT_DOUBLE_EQ(f.analogs[2], 0);
+  EXPECT_DOUBLE_EQ(f.analogs[3], 0);
+}
+
+// A 12-bit signed ADC's offsets (2048) and a 16-bit one's (ANALOG:BITS 16, offset -32768 with
+// counts in the signed range) stay signed, integer data as float data: no warning.
+TEST(C3dVariants, SignedCountsKeepTheirSignedOffsets) {
+  C3dTrial t = count_trial({{-100, 100}, {2100, -30000}}, {2048, 0}, {});
+  t.floats = false;
+  auto f = og::api::read_c3d(og::test::c3d_file(t), kField);
+  EXPECT_FALSE(has_warning(f.warnings, "c3d_analog_format"));
+  EXPECT_DOUBLE_EQ(f.analogs[0], -2148);
+  EXPECT_DOUBLE_EQ(f.analogs[3], -30000);
+  t = count_trial({{-100, 5}, {32767, -5}}, {-32768, -32768}, {{"BITS", 2, 2, {}, {16}, {}}});
+  f = og::api::read_c3d(og::test::c3d_file(t), kField);
+  EXPECT_FALSE(has_warning(f.warnings, "c3d_analog_format"));
+  EXPECT_DOUBLE_EQ(f.analogs[0], 32668);
+  EXPECT_DOUBLE_EQ(f.analogs[2], 65535);
+}
+
+// BTKData's Analysis.c3d: ANALOG:FORMAT SIGNED, BITS 16, offsets -32768 and every EMG sample
+// 32768.0, which no signed 16-bit count reaches: that channel's offset is unsigned (0 V, where
+// signed it reads 65536 V); a channel whose counts stay in the signed range keeps -32768.
+TEST(C3dVariants, FloatCountsAboveTheSignedRangeTakeTheirOffsetAsUnsigned) {
+  const C3dTrial t =
+      count_trial({{32768, 0}, {32768, 10}}, {-32768, -32768},
+                  {{"BITS", 2, 2, {}, {16}, {}}, {"FORMAT", 2, -1, {6}, {}, {"SIGNED"}}});
+  const auto f = og::api::read_c3d(og::test::c3d_file(t), kField);
+  EXPECT_TRUE(has_warning(f.warnings, "c3d_analog_format"));
+  EXPECT_DOUBLE_EQ(f.analogs[0], 0);
+  EXPECT_DOUBLE_EQ(f.analogs[2], 0);
+  EXPECT_DOUBLE_EQ(f.analogs[1], 32768);
+  EXPECT_DOUBLE_EQ(f.analogs[3], 32778);
+}
+
+// ANALOG:FORMAT UNSIGNED with integer data: counts and offsets unsigned (c3d.org's
+// 128analogchannels.c3d's offsets such as -32750, i.e. 32786).
+TEST(C3dVariants, AnalogFormatUnsignedReadsCountsAndOffsetsUnsigned) {
+  C3dTrial t = count_trial({{40000, 65535}, {32786, 0}}, {-32750, 0},
+                           {{"FORMAT", 2, -1, {8}, {}, {"UNSIGNED"}}});
+  t.floats = false;  // the writer stores each count's low 16 bits
+  const auto f = og::api::read_c3d(og::test::c3d_file(t), kField);
+  EXPECT_DOUBLE_EQ(f.analogs[0], 40000 - 32786);
+  EXPECT_DOUBLE_EQ(f.analogs[1], 65535);
+  EXPECT_DOUBLE_EQ(f.analogs[2], 0);
+}
+
+// c3d.org's EVaRT sample (sample_11): ANALOG:SCALE lists 24 values for 28 channels. The others
+// are read unscaled, named in a warning; a plate using one is refused naming it.
+TEST(C3dVariants, AScaleShorterThanTheChannelsReadsTheRestUnscaledWithAWarning) {
+  C3dTrial t = three_point_trial();
+  t.extra = {{"SCALE", 2, 4, {1}, {2.0}, {}}};
+  const auto f = og::api::read_c3d(og::test::c3d_file(t), kField);
+  ASSERT_TRUE(has_warning(f.warnings, "c3d_analog_scale"));
+  EXPECT_EQ(f.channels_without_scale, std::vector<std::size_t>{1});
+  for (int s = 0; s < 75; ++s) {
+    EXPECT_NEAR(f.analogs[2 * s], 3.0 * s, 1e-4) << s;
+    EXPECT_NEAR(f.analogs[2 * s + 1], -2.0 * s, 1e-4) << s;
+  }
+  C3dTrial p =
+      plate_trial(floor_plate(2), og::test::plate_channels, {"N", "N", "N", "Nmm", "Nmm", "Nmm"});
+  p.extra = {{"SCALE", 2, 4, {5}, {1, 1, 1, 1, 1}, {}}};
+  try {
+    plates_of(p);
+    ADD_FAILURE() << "read";
+  } catch (const og::api::RequestError& e) {
+    EXPECT_NE(std::string(e.what()).find("analog channel 6 ('ch6')"), std::string::npos)
+        << e.what();
+  }
+}
+
+// ANALOG:GEN_SCALE multiplies every channel, after its own SCALE (EVaRT's 0.004882 V a count).
+TEST(C3dVariants, AnalogGenScaleScalesEveryChannel) {
+  C3dTrial t = three_point_trial();
+  t.extra = {{"GEN_SCALE", 2, 4, {}, {0.25}, {}}, {"SCALE", 2, 4, {2}, {2.0, -1.0}, {}}};
+  const auto f = og::api::read_c3d(og::test::c3d_file(t), kField);
+  for (int s = 0; s < 75; ++s) {
+    EXPECT_NEAR(f.analogs[2 * s], 1.5 * s * 2 * 0.25, 1e-4) << s;
+    EXPECT_NEAR(f.analogs[2 * s + 1], -2.0 * s * -1 * 0.25, 1e-4) << s;
+  }
+}
+
+// A locked parameter or group (a negative name length, the format's lock flag) reads as any.
+TEST(C3dVariants, LockedParametersAndGroupsAreRead) {
+  C3dTrial t = three_point_trial();
+  t.rate_hz = 40;
+  std::string bytes = og::test::c3d_file(t);
+  const std::size_t point = bytes.find("POINT", 512), rate = bytes.find("RATE", 512);
+  ASSERT_NE(point, std::string::npos);
+  ASSERT_NE(rate, std::string::npos);
+  bytes[point - 2] = static_cast<char>(-5);  // POINT's name length, locked
+  bytes[rate - 2] = static_cast<char>(-4);   // POINT:RATE's, locked
+  const float header_rate = 100;             // unlike POINT:RATE: the parameter must be read
+  std::memcpy(&bytes[20], &header_rate, 4);
+  const auto f = og::api::read_c3d(bytes, kField);
+  EXPECT_DOUBLE_EQ(f.point_rate_hz, 40);
+  EXPECT_EQ(f.analog_per_frame, 3u);
+  EXPECT_NEAR(f.points[3 * 24][0], 24, 1e-4);
 }
 
 }  // namespace
