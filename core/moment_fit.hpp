@@ -65,6 +65,13 @@ struct FitOptions {
   // first step is the distance to the linearised minimum, and a round ends once 10 generations
   // gain less than 1e-10 in cost, a window's rounds once one gains less than 0.1 %.
   bool adaptive_windows = false;
+  // With adaptive windows, if > 0: a window's rounds end once the linearised step to its minimum
+  // (measured at the best point, never taken) would move none of its knots' chain torques by more
+  // than this, N m/kg, instead of the 0.1 % gain; each round takes 1/whiten_rounds of the
+  // window's share of max_evaluations, and the rounds stop at window_budget_factor times that
+  // share (docs/fit_windows.md, "The knots' stopping test").
+  double knot_tol_nm_per_kg = 0;
+  double window_budget_factor = 1;
   // The window search's own RK4 step (0: step_s), where no passive element acts: the search's
   // forward simulations only rank candidates, and every sample's reported tracking is still the
   // per-sample check at step_s (docs/fit_windows.md, "A coarser step inside the search"). With an

@@ -24,11 +24,13 @@ struct Problem {
   std::vector<Half> span;
   std::vector<double> t;
   double dt = 0;
+  double mass_kg = 0;  // the body's, for the knots' stopping test in N m/kg
 };
 
 // Consecutive samples on one chain and their knots (sample indices, the first and last included).
 struct Run {
   std::vector<std::size_t> knots;
+  std::size_t last = 0;  // the run's last sample (its last knot, but for a run of one knot)
 };
 
 // The RK4 step of the window search's simulations (FitOptions::window_step_s).
@@ -44,6 +46,7 @@ Problem prepare_problem(const Model& model, const GaitEvents& events, const Kine
   Problem p;
   p.t = times;
   p.dt = times[1] - times[0];
+  p.mass_kg = model.body.mass_kg;
   const auto support_at = [&](std::size_t i) {
     return opt.support && i < count ? &(*opt.support)[i] : nullptr;
   };
@@ -68,15 +71,20 @@ bool same_chain(const Interval& a, const Interval& b) {
          a.fwd.setup.constrained == b.fwd.setup.constrained;
 }
 
-// The runs over samples [0, count) with a knot every `every` samples and at each run's last.
-std::vector<Run> runs_of(const Problem& p, std::size_t count, std::size_t every) {
+// The runs over samples [0, count) with a knot every `every` samples and at each run's last. With
+// one_knot_short, a run shorter than one knot interval has a single knot: its moments are constant.
+// Its window is at most a span or two: the tracking there sees the knots' mean, hardly their
+// difference, and the seeds' searches scattered along it (docs/fit_windows.md, "Short runs").
+std::vector<Run> runs_of(const Problem& p, std::size_t count, std::size_t every,
+                         bool one_knot_short = false) {
   std::vector<Run> runs;
   std::size_t first = 0;
   for (std::size_t k = 0; k < count; ++k) {
     if (k + 1 < count && same_chain(p.iv[k], p.iv[k + 1])) continue;
     Run r;
+    r.last = k;
     for (std::size_t j = first; j < k; j += every) r.knots.push_back(j);
-    r.knots.push_back(k);
+    if (!one_knot_short || k == first || k - first >= every) r.knots.push_back(k);
     runs.push_back(r);
     first = k + 1;
   }
@@ -148,8 +156,9 @@ struct Whitening {
   Eigen::VectorXd x0;
   Eigen::MatrixXd T;
   std::vector<double> lo, hi;
-  double start_cost = 0;   // at x0
-  double step_to_min = 0;  // |U^T r(x0)|: how far the linearised minimum is, in z
+  double start_cost = 0;      // at x0
+  double step_to_min = 0;     // |U^T r(x0)|: how far the linearised minimum is, in z
+  Eigen::VectorXd dx_to_min;  // -T U^T r(x0): the linearised step to the minimum, in x
   void to_x(const std::vector<double>& z, std::vector<double>& x) const {
     const Eigen::VectorXd v = x0 + T * Eigen::Map<const Eigen::VectorXd>(z.data(), T.cols());
     x.resize(v.size());
@@ -218,8 +227,8 @@ Eigen::VectorXd residual_vector(WindowObjective& o, const std::vector<double>& x
 // reaches |v_k|_1 half-widths, which the scaling s_k maps to z. Directions the tracking cannot see
 // (the loop's null space, s_k ~ 0) get a floor so the map stays finite; their z-range is then ~0.
 Whitening whiten(WindowObjective& o, const std::vector<double>& x0, const std::vector<double>& lo,
-                 const std::vector<double>& hi, std::vector<double>& zlo,
-                 std::vector<double>& zhi) {
+                 const std::vector<double>& hi, std::vector<double>& zlo, std::vector<double>& zhi,
+                 bool central = false) {
   constexpr double kStep = 1.0;  // rad/s^2; the residuals are close to linear in x over this
   const Eigen::VectorXd r0 = residual_vector(o, x0);
   const Eigen::Index m = static_cast<Eigen::Index>(x0.size());
@@ -227,7 +236,14 @@ Whitening whiten(WindowObjective& o, const std::vector<double>& x0, const std::v
   std::vector<double> x = x0;
   for (Eigen::Index c = 0; c < m; ++c) {
     x[c] += kStep;
-    J.col(c) = (residual_vector(o, x) - r0) / kStep;
+    J.col(c) = residual_vector(o, x) - r0;
+    if (central) {
+      // Central differences: the knots' stopping test reads the linearised step, which a
+      // forward difference's curvature error biases along the weakly seen directions.
+      x[c] = x0[c] - kStep;
+      J.col(c) = 0.5 * (J.col(c) + r0 - residual_vector(o, x));
+    }
+    J.col(c) /= kStep;
     x[c] = x0[c];
   }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
@@ -237,7 +253,14 @@ Whitening whiten(WindowObjective& o, const std::vector<double>& x0, const std::v
   w.T = svd.matrixV() * s.cwiseInverse().asDiagonal();
   w.lo = lo, w.hi = hi;
   w.start_cost = r0.squaredNorm();
-  w.step_to_min = ((J * w.T).transpose() * r0).norm();
+  const Eigen::VectorXd dz = -(J * w.T).transpose() * r0;
+  w.step_to_min = dz.norm();
+  // The knots' test leaves out the directions the tracking cannot see (the loop's null space in
+  // double support, s ~ 1e-8 of the largest): their step is round-off, and Pi removes them anyway.
+  Eigen::VectorXd dz_seen = dz;
+  for (Eigen::Index k = 0; k < m; ++k)
+    if (s[k] < 1e-5 * s[0]) dz_seen[k] = 0;
+  w.dx_to_min = w.T * dz_seen;
   zlo.resize(m), zhi.resize(m);
   for (Eigen::Index k = 0; k < m; ++k) {
     double reach = 0;
@@ -246,6 +269,19 @@ Whitening whiten(WindowObjective& o, const std::vector<double>& x0, const std::v
     zhi[k] = s[k] * reach, zlo[k] = -zhi[k];
   }
   return w;
+}
+
+// The knots' stopping test: the largest chain torque (N m/kg) by which the linearised step to the
+// window's minimum would move any of its free knots. The step is only measured, never taken.
+double knot_movement_nm_per_kg(const WindowObjective& o, const Whitening& w) {
+  const int n = static_cast<int>(o.base[0].size());
+  double worst = 0;
+  for (int j = o.first; j <= o.e; ++j) {
+    const Interval& iv = o.p->iv[o.run->knots[j]];
+    const VecN dm = iv.Pi * (iv.P * w.dx_to_min.segment((j - o.first) * n, n));
+    worst = std::max(worst, dm.cwiseAbs().maxCoeff());
+  }
+  return worst / o.p->mass_kg;
 }
 
 unsigned population_of(const FitOptions& opt) {
@@ -334,20 +370,30 @@ bool whitened_cmaes(WindowObjective& o, std::vector<double>& x, const std::vecto
   // The tolerances of the adaptive search (docs/fit_windows.md says what they were chosen from).
   const double ftol = opt.adaptive_windows ? 1e-10 : 0.0;
   constexpr double kRoundTol = 1e-3;
+  // With the knots' test the rounds go on, each with its share of the window's budget, until the
+  // linearised step would move no knot by more than the tolerance, or up to the budget's cap.
+  const double knot_tol = opt.adaptive_windows ? opt.knot_tol_nm_per_kg : 0.0;
+  const long cap = knot_tol > 0 ? static_cast<long>(opt.window_budget_factor * budget) : budget;
   bool done = false;
-  for (int r = 0; r < rounds && !done; ++r) {
+  for (int r = 0; !done && (knot_tol > 0 || r < rounds); ++r) {
     std::vector<double> zlo, zhi;
-    Whitening w = whiten(o, x, lo, hi, zlo, zhi);
+    Whitening w = whiten(o, x, lo, hi, zlo, zhi, knot_tol > 0);
+    if (knot_tol > 0 && knot_movement_nm_per_kg(o, w) <= knot_tol) {
+      done = true;
+      break;
+    }
     std::vector<double> z(x.size(), 0.0);
     o.whitening = &w;
-    const long left = budget - (o.evaluations - start);
+    const long left = cap - (o.evaluations - start);
     if (left <= 0) break;
+    const long share = knot_tol > 0 ? std::min(left, budget / rounds) : left / (rounds - r);
     const double dist = opt.adaptive_windows ? w.step_to_min : std::sqrt(w.start_cost);
     const bool stopped =
         cmaes_search(o, z, zlo, zhi, opt.cmaes_sigma0 * dist / std::sqrt(double(x.size())), 1e-6,
-                     left / (rounds - r), seed + 7919UL * r, population_of(opt), ftol);
+                     share, seed + 7919UL * r, population_of(opt), ftol);
     o.whitening = nullptr;
     w.to_x(z, x);
+    if (knot_tol > 0) continue;
     done = stopped;
     if (opt.adaptive_windows && stopped) {
       // A round that gains (almost) nothing has found the window's minimum: re-taking the
@@ -538,6 +584,12 @@ FitOptions with_window_cmaes(FitOptions o) {
   // (docs/fit_windows.md, "Knots 0.03 s apart over 0.12 s windows").
   o.knot_spacing_s = 0.03;
   o.window_s = 0.12;
+  // A window's rounds end once the linearised step to its minimum would move no knot by more than
+  // 0.005 N m/kg, up to 3x its share of the budget: the 0.1 % gain stopped short on the weakly
+  // seen windows, where 5 seeds then differed by up to 0.6 N m/kg (docs/fit_windows.md, "The
+  // knots' stopping test").
+  o.knot_tol_nm_per_kg = 0.005;
+  o.window_budget_factor = 3;
   // window_step_s and cmaes_population stay at their defaults (2.5 ms, CMA-ES's 14): a 10 ms step
   // with a population of 8 took ga under 2 s of CPU but, over 5 seeds, put the Plug-in Gait trial's
   // right ankle 0.21 N m/kg off and its seeds 1.2 apart (docs/fit_windows.md).
@@ -568,7 +620,8 @@ WindowSearch search_moments_in_windows(const Model& model, const GaitEvents& eve
                      std::abs(times.back() - times.front() - events.stride_time_s) < 1e-9 &&
                      same_chain(p.iv.front(), p.iv.back());
   const Shape sh = window_shape(opt, p.dt);
-  const std::vector<Run> runs = runs_of(p, wraps ? count - 1 : count, sh.every);
+  const std::vector<Run> runs = runs_of(p, wraps ? count - 1 : count, sh.every,
+                                        opt.adaptive_windows && opt.knot_tol_nm_per_kg > 0);
   long windows = 0;
   for (const Run& r : runs) windows += windows_in(r, sh.knots, opt.adaptive_windows);
   const long budget = std::max<long>(1, opt.max_evaluations / windows);
@@ -582,7 +635,7 @@ WindowSearch search_moments_in_windows(const Model& model, const GaitEvents& eve
     const std::vector<double> kt = knot_times(p, run);
     const int last = static_cast<int>(kt.size()) - 1;
     const double h = 1e-3 * p.dt;  // the rate by central differences, one-sided at the ends
-    for (std::size_t k = run.knots.front(); k <= run.knots.back(); ++k) {
+    for (std::size_t k = run.knots.front(); k <= run.last; ++k) {
       const double t0 = std::max(kt.front(), p.t[k] - h), t1 = std::min(kt.back(), p.t[k] + h);
       out.start[k].at0 = hermite(kt, V, 0, last, p.t[k]);
       out.start[k].slope =
