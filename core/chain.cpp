@@ -65,23 +65,32 @@ VecN link_values(const Chain& chain, const double* v) {
 
 namespace {
 
-template <int N>
-void forward_kinematics_n(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s) {
+// Stretched: each link vector scaled by its k_p where it is formed (chain_stretch.hpp), and the
+// end point's stretch velocity, the sum of (k_p'/k_p) W_p, summed in the same pass; the rigid
+// instantiation is the loop without either.
+template <int N, bool Stretched>
+Vec2 forward_kinematics_n(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s,
+                          const double* scale, const double* rate_1_s) {
   constexpr int n = N;
   s.J.resize(2, n);
   double sin_q[kMaxSinCos], cos_q[kMaxSinCos];
   sin_cos(q.data(), n, sin_q, cos_q);
   // Each vector is built in registers and stored once: writing its two halves to s and reading
   // them back as one vector stalled on every link (a store the load cannot forward).
-  Vec2 joint(0, 0), jdot_qd(0, 0);
+  Vec2 joint(0, 0), jdot_qd(0, 0), stretch_vel(0, 0);
   s.joint_pos[0] = joint;
 #pragma GCC unroll 8
   for (int p = 0; p < n; ++p) {
     const Link& L = chain.links[p];
     const double cs = cos_q[p], sn = sin_q[p];  // one pair per link, for both vectors
     // rotate(q_p, v) = cos v + sin perp(v)
-    const Vec2 w = cs * L.next_m + sn * perp(L.next_m);
-    const Vec2 c = cs * L.com_m + sn * perp(L.com_m);
+    Vec2 w = cs * L.next_m + sn * perp(L.next_m);
+    Vec2 c = cs * L.com_m + sn * perp(L.com_m);
+    if constexpr (Stretched) {
+      w = w * scale[p];
+      c = c * scale[p];
+      stretch_vel += (rate_1_s[p] / scale[p]) * w;
+    }
     s.W[p] = w;
     s.C[p] = c;
     s.com_pos[p] = joint + c;
@@ -93,6 +102,7 @@ void forward_kinematics_n(const Chain& chain, const VecN& q, const VecN& qd, Cha
     jdot_qd -= w * qd[p] * qd[p];
   }
   s.Jdot_qd = jdot_qd;
+  return stretch_vel;
 }
 
 template <int N>
@@ -142,7 +152,16 @@ void bias_forces_n(const Chain& chain, const VecN& qd, ChainState& s, const Vec2
 }  // namespace
 
 void forward_kinematics(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s) {
-  with_link_count(chain.size(), [&](auto N) { forward_kinematics_n<N()>(chain, q, qd, s); });
+  with_link_count(chain.size(), [&](auto N) {
+    forward_kinematics_n<N(), false>(chain, q, qd, s, nullptr, nullptr);
+  });
+}
+
+Vec2 forward_kinematics(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s,
+                        const double* link_scale, const double* link_scale_rate_1_s) {
+  return with_link_count(chain.size(), [&](auto N) {
+    return forward_kinematics_n<N(), true>(chain, q, qd, s, link_scale, link_scale_rate_1_s);
+  });
 }
 
 void mass_matrix(const Chain& chain, ChainState& s) {

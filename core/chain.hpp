@@ -89,6 +89,10 @@ using LinkOffsets = LinkVectors;
 
 // Positions, link vectors, first moments and the end point's Jacobian (and J' q') at (q, q').
 void forward_kinematics(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s);
+// The same with link p's vectors scaled by link_scale[p] (a stretching chain: chain_stretch.hpp);
+// returns the end point's velocity from the scales' rates, the sum of (k_p'/k_p) W_p.
+Vec2 forward_kinematics(const Chain& chain, const VecN& q, const VecN& qd, ChainState& s,
+                        const double* link_scale, const double* link_scale_rate_1_s);
 
 // The mass matrix B; needs forward_kinematics.
 void mass_matrix(const Chain& chain, ChainState& s);

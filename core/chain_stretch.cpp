@@ -49,6 +49,15 @@ void stretch_kinematics(const Chain& c, const LinkStretch& k, const VecN& qd, Ch
   with_link_count(c.size(), [&](auto N) { stretch_kinematics_n<N()>(c, k, qd, s); });
 }
 
+Vec2 stretched_kinematics(const Chain& c, const LinkStretch& k, const VecN& q, const VecN& qd,
+                          ChainState& s) {
+  if (!k.any) {
+    forward_kinematics(c, q, qd, s);
+    return Vec2(0, 0);
+  }
+  return forward_kinematics(c, q, qd, s, k.scale.data(), k.rate_1_s.data());
+}
+
 StretchTerms stretch_rate_terms(const LinkStretch& k, int p, const Vec2& V, double w) {
   const double r = k.rate_1_s[p] / k.scale[p], a = k.acc_1_s2[p] / k.scale[p];
   return {r * V, a * V + 2 * r * w * perp(V)};

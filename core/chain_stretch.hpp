@@ -30,6 +30,12 @@ LinkStretch link_stretch(const Chain& chain, const KinematicSample& ks);
 // rigid chain's figures stay bit for bit.
 void stretch_kinematics(const Chain& chain, const LinkStretch& k, const VecN& qd, ChainState& s);
 
+// forward_kinematics of the stretched chain in one pass (the scales applied where the link vectors
+// are formed, the same bits as forward_kinematics then stretch_kinematics); returns
+// end_stretch_velocity. The rigid pass when no link stretches.
+Vec2 stretched_kinematics(const Chain& chain, const LinkStretch& k, const VecN& q, const VecN& qd,
+                          ChainState& s);
+
 // What the stretch's rates add to a stretched link vector V's velocity and acceleration at the
 // link's angular rate w (rad/s): (k'/k) V and (k''/k) V + 2 (k'/k) w perp(V).
 struct StretchTerms {

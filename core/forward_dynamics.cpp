@@ -102,8 +102,10 @@ void forward_accelerations(const Chain& chain, const VecN& q, const VecN& qd, co
                            const Vec2& end_target_acc, ChainState& s, ForwardStep& out,
                            const LinkStretch* stretch) {
   const int n = chain.size();
-  forward_kinematics(chain, q, qd, s);
-  if (stretch) stretch_kinematics(chain, *stretch, qd, s);
+  if (stretch)
+    stretched_kinematics(chain, *stretch, q, qd, s);
+  else
+    forward_kinematics(chain, q, qd, s);
   accelerations_from_kinematics(chain, qd, M, root_acc, offsets, constrained, end_target_acc, s,
                                 out);
   const auto acc = com_accelerations(chain, s, qd, out.qdd);

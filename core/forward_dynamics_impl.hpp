@@ -20,14 +20,16 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
   // Stretching links (chain_stretch.hpp): the stage's kinematics is the stretched chain's, whose
   // positions carry the stretch, so the frame r moves without it and the end point's velocity
   // gains the stretch's rate term.
+  // The stretch's end point velocity comes from the same pass as the kinematics in s (sv).
   const bool stretching = !in.stretch.empty();
+  Vec2 sv(0, 0);
   const auto kinematics = [&](const VecN& qq, const VecN& vv, int stage) {
-    forward_kinematics(c, qq, vv, s);
-    if (stretching) stretch_kinematics(c, in.stretch[stage], vv, s);
+    if (stretching)
+      sv = stretched_kinematics(c, in.stretch[stage], qq, vv, s);
+    else
+      forward_kinematics(c, qq, vv, s);
   };
-  const auto stretch_vel = [&](int stage) {
-    return stretching ? end_stretch_velocity(c, in.stretch[stage], s) : Vec2(0, 0);
-  };
+  const auto stretch_vel = [&](int) { return sv; };
   kinematics(q0, qd0, 0);
   VecN q = q0, qd = qd0;
   Vec2 r(0, 0), v = in.end_frame_vel0 - stretch_vel(0);
