@@ -47,8 +47,7 @@ struct LinkState {
 LinkState sample_kinematics(const Chain& c, const KinematicSample& ks, ChainState& s) {
   LinkState l{link_values(c, ks.q.data()), link_values(c, ks.qd.data()),
               link_values(c, ks.qdd.data()), link_stretch(c, ks)};
-  forward_kinematics(c, l.q, l.qd, s);
-  stretch_kinematics(c, l.stretch, l.qd, s);
+  stretched_kinematics(c, l.stretch, l.q, l.qd, s);
   return l;
 }
 

@@ -2,7 +2,7 @@
 // A chain whose links stretch with time (a rheonomic length): link p's vectors are its model
 // vectors scaled by k_p(t) = 1 + e_p(t), e_p the sample's relative stretch of the segment that
 // drives it (gait_kinematics.hpp). The model stays immutable: the scales come with the sample and
-// live in the workspace (ChainState), filled by stretch_kinematics after forward_kinematics.
+// live in the workspace (ChainState), filled by stretched_kinematics.
 // With the positions stretched, every pass that reads the link vectors (the mass matrix, the bias
 // forces, com_accelerations, the Jacobian, root_load_torques) is the stretched chain's; what the
 // lengths' rates add to the motion (the explicit time derivatives of the positions) is prescribed,
@@ -24,15 +24,11 @@ struct LinkStretch {
 // The scales of the chain's links at a sample: thighs and shanks with marker lengths, 1 elsewhere.
 LinkStretch link_stretch(const Chain& chain, const KinematicSample& ks);
 
-// Scales the link vectors forward_kinematics left in `s` (at the same q, q') and recomputes what
-// derives from them: positions, first moments, the end point's Jacobian and J' q' (the q-part:
-// the stretch's own part is in stretch_rate_terms). Does nothing when no link stretches, so the
-// rigid chain's figures stay bit for bit.
-void stretch_kinematics(const Chain& chain, const LinkStretch& k, const VecN& qd, ChainState& s);
-
-// forward_kinematics of the stretched chain in one pass (the scales applied where the link vectors
-// are formed, the same bits as forward_kinematics then stretch_kinematics); returns
-// end_stretch_velocity. The rigid pass when no link stretches.
+// forward_kinematics of the stretched chain: the scales applied where the link vectors are formed,
+// so positions, first moments, the end point's Jacobian and J' q' (its q-part; the stretch's own
+// part is in stretch_rate_terms) are the stretched chain's. Returns the stretch's part of the end
+// point's velocity, the sum of (k'/k) W over the links. The rigid pass when no link stretches, so
+// the rigid chain's figures stay bit for bit.
 Vec2 stretched_kinematics(const Chain& chain, const LinkStretch& k, const VecN& q, const VecN& qd,
                           ChainState& s);
 
@@ -42,9 +38,5 @@ struct StretchTerms {
   Vec2 vel, acc;
 };
 StretchTerms stretch_rate_terms(const LinkStretch& k, int link, const Vec2& V, double w);
-
-// The stretch's part of the chain's end point velocity, the sum of (k'/k) W over its links, from
-// the stretched kinematics in `s` (zero when no link stretches).
-Vec2 end_stretch_velocity(const Chain& chain, const LinkStretch& k, const ChainState& s);
 
 }  // namespace og

@@ -20,19 +20,17 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
   // Stretching links (chain_stretch.hpp): the stage's kinematics is the stretched chain's, whose
   // positions carry the stretch, so the frame r moves without it and the end point's velocity
   // gains the stretch's rate term.
-  // The stretch's end point velocity comes from the same pass as the kinematics in s (sv).
   const bool stretching = !in.stretch.empty();
-  Vec2 sv(0, 0);
+  Vec2 sv(0, 0);  // the stretch's end point velocity, from the same pass as the kinematics in s
   const auto kinematics = [&](const VecN& qq, const VecN& vv, int stage) {
     if (stretching)
       sv = stretched_kinematics(c, in.stretch[stage], qq, vv, s);
     else
       forward_kinematics(c, qq, vv, s);
   };
-  const auto stretch_vel = [&](int) { return sv; };
   kinematics(q0, qd0, 0);
   VecN q = q0, qd = qd0;
-  Vec2 r(0, 0), v = in.end_frame_vel0 - stretch_vel(0);
+  Vec2 r(0, 0), v = in.end_frame_vel0 - sv;
   const Vec2 p0 = s.joint_pos[n];
   Vec2 e = p0, ev = in.end_frame_vel0 + s.J * qd0;  // wanted end path: starts where the chain is
   const auto frame_acc = [&](int stage) -> Vec2 {
@@ -50,7 +48,7 @@ int integrate_interval(const IntervalSetup& in, const VecN& q0, const VecN& qd0,
     kinematics_at_state = false;
     Vec2 target(0, 0);
     if (in.constrained) {
-      const Vec2 p = rr + s.joint_pos[n], pv = rv + s.J * vv + stretch_vel(stage);
+      const Vec2 p = rr + s.joint_pos[n], pv = rv + s.J * vv + sv;
       target = in.end_acc[stage] - 2 * a * (pv - eev) - a * a * (p - ee);
     }
     VecN M = torque.at0 + (in.ramp_t0_s + 0.5 * h * stage) * torque.slope;

@@ -271,8 +271,10 @@ void fitted_ground_reaction(const Interval& iv, const VecN& at0, ChainState& s, 
   VecN applied = at0 + element_torques(setup, iv.q0, 0);
   Vec2 residual_n(0, 0);  // on the hips, not the ground's
   if (!setup.root_loads.empty()) {
-    forward_kinematics(chain, iv.q0, iv.qd0, s);
-    if (stretch) stretch_kinematics(chain, *stretch, iv.qd0, s);
+    if (stretch)
+      stretched_kinematics(chain, *stretch, iv.q0, iv.qd0, s);
+    else
+      forward_kinematics(chain, iv.q0, iv.qd0, s);
     applied += root_load_torques(chain, s, setup.root_loads[0]);
     residual_n = setup.root_loads[0].residual_force_n;
   }
