@@ -590,9 +590,12 @@ FitOptions with_window_cmaes(FitOptions o) {
   // knots' stopping test").
   o.knot_tol_nm_per_kg = 0.005;
   o.window_budget_factor = 3;
-  // window_step_s and cmaes_population stay at their defaults (2.5 ms, CMA-ES's 14): a 10 ms step
-  // with a population of 8 took ga under 2 s of CPU but, over 5 seeds, put the Plug-in Gait trial's
-  // right ankle 0.21 N m/kg off and its seeds 1.2 apart (docs/fit_windows.md).
+  // The search's own RK4 step 5 ms (Winter's 70 Hz: 4.8 ms), CMA-ES's population kept (14): its
+  // simulations only rank candidates, the reported moments and tracking come from the per-sample
+  // intervals at step_s. A 10 ms step with a population of 8 put the Plug-in Gait trial's right
+  // ankle 0.21 N m/kg off and its seeds 1.2 apart; 5 ms keeps both lines (docs/fit_windows.md,
+  // "The 5 ms search step with the knots' test").
+  o.window_step_s = 0.005;
   return o;
 }
 
