@@ -16,8 +16,12 @@ namespace {
 // (RGTRO greater trochanter, RLM lateral malleolus) | BTS' Davis protocol (SMART's labels: "r met"
 // the 5th metatarsal head, "r knee 1" the lateral femoral epicondyle, "r mall" the lateral
 // malleolus; ezc3d-testFiles' FP_Type1.c3d and BTS.c3d) | c3d.org sample_26's knee joint line
-// ("r_knjntln") and sample_33's second toe (RToe2; its set not identified by name). Names match by
-// marker_key: case, spaces and a subject prefix aside.
+// ("r_knjntln") and sample_33's second toe (RToe2; its set not identified by name) | the
+// lateral femoral condyle and malleolus as Griffith University's and OpenSim's walking trials
+// label them (RFCL, RMALL: rtosim's ViconNexus walking_1, modenaxe's PS_ngait; RLMAL and the
+// 1st/2nd metatarsal heads RMT2, RMT1 where no 5th is marked: opensim-core's walking2/5) |
+// LASEM's (psbiomech: RLEPI lateral femoral epicondyle, RLMAL). Names match by marker_key: case,
+// spaces and a subject prefix aside.
 struct Row {
   Landmark landmark;
   std::vector<std::string> right, left;
@@ -33,24 +37,25 @@ const std::array<Row, kLandmarkCount>& table() {
        {"l_hip", "L.Trochanter", "L.GreaterTrochanter", "LGT", "LGRT", "L_FTC", "LGTRO"}},
       {Landmark::kKnee,
        {"knee", "r_knee", "R.Knee.Lat", "R.Knee", "RKNE", "RLFC", "R_FLE", "RFLE", "r_knjntln",
-        "r knee 1"},
-       {"l_knee", "L.Knee.Lat", "L.Knee", "LKNE", "LLFC", "L_FLE", "LFLE", "l_knjntln",
-        "l knee 1"}},
+        "r knee 1", "RFCL", "RLEPI"},
+       {"l_knee", "L.Knee.Lat", "L.Knee", "LKNE", "LLFC", "L_FLE", "LFLE", "l_knjntln", "l knee 1",
+        "LFCL", "LLEPI"}},
       {Landmark::kShankTop,
        {"fibula", "r_fibula", "R.Fibula", "RFIB"},
        {"l_fibula", "L.Fibula", "LFIB"}},
       {Landmark::kAnkle,
        {"ankle", "r_ankle", "R.Ankle.Lat", "R.Ankle", "RANK", "RLMA", "R_FAL", "RFAL", "RLM",
-        "r mall"},
-       {"l_ankle", "L.Ankle.Lat", "L.Ankle", "LANK", "LLMA", "L_FAL", "LFAL", "LLM", "l mall"}},
+        "r mall", "RMALL", "RLMAL"},
+       {"l_ankle", "L.Ankle.Lat", "L.Ankle", "LANK", "LLMA", "L_FAL", "LFAL", "LLM", "l mall",
+        "LMALL", "LLMAL"}},
       {Landmark::kHeel,
        {"heel", "r_heel", "R.Heel", "RHEE", "RCAL", "R_FCC", "RFCC"},
        {"l_heel", "L.Heel", "LHEE", "LCAL", "L_FCC", "LFCC"}},
       {Landmark::kForefoot,
        {"mt5", "r_mt5", "toe", "r_toe", "R.Midfoot.Lat", "R.Toe.Tip", "R.Toe", "RMT5", "RTOE",
-        "R.TO", "R_FM5", "RFMT5", "RToe2", "r met"},
+        "R.TO", "R_FM5", "RFMT5", "RToe2", "r met", "RMT2", "RMT1"},
        {"l_mt5", "l_toe", "L.Midfoot.Lat", "L.Toe.Tip", "L.Toe", "LMT5", "LTOE", "L.TO", "L_FM5",
-        "LFMT5", "LToe2", "l met"}},
+        "LFMT5", "LToe2", "l met", "LMT2", "LMT1"}},
   }};
   return rows;
 }

@@ -47,7 +47,7 @@ KinematicsFile read_c3d_trial(std::string_view bytes, const KinematicsReadOption
   k.marker_set = std::move(m.marker_set);
   k.joint_centres = std::move(m.joint_centres);
   k.lab = lab_results_from_c3d(file, m.axes);
-  k.file_events = events_from_c3d(file);
+  k.file_events = usable_file_events(events_from_c3d(file), k.time_s, k.warnings, o.field);
   k.file_mass_kg = m.mass_kg;
   k.file_height_m = m.height_m;
   out.c3d = C3dTrial{std::move(file), m.axes, feet_spans(m.time_s, m.landmarks)};

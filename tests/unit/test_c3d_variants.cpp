@@ -4,13 +4,15 @@
 // frame of 0, a header whose analog count disagrees with the parameters, more than 255 analog
 // channels, parameter sections longer or shorter than their declared block count, truncated
 // files, signed and unsigned analog counts and offsets, ANALOG:SCALE shorter than the channels,
-// ANALOG:GEN_SCALE, POINT:LONG_FRAMES and locked parameters.
+// ANALOG:GEN_SCALE, POINT:LONG_FRAMES and locked parameters, and an EVENT group that marks only
+// the plates' strikes.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 
 #include "c3d_writer.hpp"
+#include "formats/c3d_events.hpp"
 #include "formats/c3d_file.hpp"
 #include "formats/c3d_input.hpp"
 #include "request_helpers.hpp"
@@ -491,6 +493,80 @@ TEST(C3dVariants, LockedParametersAndGroupsAreRead) {
   EXPECT_DOUBLE_EQ(f.point_rate_hz, 40);
   EXPECT_EQ(f.analog_per_frame, 3u);
   EXPECT_NEAR(f.points[3 * 24][0], 24, 1e-4);
+}
+
+// A lab that marks only the strikes on its plates (biomechZoo's sample study: one right and one
+// left Foot Strike and Foot Off) gives no complete stride: the events are left to detection with
+// a warning saying what the file holds; a complete stride in the file is kept.
+TEST(C3dVariants, AnEventGroupWithoutACompleteStrideGivesWayToDetection) {
+  C3dTrial t = long_trial(200);  // 2 s at 100 Hz, frame 1 at 0 s
+  t.extra_groups = {"EVENT"};
+  const auto events = [&](std::vector<std::string> sides, std::vector<std::string> labels,
+                          std::vector<double> seconds) {
+    std::vector<double> times;
+    for (double s : seconds) times.insert(times.end(), {0.0, s});  // minutes, seconds
+    const int n = static_cast<int>(sides.size());
+    t.extra = {{"USED", 4, 2, {}, {1.0 * n}, {}},
+               {"CONTEXTS", 4, -1, {16, n}, {}, sides},
+               {"LABELS", 4, -1, {16, n}, {}, labels},
+               {"TIMES", 4, 4, {2, n}, times, {}}};
+    const auto f = og::api::read_c3d(og::test::c3d_file(t), kField);
+    std::vector<double> time_s;
+    for (std::size_t i = 0; i < f.frames; ++i) time_s.push_back(i / f.point_rate_hz);
+    std::vector<og::api::Warning> w;
+    auto e = og::api::usable_file_events(og::api::events_from_c3d(f), time_s, w, kField);
+    return std::pair{e, w};
+  };
+  auto [partial, w1] =
+      events({"Right", "Left", "Left", "Right"},
+             {"Foot Strike", "Foot Off", "Foot Strike", "Foot Off"}, {0.2, 0.3, 0.75, 0.85});
+  EXPECT_FALSE(partial);
+  ASSERT_TRUE(has_warning(w1, "file_events_incomplete"));
+  EXPECT_NE(w1[0].message.find("1 right and 1 left Foot Strike"), std::string::npos);
+  EXPECT_EQ(w1[0].field, kField);
+  // The next right strike, but after the trial's last frame (1.99 s): still no stride.
+  auto [late, w2] = events({"Right", "Left", "Left", "Right", "Right"},
+                           {"Foot Strike", "Foot Off", "Foot Strike", "Foot Off", "Foot Strike"},
+                           {0.2, 0.3, 0.75, 0.85, 2.3});
+  EXPECT_FALSE(late);
+  EXPECT_TRUE(has_warning(w2, "file_events_incomplete"));
+  auto [whole, w3] = events({"Right", "Left", "Left", "Right", "Right"},
+                            {"Foot Strike", "Foot Off", "Foot Strike", "Foot Off", "Foot Strike"},
+                            {0.2, 0.3, 0.75, 0.85, 1.3});
+  ASSERT_TRUE(whole);
+  EXPECT_TRUE(w3.empty());
+  EXPECT_NEAR(whole->heel_strike_s[0].back(), 1.3, 1e-6);  // EVENT:TIMES are floats
+}
+
+// The side in the label under a "General" context (Simu_Marche_Casadi's trials: RHS, LTO, LHS,
+// RTO), and other labs' spellings, read as Nexus' Right/Left Foot Strike/Foot Off; an event of no
+// side, or of another kind, is passed over.
+TEST(C3dVariants, EventLabelsThatCarryTheirSideAreGaitEvents) {
+  C3dTrial t = long_trial(200);
+  t.extra_groups = {"EVENT"};
+  const std::vector<std::string> contexts = {"General", "General", "General", "General", "General",
+                                             "General", "Left",    "General", "General"};
+  const std::vector<std::string> labels = {"RHS",       "LTO",      "Left Foot Strike",
+                                           "R Toe Off", "Right_IC", "Foot Strike",
+                                           "LHS",       "Event",    "RFO"};
+  const std::vector<double> seconds = {0.2, 0.3, 0.75, 0.85, 1.3, 0.5, 1.7, 0.6, 1.4};
+  std::vector<double> times;
+  for (double x : seconds) times.insert(times.end(), {0.0, x});
+  const int n = static_cast<int>(labels.size());
+  t.extra = {{"USED", 4, 2, {}, {1.0 * n}, {}},
+             {"CONTEXTS", 4, -1, {16, n}, {}, contexts},
+             {"LABELS", 4, -1, {16, n}, {}, labels},
+             {"TIMES", 4, 4, {2, n}, times, {}}};
+  const auto e = og::api::events_from_c3d(og::api::read_c3d(og::test::c3d_file(t), kField));
+  ASSERT_TRUE(e);
+  const auto f = [](std::vector<double> v) {  // EVENT:TIMES are floats
+    for (double& x : v) x = static_cast<float>(x);
+    return v;
+  };
+  EXPECT_EQ(e->heel_strike_s[0], f({0.2, 1.3}));   // RHS, Right_IC
+  EXPECT_EQ(e->toe_off_s[1], f({0.3}));            // LTO
+  EXPECT_EQ(e->heel_strike_s[1], f({0.75, 1.7}));  // Left Foot Strike, LHS
+  EXPECT_EQ(e->toe_off_s[0], f({0.85, 1.4}));      // R Toe Off, RFO
 }
 
 }  // namespace
