@@ -270,20 +270,47 @@ Landmarks3 landmarks_3d(const C3dFile& f, C3dPoints& points, MarkerSetReport& re
   return p;
 }
 
-// The stems of the file's numbered points that come three or more at a time ("R_THIGH" of
-// R_THIGH_1..4): tracking clusters, placed on a segment anywhere, not on a landmark.
+// The file's tracking clusters, as the refusal names them: numbered points that come three or
+// more at a time ("R_THIGH_1..." of R_THIGH_1..4), or a thigh's or shank's points named by their
+// place on it ("RThigh(Superior, Inferior, Lateral)": modenaxe's PS_ngait trials). Placed on a
+// segment anywhere, not on a landmark.
 std::vector<std::string> cluster_stems(const std::vector<std::string>& keys) {
   std::map<std::string, int> count;
+  std::map<std::string, std::vector<std::string>> placed;
+  static const char* places[] = {"superior",  "inferior", "lateral",  "medial", "anterior",
+                                 "posterior", "upper",    "lower",    "front",  "back",
+                                 "top",       "down",     "proximal", "distal"};
   for (const std::string& k : keys) {
     std::size_t end = k.size();
     while (end > 0 && std::isdigit(static_cast<unsigned char>(k[end - 1]))) --end;
-    if (end == k.size() || end == 0) continue;
-    while (end > 0 && (k[end - 1] == '_' || k[end - 1] == ' ')) --end;
-    if (end > 0) ++count[k.substr(0, end)];
+    if (end != k.size() && end != 0) {
+      while (end > 0 && (k[end - 1] == '_' || k[end - 1] == ' ')) --end;
+      if (end > 0) ++count[k.substr(0, end) + "_1..."];
+      continue;
+    }
+    std::string low = k;
+    for (char& c : low) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* place : places) {
+      const std::string w = place;
+      if (low.size() <= w.size() || low.compare(low.size() - w.size(), w.size(), w) != 0) continue;
+      std::string stem = k.substr(0, k.size() - w.size());
+      while (!stem.empty() && (stem.back() == '_' || stem.back() == ' ')) stem.pop_back();
+      const std::string ls = low.substr(0, stem.size());
+      for (const char* segment : {"thigh", "shank", "femur", "tibia"})
+        if (ls.find(segment) != std::string::npos)
+          placed[stem].push_back(k.substr(k.size() - w.size()));
+      break;
+    }
   }
   std::vector<std::string> out;
   for (const auto& [stem, n] : count)
     if (n >= 3) out.push_back(stem);
+  for (const auto& [stem, where] : placed) {
+    if (where.size() < 3) continue;
+    std::string list;
+    for (const std::string& w : where) list += (list.empty() ? "" : ", ") + w;
+    out.push_back(stem + "(" + list + ")");
+  }
   return out;
 }
 
@@ -313,7 +340,7 @@ void require_legs(const C3dFile& f, const Landmarks3& p, const std::string& fiel
   // where it shows something: "No leg marker at all" would mislead.
   if (stems.empty()) refuse_unmatched_landmarks(f, landmarks_found(p), kMinFrames, field);
   std::string clusters;
-  for (const std::string& s : stems) clusters += (clusters.empty() ? "" : ", ") + s + "_1...";
+  for (const std::string& s : stems) clusters += (clusters.empty() ? "" : ", ") + s;
   bool feet = false;
   for (int k = 0; k < 2; ++k)
     feet = feet || !p[k][static_cast<int>(Landmark::kHeel)].empty() ||

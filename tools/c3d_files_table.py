@@ -2,20 +2,28 @@
 """docs/c3d_files.md: every real C3D file tried, read by OrthoGait's reader and by ezc3d
 (tests/oracle's c3d_oracle tool), and analysed end to end with `orthogait analyze`.
 
-usage: tools/c3d_files_table.py BUILD_DIR OUT.md [--missing LIST] SET_NAME=DIR[@REPO@COMMIT] ...
+usage: tools/c3d_files_table.py BUILD_DIR OUT.md [--missing LIST] SET ... [--other-labs SET ...]
+       SET is SET_NAME=DIR[@REPO@COMMIT[@LICENCE]]
 
 Each SET is a folder of C3D files (searched recursively) from one public repository; REPO and
-COMMIT are written into the table's heading for that set. The sets are not in the repository
-(most of their files may not be redistributed, tests/data/c3d/PROVENANCE.md lists the ones that
-are): fetch them first, e.g. Biomechanical-ToolKit/BTKData, pyomeca/ezc3d-testFiles and
-biomechanics-foundation/c3dio. Every file is read in a process of its own (a reader that crashes
-on a file costs that row only). The analysis uses a nominal subject (1.75 m, 70 kg) where the
-request needs one and the file's plates where it has any.
+COMMIT are written into the table's heading for that set, LICENCE (the repository's own) into the
+summary of the sets after --other-labs (trials from labs whose files the project did not have
+before: one row each, with what was read, agreed and analysed and the cause of every refusal).
+The sets are not in the repository (most of their files may not be redistributed,
+tests/data/c3d/PROVENANCE.md lists the ones that are): fetch them first, e.g.
+Biomechanical-ToolKit/BTKData, pyomeca/ezc3d-testFiles and biomechanics-foundation/c3dio. Every
+file is read in a process of its own (a reader that crashes on a file costs that row only), two
+at a time. The analysis sends the file as it is, with no subject, as a lab would (the file's
+PROCESSING group gives the subject where it holds one); where the request needs a subject, a
+nominal one (1.75 m, 70 kg). The file's plates are used where it has any.
 """
+import base64
 import json
 import os
 import subprocess
 import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
 
 HEIGHT_M, MASS_KG = "1.75", "70"
 
@@ -52,18 +60,42 @@ def error_message(text):
         return text.strip()[:300]
 
 
+def outcome(rc, out, err, plates, subject):
+    if rc == 0:
+        r = json.loads(out)
+        codes = sorted({w.get("code", "") for w in r.get("warnings", [])})
+        return "analysed" + (" with plates" if plates else " (markers only)") + (
+            ", nominal subject" if subject else "") + (
+            "; warnings: " + ", ".join(codes) if codes else "")
+    return "refused: " + error_message(err or out)
+
+
 def analyse(build, path, plates):
+    """The file sent as it is (subject from its PROCESSING group), else with a nominal subject."""
+    request = {"kinematics": {"format": "c3d",
+                              "data_base64": base64.b64encode(open(path, "rb").read()).decode()}}
+    if plates:
+        request["grf"] = {"format": "c3d"}
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump(request, f)
+    try:
+        rc, out, err = run([os.path.join(build, "bin", "orthogait"), "analyze", f.name])
+    finally:
+        os.unlink(f.name)
+    try:
+        e = json.loads((err or out).strip().splitlines()[-1]) if rc else {}
+    except (ValueError, IndexError):
+        e = {}
+    e = e.get("error", e) if isinstance(e, dict) else {}
+    if rc == 0 or not (e.get("code") == "missing_field"
+                       and str(e.get("field", "")).startswith("subject")):
+        return outcome(rc, out, err, plates, False)
     cmd = [os.path.join(build, "bin", "orthogait"), "analyze", "--kinematics", path]
     if plates:
         cmd += ["--grf", path]
     cmd += ["--height-m", HEIGHT_M, "--mass-kg", MASS_KG]
     rc, out, err = run(cmd)
-    if rc == 0:
-        r = json.loads(out)
-        codes = sorted({w.get("code", "") for w in r.get("warnings", [])})
-        return "analysed" + (" with plates" if plates else " (markers only)") + (
-            "; warnings: " + ", ".join(codes) if codes else "")
-    return "refused: " + error_message(err or out)
+    return outcome(rc, out, err, plates, True)
 
 
 def cell(text):
@@ -111,6 +143,36 @@ def row(build, root, path):
     return [name, size_kb, ours, theirs, analysed, c]
 
 
+def agrees(c):
+    return bool(c) and not c["ours_error"] and not c["ezc3d_error"] \
+        and not c["layout_difference"] and c["max_point_mm"] < 1 and c["max_analog"] < 1 \
+        and c["max_force_n"] < 1 and c["max_cop_mm"] < 1 and not c["validity_differences"]
+
+
+def summary_row(name, source, licence, r):
+    """One row of the other labs' summary: read / agree / analysed, and the cause where not."""
+    c = r[5] if isinstance(r[5], dict) else None
+    read = "yes" if c and not c["ours_error"] else "no"
+    agree = "yes" if agrees(c) else ("ezc3d refuses" if c and c["ezc3d_error"] else "no")
+    analysed = r[4]
+    done = analysed.startswith("analysed")
+    outcome_text = ("yes" + (" (plates)" if "with plates" in analysed else " (markers)")
+                    + (", nominal subject" if "nominal subject" in analysed else "")) if done \
+        else "no"
+    cause = NOTES.get(r[0], "")
+    if not done and not cause:
+        cause = short(analysed.replace("refused: ", ""), 220)
+    return [r[0], source, licence, "%s / %s / %s" % (read, agree, outcome_text), cause or "—"]
+
+
+def parse_spec(spec):
+    name, rest = spec.split("=", 1)
+    folder, _, source = rest.partition("@")
+    parts = source.split("@")
+    licence = parts[2] if len(parts) > 2 else ""
+    return name, folder, "@".join(parts[:2]), licence
+
+
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
@@ -120,35 +182,47 @@ def main():
         # Files the sets list but the fetch did not bring (large files kept outside git).
         missing = [l.strip() for l in open(specs[1]) if l.strip().lower().endswith(".c3d")]
         specs = specs[2:]
-    sections, totals = [], {"files": 0, "ours": 0, "ezc3d": 0, "analysed": 0, "agree": 0}
+    other = set()
+    if "--other-labs" in specs:
+        at = specs.index("--other-labs")
+        other = {parse_spec(x)[0] for x in specs[at + 1:]}
+        specs = specs[:at] + specs[at + 1:]
+    keys = ("files", "ours", "ezc3d", "agree", "analysed")
+    totals = {k: 0 for k in keys}
+    other_totals = {k: 0 for k in keys}
+    sections, summary = [], []
+    pool = ThreadPoolExecutor(max_workers=2)
     for spec in specs:
-        name, rest = spec.split("=", 1)
-        folder, _, source = rest.partition("@")
+        name, folder, source, licence = parse_spec(spec)
         files = sorted(os.path.join(d, f) for d, _, fs in os.walk(folder) for f in fs
                        if f.lower().endswith(".c3d"))
         rows = []
-        for path in files:
-            r = row(build, folder, path)
+        for r in pool.map(lambda path: row(build, folder, path), files):
             rows.append(r[:5])
-            totals["files"] += 1
             c = r[5] if isinstance(r[5], dict) else None
-            if c and not c["ours_error"]:
-                totals["ours"] += 1
-            if c and not c["ezc3d_error"]:
-                totals["ezc3d"] += 1
-            if c and not c["ours_error"] and not c["ezc3d_error"] and not c["layout_difference"] \
-                    and c["max_point_mm"] < 1 and c["max_analog"] < 1 and c["max_force_n"] < 1 \
-                    and c["max_cop_mm"] < 1 and not c["validity_differences"]:
-                totals["agree"] += 1
-            if r[4].startswith("analysed"):
-                totals["analysed"] += 1
+            counts = {"files": 1, "ours": bool(c and not c["ours_error"]),
+                      "ezc3d": bool(c and not c["ezc3d_error"]), "agree": agrees(c),
+                      "analysed": r[4].startswith("analysed")}
+            for k in keys:
+                totals[k] += counts[k]
+                if name in other:
+                    other_totals[k] += counts[k]
+            if name in other:
+                summary.append(summary_row(name, source, licence, r))
             print(name, r[0], "|", r[2][:60], "|", r[4][:60], file=sys.stderr)
         sections.append((name, source.replace("@", " at "), rows))
     with open(out_path, "w") as out:
         out.write(HEADER)
-        out.write("Totals: %(files)d files; read by OrthoGait %(ours)d, by ezc3d %(ezc3d)d; "
-                  "both read and agree (points < 1 mm, analogs < 1 unit, forces < 1 N, CoP < 1 mm, "
-                  "same layout) %(agree)d; analysed end to end %(analysed)d.\n\n" % totals)
+        out.write(TOTALS % totals)
+        if summary:
+            out.write(OTHER_LABS % dict(other_totals, sets=len(other)))
+            out.write("| file | repo@commit | licence | read / agree with ezc3d / analysed | "
+                      "cause |\n|---|---|---|---|---|\n")
+            for r in summary:
+                repo, _, commit = r[1].partition("@")
+                r[1] = "%s@%s" % (repo, commit[:10]) if commit else repo
+                out.write("| " + " | ".join(cell(x) for x in r) + " |\n")
+            out.write("\n")
         for name, source, rows in sections:
             out.write("## %s (%s)\n\n" % (name, source))
             out.write("| file | KB | OrthoGait's reader | ezc3d: its reading, max difference from "
@@ -166,12 +240,39 @@ def main():
         out.write(FOOTER % " ".join(sys.argv[1:]).replace(os.path.expanduser("~"), "~"))
 
 
+TOTALS = ("Totals: %(files)d files; read by OrthoGait %(ours)d, by ezc3d %(ezc3d)d; both read and "
+          "agree (points < 1 mm, analogs < 1 unit, forces < 1 N, CoP < 1 mm, same layout) "
+          "%(agree)d; analysed end to end %(analysed)d.\n\n")
+
+OTHER_LABS = """## Other labs' trials: summary
+
+The %(sets)d sets below come from labs whose files the three sample sets do not hold (clinical
+and research gait labs' published trials, OpenSim's and other tools' test data), fetched from
+their public repositories at the commit given. Of their %(files)d files OrthoGait reads
+%(ours)d, ezc3d %(ezc3d)d; both read and agree on %(agree)d; %(analysed)d are analysed end to end.
+Each refusal's cause was checked on the file's bytes (the cause column; the full rows are in the
+sets' own sections below).
+
+"""
+
+# Causes found on a file's bytes beyond what the refusal says (the file's path in its set).
+NOTES = {
+    "Testing/Data/Input/C3DSamples/others/gait-bilateral-1997-kistlerx1.c3d":
+        "the file's plate forces are 20 times those of the same trial as Codamotion's own MDF "
+        "holds it (BTKData's ADemo1_rewrite_c3d_pc_float.c3d, written by BTK from the MDF: every "
+        "plate channel in every frame exactly 1/20, 1/POINT:SCALE's 0.05); ezc3d reads what ours "
+        "reads, so the file's ANALOG:SCALE is the cause, and the plausibility check refuses the "
+        "14.8 body weights it gives rather than analyse them",
+}
+
+
 FOOTER = """## How this table was made
 
     tools/c3d_files_table.py %s
 
-(the three sets fetched and unpacked first: `git archive` of each repository at the commit named
-in its heading; files stored as Git LFS pointers are absent and not listed).
+(each set fetched first and its `.c3d` files taken from the repository at the commit named in
+its heading; files stored as Git LFS pointers or absent from the mirror are listed as not fetched,
+and a file identical byte for byte to one of an earlier set is left out).
 """
 
 HEADER = """# Real C3D files: OrthoGait's reader against ezc3d, and end-to-end analysis
@@ -179,9 +280,10 @@ HEADER = """# Real C3D files: OrthoGait's reader against ezc3d, and end-to-end a
 Generated by `tools/c3d_files_table.py` (rerun it after a reader or marker-set change; the
 command is at the end). Every C3D file of the public sample sets below that could be fetched was
 read by OrthoGait's reader (`formats/c3d_file`, `formats/c3d_input`) and by ezc3d
-(`third_party/ezc3d`, the test oracle), and, where ours read it, analysed with
-`orthogait analyze --kinematics FILE [--grf FILE] --height-m 1.75 --mass-kg 70` (a nominal
-subject; the file's force plates where it has any). The differences are the largest over every
+(`third_party/ezc3d`, the test oracle), and, where ours read it, analysed with `orthogait
+analyze` on the file sent as it is (`"kinematics": {"format": "c3d", …}`, with `"grf": {"format":
+"c3d"}` where it has force plates), with no subject: the file's PROCESSING group gives it where it
+holds one; where not, a nominal one (`--height-m 1.75 --mass-kg 70`, said in the row). The differences are the largest over every
 frame: points in mm, analog channels in their units, plate forces in N and loaded centres of
 pressure in mm, all in the lab frame. Files kept in the repository for the oracle test are
 listed in `tests/data/c3d/PROVENANCE.md`; the others are not redistributable or too large.

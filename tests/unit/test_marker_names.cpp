@@ -201,6 +201,15 @@ TEST(MarkerNames, ATrialWithoutKneeOrAnkleSaysWhatItCarries) {
   EXPECT_EQ(e.code, "missing_column") << e.what();
   EXPECT_NE(std::string(e.what()).find("tracking clusters (R_SHANK_1..., R_THIGH_1...)"),
             std::string::npos)
+      << e.what();  // Clusters named by their place on the segment (modenaxe's PS_ngait trials).
+  req["kinematics"]["data_base64"] = og::test::base64(still_trial(
+      {"RAsis", "LAsis", "RPsis", "LPsis", "RThighSuperior", "RThighInferior", "RThighLateral",
+       "RShankSuperior", "RShankInferior", "RShankLateral", "RHeel", "RToe", "LHeel", "LToe"}));
+  e = og::test::error_of(req);
+  EXPECT_EQ(e.code, "missing_column") << e.what();
+  EXPECT_NE(std::string(e.what()).find("tracking clusters (RShank(Superior, Inferior, Lateral), "
+                                       "RThigh(Superior, Inferior, Lateral))"),
+            std::string::npos)
       << e.what();
 }
 
