@@ -379,6 +379,7 @@ KinematicsInput parse_kinematics_csv(std::string_view text, std::optional<double
 
   KinematicsInput k = csv_series(h, t);
   csv_times(h, t, stride_time_s, k);
+  if (auto w = text::repeated_rows_warning(kField, t)) k.warnings.push_back(*w);
   return k;
 }
 
@@ -408,6 +409,7 @@ KinematicsInput parse_kinematics_mot(std::string_view text,
   k.convention_evidence = choice.evidence;
   k.warnings = choice.warnings;
   if (off_axis) k.warnings.push_back(*off_axis);
+  if (auto w = text::repeated_rows_warning(kField, m.table)) k.warnings.push_back(*w);
   k.ignored_columns = std::move(m.ignored);
   for (std::size_t c = 0; c < m.coordinates.size(); ++c)
     if (c != m.column_of.at("time")) k.mot_coordinates[m.coordinates[c]] = m.table.columns[c];

@@ -48,11 +48,11 @@ std::optional<HeaderHit> convention_in_header(const std::vector<std::string>& li
   return hit;
 }
 
-// Coordinates only the Rajagopal family has: the knee's second (beta) coordinate and the arms.
+// Coordinates only the Rajagopal family has: the knee's second (beta) coordinate, the patella's
+// coupler. Not the arms: gait2392-legged full-body models have them too (Hamner 2010's, and the
+// lab models built on it), with the knee flexing negative.
 std::optional<std::string> rajagopal_coordinate(const std::vector<std::string>& coordinates) {
-  static const std::vector<std::string> own = {
-      "knee_angle_r_beta", "knee_angle_l_beta", "arm_flex_r", "arm_flex_l",
-      "elbow_flex_r",      "elbow_flex_l",      "pro_sup_r",  "pro_sup_l"};
+  static const std::vector<std::string> own = {"knee_angle_r_beta", "knee_angle_l_beta"};
   for (const auto& c : coordinates)
     if (std::find(own.begin(), own.end(), c) != own.end()) return c;
   return std::nullopt;

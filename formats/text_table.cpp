@@ -1,5 +1,6 @@
 #include "text_table.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -71,11 +72,37 @@ void add_row(const std::string& field, Table& t, const std::vector<std::string>&
   for (std::size_t c = 0; c < cells.size(); ++c)
     t.columns[c].push_back(cell_number(field, cells[c], at_cell(line, c, t.names[c])));
   const auto& time = t.columns[time_column];
+  // Repeated to within the printing's last digits (RRA's two copies of its last state differ in
+  // the tenth decimal): 1e-6 of the file's unit is far below a marker's 0.1 mm or 0.01 deg.
+  constexpr double kSameValue = 1e-6;
+  if (time.size() > 1 && time.back() == time.end()[-2] &&
+      std::all_of(t.columns.begin(), t.columns.end(), [](const std::vector<double>& c) {
+        return std::abs(c.back() - c.end()[-2]) <= kSameValue;
+      })) {
+    for (auto& c : t.columns) c.pop_back();
+    t.repeated_lines.push_back(line);
+    return;
+  }
   if (time.size() > 1 && !(time.back() > time[time.size() - 2]))
     fail(field, at_cell(line, time_column, t.names[time_column]),
          "time must be strictly increasing: " + num(time.back()) + " follows " +
              num(time.end()[-2]) + " (line " + std::to_string(t.row_lines.back()) + ")");
   t.row_lines.push_back(line);
+}
+
+std::optional<Warning> repeated_rows_warning(const std::string& field, const Table& t) {
+  if (t.repeated_lines.empty()) return std::nullopt;
+  std::string where;
+  for (std::size_t i = 0; i < t.repeated_lines.size() && i < 5; ++i)
+    where += (i ? ", " : "") + std::to_string(t.repeated_lines[i]);
+  if (t.repeated_lines.size() > 5) where += ", ...";
+  return Warning{
+      "repeated_rows",
+      std::to_string(t.repeated_lines.size()) +
+          " data row(s) repeat the row before them (the time exactly, every value to 1e-6) "
+          "(line " +
+          where + "; OpenSim's RRA and CMC write their last state twice): read once",
+      field};
 }
 
 void check_rows(const std::string& field, const Table& t, std::size_t min_rows) {
@@ -135,10 +162,11 @@ void read_opensim_rows(const std::string& field, const std::vector<Line>& lines,
     if (!trim(lines[i].text).empty())
       add_row(field, t, split_blanks(lines[i].text), lines[i].number, time_column);
   check_rows(field, t, min_rows);
-  if (h.n_rows && *h.n_rows != static_cast<long>(t.row_lines.size()))
+  const auto rows = static_cast<long>(t.row_lines.size() + t.repeated_lines.size());
+  if (h.n_rows && *h.n_rows != rows)
     fail(field, "the file",
          "the header says nRows=" + std::to_string(*h.n_rows) + " but there are " +
-             std::to_string(t.row_lines.size()) + " data rows (truncated?)");
+             std::to_string(rows) + " data rows (truncated?)");
 }
 
 }  // namespace og::api::text

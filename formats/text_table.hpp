@@ -32,14 +32,20 @@ std::string at_cell(int line, std::size_t column, const std::string& name);
 // A finite number, or a RequestError naming `where`.
 double cell_number(const std::string& field, const std::string& cell, const std::string& where);
 
-// A table of numbers read row by row: as many cells as names, time strictly increasing.
+// A table of numbers read row by row: as many cells as names, time strictly increasing. A row
+// that repeats the one before it (its time exactly, every value to 1e-6: OpenSim's RRA and CMC
+// write their last state twice) is dropped and its line kept in repeated_lines; a repeated time
+// with other values is an error.
 struct Table {
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;
   std::vector<int> row_lines;
+  std::vector<int> repeated_lines;
 };
 void add_row(const std::string& field, Table& t, const std::vector<std::string>& cells, int line,
              std::size_t time_column);
+// The warning "repeated_rows" on `field` naming the dropped rows' lines; nullopt when none were.
+std::optional<Warning> repeated_rows_warning(const std::string& field, const Table& t);
 // A well-formed file that is too short: 422, as a file without a complete stride.
 void check_rows(const std::string& field, const Table& t, std::size_t min_rows);
 
@@ -52,7 +58,8 @@ struct OpenSimHeader {
   std::size_t label_index = 0;  // into the lines
 };
 OpenSimHeader read_opensim_header(const std::string& field, const std::vector<Line>& lines);
-// The data rows after the labels, blank lines skipped, checked against the header's nRows.
+// The data rows after the labels, blank lines skipped, checked against the header's nRows (which
+// counts the repeated rows: OpenSim counts them too).
 void read_opensim_rows(const std::string& field, const std::vector<Line>& lines,
                        const OpenSimHeader& h, Table& t, std::size_t time_column,
                        std::size_t min_rows);

@@ -135,6 +135,28 @@ TEST(OpenSimConvention, TheHeaderTheCoordinatesOrTheKneesDecide) {
   EXPECT_EQ(response["kinematics"]["convention_decided_by"], "given");
 }
 
+// gait2392's legs with arms (Hamner 2010's full-body model and the lab models built on it, e.g.
+// lsboers/gait_simulation_package's fullbody7.osim IK): knee flexion negative. The arms were taken
+// as Rajagopal's and every such walk refused as convention_mismatch; the knees decide.
+TEST(OpenSimConvention, ArmsDoNotMakeAFileRajagopals) {
+  std::vector<std::string> out;
+  bool data = false;
+  for (const auto& line : split(shipped_mot(), '\n')) {
+    if (line.rfind("time\t", 0) == 0) {
+      out.push_back(line +
+                    "\tarm_flex_r\telbow_flex_r\tpro_sup_r\tarm_flex_l\telbow_flex_l\tpro_sup_l");
+      data = true;
+    } else if (data && !line.empty()) {
+      out.push_back(line + "\t-20\t30\t80\t20\t30\t80");
+    } else {
+      out.push_back(line);
+    }
+  }
+  const auto r = analysed(request(joined(out, '\n')));
+  EXPECT_EQ(r.stride.convention_used, "gait2392");
+  EXPECT_EQ(r.stride.convention_decided_by, "knee_sign");
+}
+
 TEST(OpenSimConvention, AKneeThatFlexesTheOtherWayIsRefused) {
   // A header naming gait2392 over Rajagopal-signed knees: 422 on the file, naming the column.
   const auto e = error_of(request(as_rajagopal(false, "model=gait2392_simbody.osim")));

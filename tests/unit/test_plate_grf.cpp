@@ -375,7 +375,9 @@ TEST(PlateGrf, FileErrorsNameTheLineAndColumn) {
       }());
   ASSERT_EQ(ok.plates.size(), 1u);
   EXPECT_EQ(ok.plates[0].name, "l_ground_force");
-  EXPECT_EQ(ok.ignored_columns, std::vector<std::string>{"l_ground_torque_z"});
+  // Its torque about z is folded into the point (x + Tz/fy: 3 + 5/2), as OpenSim's ID applies it.
+  EXPECT_TRUE(ok.ignored_columns.empty());
+  EXPECT_EQ(ok.plates[0].cop_x_m[0], 5.5);
 }
 
 }  // namespace
