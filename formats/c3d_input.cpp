@@ -285,11 +285,15 @@ std::pair<double, std::size_t> worst_off_plate(const C3dFile& f, const PlateRead
   return worst;
 }
 
-// The moments' unit, checked by where they put the centre of pressure: a plate whose moments are
-// labelled N·m but hold N·mm (Vicon 370 and early Nexus files) puts it metres off the plate,
-// where N·mm puts it on; that is read as N·mm, with a warning. A CoP off the plate either way is
-// refused, naming the plate, the sample and the parameters that place it.
-double checked_moment_unit(const C3dFile& f, const PlateReader& r, const std::string& field,
+// The moments' unit and the ORIGIN's sign, checked by where they put the centre of pressure: a
+// plate whose moments are labelled N·m but hold N·mm (Vicon 370 and early Nexus files) puts it
+// metres off the plate, where N·mm puts it on; that is read as N·mm, with a warning. An ORIGIN
+// whose x and y give the vector from the surface's centre to the transducer rather than back
+// (its z, 0, cannot say which: Vicon Nexus 2.1's two-belt treadmill in rtosim's walking_1.c3d)
+// puts it off the plate where negated it lies under the foot; it is read negated, with a warning.
+// A CoP off the plate every way is refused, naming the plate, the sample and the parameters
+// that place it.
+double checked_moment_unit(const C3dFile& f, PlateReader& r, const std::string& field,
                            std::vector<Warning>& warnings) {
   const auto [off, s] = worst_off_plate(f, r, r.moment_to_nm, field);
   if (off <= kCopOffPlateM) return r.moment_to_nm;
@@ -302,6 +306,22 @@ double checked_moment_unit(const C3dFile& f, const PlateReader& r, const std::st
                             "'); read as N·mm it stays on the plate, so they were read as N·mm",
                         field});
     return 1e-3;
+  }
+  if (r.type != 1 && r.type != 3 && r.origin.z() == 0 && r.origin.head<2>().norm() > 0) {
+    PlateReader negated = r;
+    negated.origin = -r.origin;
+    if (worst_off_plate(f, negated, r.moment_to_nm, field).first <= kCopOffPlateM) {
+      warnings.push_back(
+          {"plate_origin_sign",
+           where + " with FORCE_PLATFORM:ORIGIN (" + text::num(r.origin.x() / r.to_m) + ", " +
+               text::num(r.origin.y() / r.to_m) +
+               ", 0) as the vector from the transducer to the surface's centre, as the format "
+               "has it; negated (the centre to the transducer, which a z of 0 cannot tell "
+               "apart) it stays on the plate at every loaded sample, so it was read negated",
+           field});
+      r.origin = negated.origin;
+      return r.moment_to_nm;
+    }
   }
   fail(field, where + " (a load of more than " + text::num(kCopCheckN) +
                   " N): check FORCE_PLATFORM:CORNERS and ORIGIN" + r.of +
@@ -382,7 +402,7 @@ void remove_zero_offset(const C3dFile& f, PlateReader& r, const LabAxes& axes,
 
 // The plate's force on the body and its CoP, projected on the sagittal axes, at every analog
 // sample; a plate pulling down throughout its loaded samples is reversed, with a warning.
-PlateSeries plate_series(const C3dFile& f, const PlateReader& r, const LabAxes& axes,
+PlateSeries plate_series(const C3dFile& f, PlateReader r, const LabAxes& axes,
                          const std::string& field, std::vector<Warning>& warnings) {
   if (!r.unit_note.empty())
     warnings.push_back({"plate_channel_units",
@@ -491,7 +511,7 @@ std::vector<PlateInLab> plates_in_lab(const C3dFile& f, const std::string& field
   for (std::size_t k = 0; k < pp.count; ++k) {
     PlateInLab p{"plate_" + std::to_string(k + 1), "", {}, {}, {}};
     try {
-      const PlateReader r = plate_reader(f, pp, k, field);
+      PlateReader r = plate_reader(f, pp, k, field);
       const double moment_to_nm = checked_moment_unit(f, r, field, unused);
       for (std::size_t s = 0; s < f.frames * f.analog_per_frame; ++s) {
         const PlateSample ps = plate_sample(f, r, s, moment_to_nm, field);

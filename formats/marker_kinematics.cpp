@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "marker_set.hpp"
 #include "text_table.hpp"
@@ -191,25 +193,69 @@ double hip_travel_m(const std::vector<double>& hip_x) {
   return hip_x.size() > 1 ? hip_x.back() - hip_x.front() : 0.0;
 }
 
+// A heel that swings at least this far fore and aft of its hip, cycle after cycle, steps.
+constexpr double kMinHeelSwingM = 0.3;
+
+// How many times a leg's heel swings fore and aft of the hip (forward past the top quarter of its
+// range after it was behind the bottom quarter), and that range; zero where it swings less than
+// kMinHeelSwingM.
+std::pair<int, double> heel_swings(const Landmarks& p, const std::vector<double>& hip_x) {
+  if (!p[static_cast<int>(Landmark::kHeel)] && !p[static_cast<int>(Landmark::kAnkle)])
+    return {0, 0.0};
+  const auto& heel = foot_rear(p);
+  std::vector<double> d;
+  for (std::size_t i = 0; i < heel.size() && i < hip_x.size(); ++i)
+    if (std::isfinite(heel[i].x()) && std::isfinite(hip_x[i])) d.push_back(heel[i].x() - hip_x[i]);
+  if (d.empty()) return {0, 0.0};
+  const auto [lo, hi] = std::minmax_element(d.begin(), d.end());
+  const double range = *hi - *lo;
+  if (range < kMinHeelSwingM) return {0, range};
+  int swings = 0;
+  bool behind = false;
+  for (double x : d) {
+    if (x < *lo + 0.25 * range) behind = true;
+    if (behind && x > *hi - 0.25 * range) ++swings, behind = false;
+  }
+  return {swings, range};
+}
+
 // A trial in which the hip does not travel (standing, a calibration or functional trial, walking
-// in place or on a treadmill) has no stride over the floor to analyse; one in which it travels
-// against the walking direction (the feet's forward, for a C3D trial) is walked backwards.
-void require_walking(const std::vector<double>& hip_x, const std::vector<double>& time_s,
-                     const std::string& field) {
+// in place) has no stride to analyse; one in which it travels against the walking direction (the
+// feet's forward, for a C3D trial) is walked backwards. A hip that stays put while both heels
+// swing fore and aft of it, two strides or more, walks on a treadmill: its mechanics in the lab's
+// frame are those of walking over the floor at the belt's speed (the frame moving with a belt of
+// constant speed is as inertial as the lab's), so it is analysed, with a warning saying so.
+std::optional<Warning> require_walking(const std::vector<double>& hip_x,
+                                       const std::array<Landmarks, 2>& sides,
+                                       const std::vector<double>& time_s,
+                                       const std::string& field) {
   const double travel = hip_travel_m(hip_x);
   const std::string over =
       " m along the walking direction in the trial's " +
       text::num(std::round((time_s.empty() ? 0.0 : time_s.back() - time_s.front()) * 100) / 100) +
       " s";
   const double shown_m = std::round(travel * 1000) / 1000 + 0.0;  // + 0.0: never "-0"
-  if (std::abs(travel) < kMinHipTravelM)
+  if (std::abs(travel) < kMinHipTravelM) {
+    const auto [right, right_m] = heel_swings(sides[0], hip_x);
+    const auto [left, left_m] = heel_swings(sides[1], hip_x);
+    if (right >= 2 && left >= 2)
+      return Warning{"treadmill_walking",
+                     "the file: the right hip travels " + text::num(shown_m) + over +
+                         " while the heels swing " + text::num(std::round(right_m * 100) / 100) +
+                         " m (right) and " + text::num(std::round(left_m * 100) / 100) +
+                         " m (left) fore and aft of it, " + std::to_string(std::min(right, left)) +
+                         " times or more: walking on a treadmill, analysed in the lab's frame "
+                         "as walking over the floor at the belt's speed (the same mechanics "
+                         "while the belt's speed is constant)",
+                     field};
     throw RequestError("not_walking", field,
                        "the file: the subject does not walk: the right hip travels " +
                            text::num(shown_m) + over +
-                           " (a stride covers a metre or so): a standing, calibration or "
-                           "functional trial, or walking in place or on a treadmill, has no "
-                           "stride over the floor to analyse",
+                           " (a stride covers a metre or so) and the heels do not swing fore and "
+                           "aft of it as on a treadmill: a standing, calibration or functional "
+                           "trial, or walking in place, has no stride to analyse",
                        ErrorKind::kUnprocessable);
+  }
   if (travel < 0)
     throw RequestError("walking_backwards", field,
                        "the file: the right hip moves backwards, " +
@@ -217,6 +263,7 @@ void require_walking(const std::vector<double>& hip_x, const std::vector<double>
                            " the other way from the one the feet point (heel to forefoot): a "
                            "walk backwards is not analysed",
                        ErrorKind::kUnprocessable);
+  return std::nullopt;
 }
 
 // Both sides' landmark paths (null where absent) into the kinematics.
@@ -261,7 +308,8 @@ MarkerKinematics from_landmarks(const std::vector<double>& time_s,
       k.sagittal_centres->foot_note = kMetatarsalNote;
     out.sides.push_back(right ? "right" : "left");
   }
-  require_walking(k.hip_x_m, time_s, field);
+  if (auto treadmill = require_walking(k.hip_x_m, sides, time_s, field))
+    k.warnings.push_back(std::move(*treadmill));
   return out;
 }
 

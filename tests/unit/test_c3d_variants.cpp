@@ -132,6 +132,30 @@ TEST(C3dVariants, MomentsLabelledNmThatHoldNmmAreReadAsNmmWithAWarning) {
   EXPECT_NE(g.warnings[0].message.find("read as N·mm"), std::string::npos) << g.warnings[0].message;
 }
 
+// An ORIGIN of z 0 whose x and y point from the surface's centre to the transducer (rtosim's
+// walking_1.c3d, Vicon Nexus 2.1 on a two-belt treadmill: its transducers at a corner of each
+// belt) puts the CoP off the plate; negated, on it: read negated, with a warning.
+TEST(C3dVariants, AnOriginOfTheOtherSignIsReadNegatedWhereItsZCannotTell) {
+  // The writer's channels for a transducer 280 mm and 190 mm off the surface's centre, whose
+  // ORIGIN as the format has it (the transducer to the centre) is (280, 190, 0).
+  C3dPlate corner = floor_plate(2);
+  corner.origin = {-280, -190, 0};
+  C3dTrial t = plate_trial(corner, og::test::plate_channels, {"N", "N", "N", "Nmm", "Nmm", "Nmm"});
+  t.plates[0].origin = {280, 190, 0};
+  const auto right = plates_of(t);
+  expect_the_load(right);
+  EXPECT_FALSE(has_warning(right.warnings, "plate_origin_sign"));
+  t.plates[0].origin = {-280, -190, 0};
+  const auto g = plates_of(t);
+  expect_the_load(g);
+  ASSERT_TRUE(has_warning(g.warnings, "plate_origin_sign"));
+  EXPECT_NE(g.warnings[0].message.find("(-280, -190, 0)"), std::string::npos)
+      << g.warnings[0].message;
+  // A z that says which way the vector points is taken at its word: off the plate, refused.
+  t.plates[0].origin = {-280, -190, -40};
+  EXPECT_THROW(plates_of(t), og::api::RequestError);
+}
+
 TEST(C3dVariants, ACentreOfPressureOffThePlateIsRefusedNamingThePlate) {
   // The channels of the real plate, its ORIGIN 50 cm off in the file: the CoP half a metre out.
   C3dTrial t =

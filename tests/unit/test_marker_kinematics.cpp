@@ -287,3 +287,109 @@ TEST(MarkerKinematics, AStandingTrialIsRefusedAsNotWalking) {
     EXPECT_NE(std::string(e.what()).find("does not walk"), std::string::npos) << e.what();
   }
 }
+
+namespace {
+
+// A tab-separated file's numeric cells in the columns `shift` of every row after the first
+// `header` lines, less `per_second` times the row's time (column `time`): the recording seen from
+// a frame moving forward at that speed, as a treadmill's lab sees the walk.
+std::string with_columns_moving(const std::string& text, std::size_t header, std::size_t time,
+                                const std::function<bool(std::size_t)>& shift, double per_second) {
+  std::istringstream in(text);
+  std::string line, out;
+  for (std::size_t n = 0; std::getline(in, line); ++n) {
+    if (n >= header && !line.empty()) {
+      std::vector<std::string> cells;
+      for (std::size_t start = 0, end;; start = end + 1) {
+        end = line.find('\t', start);
+        cells.push_back(line.substr(start, end == std::string::npos ? end : end - start));
+        if (end == std::string::npos) break;
+      }
+      const double t = std::stod(cells[time]);
+      line.clear();
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        if (shift(c) && !cells[c].empty()) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "%.9f", std::stod(cells[c]) - per_second * t);
+          cells[c] = buf;
+        }
+        line += (c ? "\t" : "") + cells[c];
+      }
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+// The largest moment difference, N m, between two analyses of one stride.
+double largest_difference_nm(const og::api::AnalysisResult& a, const og::api::AnalysisResult& b) {
+  double worst = 0;
+  for (int j = 0; j < og::kJointCount; ++j)
+    for (std::size_t i = 0; i < a.time_s.size() && i < b.time_s.size(); ++i)
+      worst = std::max(worst, std::abs(a.moments_nm[j][i] - b.moments_nm[j][i]));
+  return worst;
+}
+
+// The shipped .trc and its plates seen from a frame moving at the walk's mean speed (the right
+// hip's travel over the recording): a treadmill trial, whose hip stays put while the heels swing
+// fore and aft. It is analysed, with the warning treadmill_walking, and gives the overground
+// moments: a frame moving at a constant speed changes no acceleration and no force. From the
+// markers alone to 1e-6 N m; with the plates to 1.2 N m of 113 (measured), because on the belt
+// the centre of pressure runs back through each stance at the belt's speed and its low-pass
+// (docs/plate_filtering.md) then differs at the contact's edges.
+TEST(MarkerKinematics, ATreadmillTrialIsAnalysedAsTheSameWalkOverTheFloor) {
+  const std::string trc = og::test::sample("winter_gait.trc");
+  const std::string grf = og::test::sample("winter_gait_grf.mot");
+  const og::api::MarkerTrajectories m = og::api::parse_trc(trc);
+  const auto& hip = m.xy_m.at("RGT");
+  const double speed = (hip.back().x() - hip.front().x()) / (m.time_s.back() - m.time_s.front());
+  ASSERT_GT(speed, 1.0);  // m/s: Winter's subject walks
+  std::size_t header = 0;
+  {
+    std::istringstream in(grf);
+    std::string line;
+    while (std::getline(in, line) && line != "endheader") ++header;
+    header += 2;
+  }
+  const std::string trc_belt = with_columns_moving(
+      trc, 6, 1, [](std::size_t c) { return c >= 2 && (c - 2) % 3 == 0; }, speed * 1000);
+  const std::string grf_belt = with_columns_moving(
+      grf, header, 0, [](std::size_t c) { return c == 4 || c == 10; }, speed);
+  nlohmann::json floor_req = trc_with_plates(trc, grf), belt_req = trc_with_plates(trc_belt, grf);
+  floor_req.erase("grf");
+  belt_req.erase("grf");
+  const auto floor = og::test::analysed(floor_req), belt = og::test::analysed(belt_req);
+  EXPECT_TRUE(std::any_of(belt.warnings.begin(), belt.warnings.end(),
+                          [](const auto& w) { return w.code == "treadmill_walking"; }));
+  ASSERT_EQ(belt.time_s.size(), floor.time_s.size());
+  EXPECT_LT(largest_difference_nm(belt, floor), 1e-6);
+  const auto floor_plates = og::test::analysed(trc_with_plates(trc, grf));
+  const auto belt_plates = og::test::analysed(trc_with_plates(trc_belt, grf_belt));
+  double largest = 0;
+  for (int j = 0; j < og::kJointCount; ++j)
+    for (double v : floor_plates.moments_nm[j]) largest = std::max(largest, std::abs(v));
+  const double worst = largest_difference_nm(belt_plates, floor_plates);
+  std::printf(
+      "winter_gait on a treadmill at %.2f m/s against over the floor, with its plates: "
+      "moments differ by %.2f N m at most (largest %.0f N m)\n",
+      speed, worst, largest);
+  EXPECT_GT(largest, 50.0);
+  EXPECT_LT(worst, 2.0);
+}
+
+// A trial that stands still is refused as not walking, and the refusal says the heels do not
+// swing as on a treadmill.
+TEST(MarkerKinematics, StandingIsNotTakenForATreadmill) {
+  og::api::MarkerTrajectories m = og::api::parse_trc(og::test::sample("winter_gait.trc"));
+  for (auto& [name, path] : m.xy_m)
+    for (std::size_t i = 0; i < path.size(); ++i) path[i] = path[0];
+  try {
+    og::api::kinematics_from_markers(m);
+    ADD_FAILURE() << "accepted";
+  } catch (const RequestError& e) {
+    EXPECT_EQ(e.code, "not_walking");
+    EXPECT_NE(std::string(e.what()).find("do not swing"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
