@@ -72,79 +72,139 @@ void check_magnitude(const text::Table& t, std::size_t c, double limit, const ch
                      " to " + text::num(limit));
 }
 
-}  // namespace
+// Above this a plate is loaded (the analysis's own threshold).
+constexpr double kLoadedN = 20;
 
-PlateGrfInput parse_grf_mot(std::string_view content) {
-  const auto lines = text::lines_of(content);
-  const text::OpenSimHeader header = text::read_opensim_header(kField, lines);
-  const int label_line = lines[header.label_index].number;
+// OpenSim's external loads are in its ground frame, y up: the vertical force, about a body weight
+// in stance, outweighs the others. A lab frame written as it is (z up, or x up) would put the
+// weight in another column and the plates' loads under no foot: refused, naming the axis.
+void check_vertical_is_y(const text::Table& t, const std::string& stem, std::size_t vx,
+                         std::size_t vy, std::optional<std::size_t> vz) {
+  double sx = 0, sy = 0, sz = 0;
+  for (std::size_t i = 0; i < t.columns[vy].size(); ++i) {
+    const double x = t.columns[vx][i], y = t.columns[vy][i], z = vz ? t.columns[*vz][i] : 0;
+    if (std::sqrt(x * x + y * y + z * z) <= kLoadedN) continue;
+    sx += std::abs(x), sy += std::abs(y), sz += std::abs(z);
+  }
+  if (sy >= sx && sy >= sz) return;
+  const char axis = sz > sx ? 'z' : 'x';
+  throw RequestError("plate_frame", kField,
+                     "plate '" + stem + "': while loaded its force is mostly along " + axis +
+                         " (mean |" + stem + "_v" + axis + "| " +
+                         text::num(std::round(std::max(sx, sz) / std::max(sy, 1e-9) * 100) / 100) +
+                         " times |" + stem +
+                         "_vy|): OpenSim's external loads are in its ground frame, y up "
+                         "(x forward); rotate the file into it",
+                     ErrorKind::kUnprocessable);
+}
 
-  text::Table t;
-  std::optional<std::size_t> time_column;
+// A plate whose vertical force points down while loaded gives the force on the plate, not on
+// the body (a plate's own sign, as some exports leave it): the sign is reversed with a warning,
+// as the C3D path does; the point (and Tz/fy) does not depend on it.
+std::optional<Warning> reverse_if_on_the_plate(PlateSeries& p) {
+  double vertical_sum = 0;
+  for (std::size_t i = 0; i < p.fy_n.size(); ++i)
+    if (std::hypot(p.fx_n[i], p.fy_n[i]) > kLoadedN) vertical_sum += p.fy_n[i];
+  if (vertical_sum >= 0) return std::nullopt;
+  for (auto* v : {&p.fx_n, &p.fy_n})
+    for (double& x : *v) x = -x;
+  return Warning{"plate_force_reversed",
+                 "plate '" + p.name + "': " + p.name + "_vy points down while loaded: taken as " +
+                     "the force on the plate, its sign reversed (OpenSim's external loads give "
+                     "the ground's force on the body, vy up)",
+                 kField};
+}
+
+// The label row read: the time column, each plate's columns (its vz and Tz where the file has
+// them), and the columns the analysis does not use.
+struct GrfColumns {
+  std::optional<std::size_t> time;
   std::vector<std::string> stems;                                // in the file's order
   std::map<std::string, std::map<std::string, std::size_t>> of;  // stem -> component -> column
-  PlateGrfInput g;
-  for (const std::string& label : text::split_blanks(lines[header.label_index].text)) {
+  std::map<std::string, std::size_t> vz, tz;                     // stem -> column
+  std::vector<std::string> ignored;
+};
+
+GrfColumns read_labels(const text::Line& labels, text::Table& t) {
+  GrfColumns g;
+  for (const std::string& label : text::split_blanks(labels.text)) {
     const std::size_t c = t.names.size();
     t.names.push_back(label);
-    const std::string where = text::at_cell(label_line, c, label);
+    const std::string where = text::at_cell(labels.number, c, label);
     if (label == "time") {
-      if (time_column) text::fail(kField, where, "a second time column");
-      time_column = c;
+      if (g.time) text::fail(kField, where, "a second time column");
+      g.time = c;
       continue;
     }
     const auto pc = plate_column(label);
     if (!pc || pc->component == "vz" || pc->component == "pz") {
-      g.ignored_columns.push_back(label);
+      g.ignored.push_back(label);
+      if (pc && pc->component == "vz") g.vz[pc->stem] = c;  // only for the frame's check
       continue;
     }
-    auto& components = of[pc->stem];
-    if (components.empty()) stems.push_back(pc->stem);
+    auto& components = g.of[pc->stem];
+    if (components.empty()) g.stems.push_back(pc->stem);
     if (components.contains(pc->component))
       text::fail(kField, where, "'" + label + "' appears twice");
     components[pc->component] = c;
   }
-  const std::string at_labels = text::at_line(label_line);
-  if (!time_column) text::fail(kField, at_labels, "missing column 'time'", "missing_column");
-  if (stems.empty())
+  const std::string at_labels = text::at_line(labels.number);
+  if (!g.time) text::fail(kField, at_labels, "missing column 'time'", "missing_column");
+  if (g.stems.empty())
     text::fail(kField, at_labels,
                "no force plate: a plate is the columns <name>_vx, <name>_vy, <name>_px and "
                "<name>_py, with force in the name (e.g. ground_force_vx, 1_ground_force_vx or "
                "ground_force_r_vx)",
                "missing_column");
-  for (const auto& stem : stems)
+  for (const auto& stem : g.stems) {
     for (const char* component : kComponents)
-      if (!of[stem].contains(component))
-        text::fail(kField, at_labels,
-                   "missing column '" + stem + "_" + component +
-                       "': a plate needs _vx, _vy, _px "
-                       "and _py",
-                   "missing_column");
-
-  std::map<std::string, std::size_t> torque_z;  // stem -> its Tz column, where the file has one
-  for (const auto& stem : stems) {
+      if (!g.of[stem].contains(component))
+        text::fail(
+            kField, at_labels,
+            "missing column '" + stem + "_" + component + "': a plate needs _vx, _vy, _px and _py",
+            "missing_column");
     const auto at = std::find(t.names.begin(), t.names.end(), torque_z_label(stem));
     if (at == t.names.end()) continue;
-    torque_z[stem] = static_cast<std::size_t>(at - t.names.begin());
-    std::erase(g.ignored_columns, *at);
+    g.tz[stem] = static_cast<std::size_t>(at - t.names.begin());
+    std::erase(g.ignored, *at);
   }
+  return g;
+}
 
-  text::read_opensim_rows(kField, lines, header, t, *time_column, kMinRows);
-  g.time_s = t.columns[*time_column];
-  if (auto w = text::repeated_rows_warning(kField, t)) g.warnings.push_back(*w);
-  for (const auto& stem : stems) {
-    const auto& c = of[stem];
-    for (const char* component : {"vx", "vy"}) check_magnitude(t, c.at(component), kMaxForceN, "N");
-    for (const char* component : {"px", "py"})
-      check_magnitude(t, c.at(component), kMaxPositionM, "m");
-    std::vector<double> px = t.columns[c.at("px")];
-    if (torque_z.contains(stem)) {
-      check_magnitude(t, torque_z.at(stem), kMaxForceN, "N m");
-      fold_torque_z(px, t.columns[c.at("vy")], t.columns[torque_z.at(stem)]);
-    }
-    g.plates.push_back(
-        {stem, t.columns[c.at("vx")], t.columns[c.at("vy")], std::move(px), t.columns[c.at("py")]});
+// One plate's series from the rows: checked, its Tz folded in, its sign made the body's.
+PlateSeries read_plate(const text::Table& t, const GrfColumns& g, const std::string& stem,
+                       std::vector<Warning>& warnings) {
+  const auto& c = g.of.at(stem);
+  for (const char* component : {"vx", "vy"}) check_magnitude(t, c.at(component), kMaxForceN, "N");
+  for (const char* component : {"px", "py"})
+    check_magnitude(t, c.at(component), kMaxPositionM, "m");
+  const auto vz = g.vz.find(stem);
+  check_vertical_is_y(t, stem, c.at("vx"), c.at("vy"),
+                      vz == g.vz.end() ? std::nullopt : std::optional(vz->second));
+  PlateSeries p{stem, t.columns[c.at("vx")], t.columns[c.at("vy")], t.columns[c.at("px")],
+                t.columns[c.at("py")]};
+  if (const auto tz = g.tz.find(stem); tz != g.tz.end()) {
+    check_magnitude(t, tz->second, kMaxForceN, "N m");
+    fold_torque_z(p.cop_x_m, p.fy_n, t.columns[tz->second]);
   }
+  if (auto w = reverse_if_on_the_plate(p)) warnings.push_back(*w);
+  return p;
+}
+
+}  // namespace
+
+PlateGrfInput parse_grf_mot(std::string_view content) {
+  const auto lines = text::lines_of(content);
+  const text::OpenSimHeader header = text::read_opensim_header(kField, lines);
+  text::Table t;
+  const GrfColumns columns = read_labels(lines[header.label_index], t);
+  text::read_opensim_rows(kField, lines, header, t, *columns.time, kMinRows);
+  PlateGrfInput g;
+  g.time_s = t.columns[*columns.time];
+  g.ignored_columns = columns.ignored;
+  if (auto w = text::repeated_rows_warning(kField, t)) g.warnings.push_back(*w);
+  for (const auto& stem : columns.stems)
+    g.plates.push_back(read_plate(t, columns, stem, g.warnings));
   return g;
 }
 

@@ -4,8 +4,10 @@
 // last row.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "api/response_json.hpp"
@@ -71,12 +73,11 @@ std::string data_file(const char* name) {
   return s.str();
 }
 
-// subject01's plates with every point moved to a fixed spot on the floor and the torque about z
-// carrying the moment the move took away: the analysis gives the moments of the file as OpenSim
-// wrote it. Ignoring the torque (the reading before) puts the CoP at that spot: metres off.
-TEST(GrfText, APlateGivenByItsCentreAndTorqueIsAnalysedAsItsCopForm) {
-  const std::string original = data_file("subject01_walk1_grf.mot");
-  std::istringstream in(original);
+using Row = std::function<void(const std::vector<std::string>& names, std::vector<double>& v)>;
+
+// subject01's plate file with each data row rewritten by `edit`.
+std::string rewritten_subject01_grf(const Row& edit) {
+  std::istringstream in(data_file("subject01_walk1_grf.mot"));
   std::string out, line;
   std::vector<std::string> names;
   bool data = false;
@@ -96,39 +97,94 @@ TEST(GrfText, APlateGivenByItsCentreAndTorqueIsAnalysedAsItsCopForm) {
     std::vector<double> v;
     for (double x; row >> x;) v.push_back(x);
     if (v.size() != names.size()) continue;
-    const auto col = [&](const std::string& n) {
-      return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
-    };
-    for (const std::string p : {"", "l_"}) {
-      const double centre_x = p.empty() ? 0.3 : 0.9;
-      const std::size_t fy = col(p + "ground_force_vy"), px = col(p + "ground_force_px"),
-                        tz = col(p + "ground_torque_z");
-      ASSERT_LT(tz, v.size());
-      v[tz] += (v[px] - centre_x) * v[fy];
-      v[px] = centre_x;
-    }
+    edit(names, v);
     std::ostringstream r;
     r.precision(17);
     for (std::size_t c = 0; c < v.size(); ++c) r << (c ? "\t" : "") << v[c];
     out += r.str() + "\n";
   }
-  const auto request = [](const std::string& grf) {
-    return json{{"subject", {{"height_m", 1.8034}, {"mass_kg", 72.6}}},
-                {"kinematics", {{"format", "mot"}, {"text", data_file("subject01_walk1_ik.mot")}}},
-                {"grf", {{"format", "mot"}, {"text", grf}}},
-                {"options", {{"fit", {{"method", "none"}}}}}};
-  };
-  const json a = og::api::to_json(og::test::analysed(request(original)));
-  const json b = og::api::to_json(og::test::analysed(request(out)));
+  return out;
+}
+
+std::size_t column(const std::vector<std::string>& names, const std::string& n) {
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+}
+
+json subject01_request(const std::string& grf) {
+  return json{{"subject", {{"height_m", 1.8034}, {"mass_kg", 72.6}}},
+              {"kinematics", {{"format", "mot"}, {"text", data_file("subject01_walk1_ik.mot")}}},
+              {"grf", {{"format", "mot"}, {"text", grf}}},
+              {"options", {{"fit", {{"method", "none"}}}}}};
+}
+
+// The largest difference between two analyses' moments (N m/kg), both legs.
+double moments_apart(const json& a, const json& b) {
   double worst = 0;
   for (const char* j : {"ankle_r", "knee_r", "hip_r", "ankle_l", "knee_l", "hip_l"}) {
     const auto ma = a["moments"]["inverse_dynamics_nm_per_kg"][j].get<std::vector<double>>();
     const auto mb = b["moments"]["inverse_dynamics_nm_per_kg"][j].get<std::vector<double>>();
-    ASSERT_EQ(ma.size(), mb.size());
-    for (std::size_t i = 0; i < ma.size(); ++i) worst = std::max(worst, std::abs(ma[i] - mb[i]));
+    EXPECT_EQ(ma.size(), mb.size());
+    for (std::size_t i = 0; i < ma.size() && i < mb.size(); ++i)
+      worst = std::max(worst, std::abs(ma[i] - mb[i]));
   }
+  return worst;
+}
+
+// subject01's plates with every point moved to a fixed spot on the floor and the torque about z
+// carrying the moment the move took away: the analysis gives the moments of the file as OpenSim
+// wrote it. Ignoring the torque (the reading before) puts the CoP at that spot: metres off.
+TEST(GrfText, APlateGivenByItsCentreAndTorqueIsAnalysedAsItsCopForm) {
+  const std::string moved = rewritten_subject01_grf([](const auto& names, auto& v) {
+    for (const std::string p : {"", "l_"}) {
+      const double centre_x = p.empty() ? 0.3 : 0.9;
+      const std::size_t fy = column(names, p + "ground_force_vy"),
+                        px = column(names, p + "ground_force_px"),
+                        tz = column(names, p + "ground_torque_z");
+      v[tz] += (v[px] - centre_x) * v[fy];
+      v[px] = centre_x;
+    }
+  });
+  const json a =
+      og::api::to_json(og::test::analysed(subject01_request(data_file("subject01_walk1_grf.mot"))));
+  const double worst =
+      moments_apart(a, og::api::to_json(og::test::analysed(subject01_request(moved))));
   std::printf("centre + torque form against the CoP form: at most %.2g N m/kg apart\n", worst);
   EXPECT_LT(worst, 0.005);
+}
+
+// The load on the plate instead of on the body (forces and torques negated; the point is the
+// same): read with its sign reversed and
+// a warning, as the C3D path does. Before, the plates counted as never loaded and the analysis
+// ran from the kinematics alone with only grf_no_contact to say so.
+TEST(GrfText, AForceOnThePlateIsReversedWithAWarning) {
+  const std::string negated = rewritten_subject01_grf([](const auto& names, auto& v) {
+    for (std::size_t c = 0; c < names.size(); ++c)
+      if (names[c].find("_v") != std::string::npos || names[c].find("torque") != std::string::npos)
+        v[c] = -v[c];
+  });
+  const auto r = og::test::analysed(subject01_request(negated));
+  const json a =
+      og::api::to_json(og::test::analysed(subject01_request(data_file("subject01_walk1_grf.mot"))));
+  EXPECT_LT(moments_apart(a, og::api::to_json(r)), 1e-12);
+  EXPECT_EQ(std::count_if(r.warnings.begin(), r.warnings.end(),
+                          [](const auto& w) { return w.code == "plate_force_reversed"; }),
+            2);
+}
+
+// A lab frame written as it is (z up): the weight in _vz, the plates' loads under no foot. It
+// was analysed with every plate left out or nearly unloaded; now a 422 naming the plate and axis.
+TEST(GrfText, AFileWhoseVerticalIsNotYIsRefused) {
+  const std::string z_up = rewritten_subject01_grf([](const auto& names, auto& v) {
+    for (const std::string p : {"", "l_"}) {
+      std::swap(v[column(names, p + "ground_force_vy")], v[column(names, p + "ground_force_vz")]);
+      std::swap(v[column(names, p + "ground_force_py")], v[column(names, p + "ground_force_pz")]);
+    }
+  });
+  const auto e = og::test::error_of(subject01_request(z_up));
+  EXPECT_EQ(e.code, "plate_frame");
+  EXPECT_EQ(e.field, "grf.text");
+  EXPECT_EQ(e.kind, og::api::ErrorKind::kUnprocessable);
+  EXPECT_NE(std::string(e.what()).find("ground_force_vz"), std::string::npos) << e.what();
 }
 
 // RRA and CMC write their last state twice (opensim-core's gait10dof18musc adjusted kinematics:
