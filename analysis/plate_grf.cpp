@@ -1,6 +1,7 @@
 #include "plate_grf.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -82,11 +83,25 @@ double foot_centre_x(const Body& body, const KinematicSample& ks, Side side) {
   return 0.5 * (f.heel_m.x() + f.toe_m.x());
 }
 
-// A plate named for a foot (l_ground_force, ground_force_r, ...): the foot its name says.
+// A plate named for a foot: the foot its name says. The name's words, split at '_' and '.' in
+// any case: l_ground_force, ground_force_r (OpenSim), R_ground_force (OpenCap), r.gr_force (BTS),
+// calcn_r_force (AddBiomechanics), ground_force_right.
 std::optional<Side> foot_in_name(const std::string& stem) {
-  if (stem.starts_with("r_") || stem.ends_with("_r")) return Side::kRight;
-  if (stem.starts_with("l_") || stem.ends_with("_l")) return Side::kLeft;
-  return std::nullopt;
+  std::optional<Side> side;
+  std::string word;
+  for (std::size_t i = 0; i <= stem.size(); ++i) {
+    if (i < stem.size() && stem[i] != '_' && stem[i] != '.') {
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(stem[i])));
+      continue;
+    }
+    const std::optional<Side> says = word == "r" || word == "right"  ? std::optional(Side::kRight)
+                                     : word == "l" || word == "left" ? std::optional(Side::kLeft)
+                                                                     : std::nullopt;
+    if (says && side && *says != *side) return std::nullopt;  // names both: no evidence
+    if (says) side = says;
+    word.clear();
+  }
+  return side;
 }
 
 void check_mapping(const PlateGrfInput& in) {

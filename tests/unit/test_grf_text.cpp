@@ -187,6 +187,33 @@ TEST(GrfText, AFileWhoseVerticalIsNotYIsRefused) {
   EXPECT_NE(std::string(e.what()).find("ground_force_vz"), std::string::npos) << e.what();
 }
 
+// AddBiomechanics' names put on subject01's plates the wrong way round (its right foot's plate
+// named calcn_l_force, its left's calcn_r_force): the same analysis, and both names are said to
+// disagree with the feet the plates lie under. Before, only r_/l_ prefixes and _r/_l suffixes
+// were read as a foot, so the names went unremarked.
+TEST(GrfText, APlatesFootIsReadFromItsNameInAnyLabsWords) {
+  std::string renamed = data_file("subject01_walk1_grf.mot");
+  const auto label_at = renamed.find('\n', renamed.find("endheader")) + 1;
+  const auto label_end = renamed.find('\n', label_at);
+  std::istringstream words(renamed.substr(label_at, label_end - label_at));
+  std::string labels;
+  for (std::string w; words >> w;) {
+    if (w.starts_with("l_ground_")) w = "calcn_r_" + w.substr(9);
+    if (w.starts_with("ground_")) w = "calcn_l_" + w.substr(7);
+    labels += (labels.empty() ? "" : "\t") + w;
+  }
+  renamed.replace(label_at, label_end - label_at, labels);
+  ASSERT_NE(renamed.find("calcn_l_force_vx"), std::string::npos);
+  ASSERT_NE(renamed.find("calcn_r_torque_z"), std::string::npos);
+  const auto r = og::test::analysed(subject01_request(renamed));
+  const json a =
+      og::api::to_json(og::test::analysed(subject01_request(data_file("subject01_walk1_grf.mot"))));
+  EXPECT_LT(moments_apart(a, og::api::to_json(r)), 1e-12);
+  EXPECT_GE(std::count_if(r.warnings.begin(), r.warnings.end(),
+                          [](const auto& w) { return w.code == "plate_name_disagrees"; }),
+            2);
+}
+
 // RRA and CMC write their last state twice (opensim-core's gait10dof18musc adjusted kinematics:
 // the two differ in the tenth decimal): read once, with a warning; a repeated time with other
 // values is still refused, naming the line.
