@@ -80,13 +80,18 @@ constexpr double kLoadedN = 20;
 // weight in another column and the plates' loads under no foot: refused, naming the axis.
 void check_vertical_is_y(const text::Table& t, const std::string& stem, std::size_t vx,
                          std::size_t vy, std::optional<std::size_t> vz) {
-  double sx = 0, sy = 0, sz = 0;
+  // Only a plate a foot stood on tells: an idle plate's drift or cross-talk (tens of N on any
+  // axis) says nothing of the frame, and such a plate may be mapped to none.
+  constexpr double kFootOnItN = 100;
+  double sx = 0, sy = 0, sz = 0, largest = 0;
   for (std::size_t i = 0; i < t.columns[vy].size(); ++i) {
     const double x = t.columns[vx][i], y = t.columns[vy][i], z = vz ? t.columns[*vz][i] : 0;
-    if (std::sqrt(x * x + y * y + z * z) <= kLoadedN) continue;
+    const double norm = std::sqrt(x * x + y * y + z * z);
+    largest = std::max(largest, norm);
+    if (norm <= kLoadedN) continue;
     sx += std::abs(x), sy += std::abs(y), sz += std::abs(z);
   }
-  if (sy >= sx && sy >= sz) return;
+  if (largest < kFootOnItN || (sy >= sx && sy >= sz)) return;
   const char axis = sz > sx ? 'z' : 'x';
   throw RequestError("plate_frame", kField,
                      "plate '" + stem + "': while loaded its force is mostly along " + axis +

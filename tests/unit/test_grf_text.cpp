@@ -185,6 +185,12 @@ TEST(GrfText, AFileWhoseVerticalIsNotYIsRefused) {
   EXPECT_EQ(e.field, "grf.text");
   EXPECT_EQ(e.kind, og::api::ErrorKind::kUnprocessable);
   EXPECT_NE(std::string(e.what()).find("ground_force_vz"), std::string::npos) << e.what();
+  // An idle plate's drift along x (30 N, no foot on it) is not taken for a frame.
+  const auto idle = og::api::parse_grf_mot(
+      "grf\nendheader\ntime\tground_force_vx\tground_force_vy\tground_force_vz\tground_force_px\t"
+      "ground_force_py\n" +
+      rows(25, "30\t2\t1\t0.5\t0"));
+  EXPECT_EQ(idle.plates.size(), 1u);
 }
 
 // AddBiomechanics' names put on subject01's plates the wrong way round (its right foot's plate
