@@ -149,7 +149,11 @@ Landmark rear_of(const std::array<Path3, kLandmarkCount>& side) {
 }
 
 // Up: the lab axis along which the hip lies above the heel (or ankle); forward: the other along
-// which the forefoot lies ahead of it (both averaged over the kept frames).
+// which the forefoot lies ahead of it (both averaged over the kept frames), over both feet where
+// both have a rear landmark and a forefoot: a 5th metatarsal marker lies lateral of the heel, as
+// far as it lies ahead of it on a plantarflexed foot (leasanchez/Simu_Marche_Casadi's equinus
+// trials: heel -> R_FM5 82 mm ahead and 82 mm lateral on average, which took the lateral axis for
+// forward), and the two feet's lateral offsets cancel.
 LabAxes find_axes(const Landmarks3& p, std::size_t a, std::size_t b, const std::string& field) {
   const auto has = [&](int k, Landmark l) { return !p[k][static_cast<int>(l)].empty(); };
   const int k =
@@ -177,8 +181,12 @@ LabAxes find_axes(const Landmarks3& p, std::size_t a, std::size_t b, const std::
       fail(field, "cannot tell the lab's up axis: the hip lies above the heel by " +
                       text::num(up[0]) + ", " + text::num(up[1]) + ", " + text::num(up[2]) +
                       " m (X, Y, Z) on average");
-  const Eigen::Vector3d ahead =
-      mean_offset(heel, side[static_cast<int>(Landmark::kForefoot)], a, b);
+  Eigen::Vector3d ahead = mean_offset(heel, side[static_cast<int>(Landmark::kForefoot)], a, b);
+  const auto& other = p[1 - k];
+  if (!other[static_cast<int>(rear_of(other))].empty() &&
+      !other[static_cast<int>(Landmark::kForefoot)].empty())
+    ahead += mean_offset(other[static_cast<int>(rear_of(other))],
+                         other[static_cast<int>(Landmark::kForefoot)], a, b);
   const int others[2] = {(axes.up + 1) % 3, (axes.up + 2) % 3};
   std::tie(axes.forward, axes.forward_sign) = dominant(ahead, {others[0], others[1]});
   if (std::abs(ahead[axes.forward]) == 0)

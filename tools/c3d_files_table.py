@@ -38,7 +38,8 @@ def run(cmd, timeout=120):
 
 def compare(build, path):
     tool = os.path.join(build, "bin", "c3d_oracle")
-    rc, out, err = run([tool, path])
+    # ezc3d takes most of a minute on some files (sample_18, sample_22) and more under load.
+    rc, out, err = run([tool, path], timeout=600)
     line = out.strip().splitlines()[-1] if out.strip() else ""
     if rc == 0 and line:
         return json.loads(line)
@@ -47,7 +48,7 @@ def compare(build, path):
     if rc2 != 0 or not out2.strip():
         return {"crash": "both readers' run stopped (exit %d, ours alone %d)" % (rc, rc2)}
     c = json.loads(out2.strip().splitlines()[-1])
-    c["ezc3d_error"] = "crashed (exit %d)" % rc
+    c["ezc3d_error"] = "ran past 600 s" if rc == -9 else "crashed (exit %d)" % rc
     return c
 
 

@@ -593,4 +593,29 @@ TEST(C3dVariants, EventLabelsThatCarryTheirSideAreGaitEvents) {
   EXPECT_EQ(e->toe_off_s[0], f({0.85, 1.4}));      // R Toe Off, RFO
 }
 
+// Both feet give the walking direction: on a plantarflexed foot (an equinus trial) the heel ->
+// 5th metatarsal line runs as far across the walk as along it, and one foot alone took the
+// lateral axis for forward (leasanchez/Simu_Marche_Casadi's equincocont12: "the hip travels
+// 0.015 m"); the other foot's lateral offset, the other way, cancels it.
+TEST(C3dVariants, BothFeetGiveTheWalkingDirectionWhereOneFootsForefootLiesAsFarAcross) {
+  C3dTrial t;  // Qualisys CAST names, walking towards -X, Z up, the right side at +Y
+  const std::vector<std::pair<std::string, Vec>> set = {
+      {"R_IAS", {-100, 120, 950}}, {"L_IAS", {-100, -120, 950}}, {"R_IPS", {50, 50, 980}},
+      {"L_IPS", {50, -50, 980}},   {"R_FTC", {0, 170, 850}},     {"L_FTC", {0, -170, 850}},
+      {"R_FLE", {-50, 150, 500}},  {"L_FLE", {-50, -150, 500}},  {"R_FAL", {0, 140, 90}},
+      {"L_FAL", {0, -140, 90}},    {"R_FCC", {50, 100, 120}},    {"L_FCC", {50, -100, 120}},
+      {"R_FM5", {-40, 195, 20}},   {"L_FM5", {-40, -170, 20}}};
+  for (const auto& [label, at] : set) t.point_labels.push_back(label);
+  for (int i = 0; i < 40; ++i) {
+    t.frames.emplace_back();
+    for (const auto& [label, at] : set)
+      t.frames.back().push_back(Vec{at[0] - 12.0 * i, at[1], at[2]});
+  }
+  const auto m =
+      og::api::markers_from_c3d(og::api::read_c3d(og::test::c3d_file(t), kField), kField);
+  EXPECT_EQ(m.axes.forward, 0) << m.axes.text();  // the right foot alone: forward +Y
+  EXPECT_EQ(m.axes.forward_sign, -1.0) << m.axes.text();
+  EXPECT_EQ(m.axes.up, 2) << m.axes.text();
+}
+
 }  // namespace
