@@ -72,6 +72,10 @@ struct FitOptions {
   // share (docs/fit_windows.md, "The knots' stopping test").
   double knot_tol_nm_per_kg = 0;
   double window_budget_factor = 1;
+  // With the knots' test, if > 0: the rounds also end once one gains less than this fraction of
+  // the cost its linearisation predicted it would gain (|U^T r|^2); the window then counts as
+  // converged (the search's rounds no longer move it).
+  double stall_fraction = 0;
   // The window search's own RK4 step (0: step_s), where no passive element acts: the search's
   // forward simulations only rank candidates, and every sample's reported tracking is still the
   // per-sample check at step_s (docs/fit_windows.md, "A coarser step inside the search"). With an

@@ -393,7 +393,17 @@ bool whitened_cmaes(WindowObjective& o, std::vector<double>& x, const std::vecto
                      share, seed + 7919UL * r, population_of(opt), ftol);
     o.whitening = nullptr;
     w.to_x(z, x);
-    if (knot_tol > 0) continue;
+    if (knot_tol > 0) {
+      // A round that gained (almost) none of the gain the linearisation predicted ends the
+      // window: its next rounds start from the same Jacobian at the same point and find nothing
+      // either (docs/fit_windows.md, "Rounds that gain nothing").
+      if (opt.stall_fraction > 0) {
+        std::vector<double> g;
+        const double gain = w.start_cost - window_objective(x, g, &o);
+        done = gain < opt.stall_fraction * w.step_to_min * w.step_to_min;
+      }
+      continue;
+    }
     done = stopped;
     if (opt.adaptive_windows && stopped) {
       // A round that gains (almost) nothing has found the window's minimum: re-taking the
@@ -590,6 +600,9 @@ FitOptions with_window_cmaes(FitOptions o) {
   // knots' stopping test").
   o.knot_tol_nm_per_kg = 0.005;
   o.window_budget_factor = 3;
+  // ...or once a round gains under 1 % of the gain its linearisation predicted: where the
+  // simulation does not follow the linearised step, later rounds repeat the same point.
+  o.stall_fraction = 0.01;
   // The search's own RK4 step 5 ms (Winter's 70 Hz: 4.8 ms), CMA-ES's population kept (14): its
   // simulations only rank candidates, the reported moments and tracking come from the per-sample
   // intervals at step_s. A 10 ms step with a population of 8 put the Plug-in Gait trial's right

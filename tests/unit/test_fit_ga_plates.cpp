@@ -10,8 +10,9 @@
 //   build/bin/unit_tests --gtest_also_run_disabled_tests --gtest_filter='FitGaPlates.*'
 // (OG_GA_SEEDS=N runs seeds 1..N, default 1, and then checks their spread; OG_GA_ONLY=TEXT only
 // recordings whose name has it, or one of its '|'-separated parts; OG_GA_KNOT_S, OG_GA_WINDOW_S and
-// OG_GA_STEP_S: the windows' knot spacing and length and the search's RK4 step, s, which the API
-// does not expose).
+// OG_GA_STEP_S: the windows' knot spacing and length and the search's RK4 step, s; OG_GA_KNOT_TOL,
+// OG_GA_BUDGET_FACTOR, OG_GA_STALL: the knots' test, its budget cap and the stalled-round fraction;
+// none of which the API exposes).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -157,6 +158,7 @@ void tweak(og::FitOptions& o) {
   if (const char* v = std::getenv("OG_GA_STEP_S")) o.window_step_s = std::atof(v);
   if (const char* v = std::getenv("OG_GA_KNOT_TOL")) o.knot_tol_nm_per_kg = std::atof(v);
   if (const char* v = std::getenv("OG_GA_BUDGET_FACTOR")) o.window_budget_factor = std::atof(v);
+  if (const char* v = std::getenv("OG_GA_STALL")) o.stall_fraction = std::atof(v);
 }
 
 bool wanted(const std::string& what) {
