@@ -178,6 +178,8 @@ int main(int argc, char** argv) {
     if (const char* v = std::getenv("BENCH_FIT_POPULATION")) c.opt.population = std::atoi(v);
     if (const char* v = std::getenv("BENCH_FIT_SIGMA0")) c.opt.cmaes_sigma0 = std::atof(v);
     if (const char* v = std::getenv("BENCH_FIT_ROUNDS")) c.opt.whiten_rounds = std::atoi(v);
+    if (const char* v = std::getenv("BENCH_FIT_WINDOW_STEP_S")) c.opt.window_step_s = std::atof(v);
+    if (const char* v = std::getenv("BENCH_FIT_STALL")) c.opt.stall_fraction = std::atof(v);
   }
 
   nlohmann::json out = nlohmann::json::array();
