@@ -422,8 +422,15 @@ struct Shape {
 
 Shape window_shape(const FitOptions& opt, double dt) {
   Shape sh;
-  sh.every =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(opt.knot_spacing_s / dt)));
+  const double per_knot = opt.knot_spacing_s / dt;  // samples
+  long every = std::lround(per_knot);
+  // The adaptive search rounds its knots no more than 10 % closer than asked: on OpenSim's
+  // subject01 stride (101 samples 12.3 ms apart) the nearest whole samples put 0.03 s knots
+  // 0.025 s apart, which made 49 windows of 35 variables instead of 33 of 21 and twice the
+  // evaluations (docs/fit_windows.md, "Knots rounded to whole samples").
+  if (opt.adaptive_windows)
+    every = std::max(every, static_cast<long>(std::ceil(0.9 * per_knot - 1e-9)));
+  sh.every = std::max<std::size_t>(1, static_cast<std::size_t>(every));
   sh.knots = std::max(1, static_cast<int>(std::lround(opt.window_s / (sh.every * dt))));
   return sh;
 }
@@ -603,11 +610,11 @@ FitOptions with_window_cmaes(FitOptions o) {
   // ...or once a round gains under 1 % of the gain its linearisation predicted: where the
   // simulation does not follow the linearised step, later rounds repeat the same point.
   o.stall_fraction = 0.01;
-  // The search's own RK4 step 5 ms (Winter's 70 Hz: 4.8 ms), CMA-ES's population kept (14): its
-  // simulations only rank candidates, the reported moments and tracking come from the per-sample
-  // intervals at step_s. A 10 ms step with a population of 8 put the Plug-in Gait trial's right
-  // ankle 0.21 N m/kg off and its seeds 1.2 apart; 5 ms keeps both lines (docs/fit_windows.md,
-  // "The 5 ms search step with the knots' test").
+  // The search's own RK4 step at most 5 ms (equal steps per sample interval), CMA-ES's population
+  // kept (14): its simulations only rank candidates, the reported moments and tracking come from
+  // the per-sample intervals at step_s. A 10 ms step with a population of 8 put the Plug-in Gait
+  // trial's right ankle 0.21 N m/kg off and its seeds 1.2 apart; 5 ms keeps both lines
+  // (docs/fit_windows.md, "The 5 ms search step with the knots' test").
   o.window_step_s = 0.005;
   return o;
 }
