@@ -264,6 +264,19 @@ NOTES = {
         "plate channel in every frame exactly 1/20, 1/POINT:SCALE's 0.05); ezc3d reads what ours "
         "reads, so the file's ANALOG:SCALE is the cause, and the plausibility check refuses the "
         "14.8 body weights it gives rather than analyse them",
+    "DonneesMouvement/equincocont11_out.c3d":
+        "the file's EVENT group holds two left toe-offs (LTO) in its one stride, at 0.135 s and "
+        "0.44 s, the second at the very time of the left strike (LHS 0.44 s): a mislabelled "
+        "event, so the events make no complete stride (file_events_incomplete); the kinematics' "
+        "own detection then misses the right strike at 0.025 s, the trial's 6th frame",
+    "OpenSim/Tests/shared/walking2.c3d":
+        "the markers hold positions in frames ~400-1000 of 1249 only, and the hip centres "
+        "(RHJC/LHJC) in fewer; within the frames every landmark has, the right foot strikes once",
+    "data/ViconNexus/walking_1.c3d":
+        "ezc3d takes FORCE_PLATFORM:ORIGIN (-241.3, -819, 0) as written, and its CoP lies 0.78 m "
+        "off the belts; ours reads it negated (plate_origin_sign), which puts the CoP under the "
+        "stance foot's heel and 5th metatarsal markers (docs/c3d_reader.md): a treadmill trial "
+        "(treadmill_walking)",
 }
 
 
