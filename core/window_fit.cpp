@@ -602,10 +602,11 @@ FitOptions with_window_cmaes(FitOptions o) {
   o.knot_spacing_s = 0.03;
   o.window_s = 0.12;
   // A window's rounds end once the linearised step to its minimum would move no knot by more than
-  // 0.005 N m/kg, up to 3x its share of the budget: the 0.1 % gain stopped short on the weakly
-  // seen windows, where 5 seeds then differed by up to 0.6 N m/kg (docs/fit_windows.md, "The
-  // knots' stopping test").
-  o.knot_tol_nm_per_kg = 0.005;
+  // 0.01 N m/kg, up to 3x its share of the budget: the 0.1 % gain stopped short on the weakly
+  // seen windows, where 5 seeds then differed by up to 0.6 N m/kg. 0.01 is a fifth of the seeds'
+  // 0.05: 5 seeds on every recording with plates agree to 0.018 with it, 0.009 with 0.005, which
+  // costs 12 % more evaluations (docs/fit_windows.md, "The knots' stopping test", "at 0.01").
+  o.knot_tol_nm_per_kg = 0.01;
   o.window_budget_factor = 3;
   // ...or once a round gains under 1 % of the gain its linearisation predicted: where the
   // simulation does not follow the linearised step, later rounds repeat the same point.
