@@ -21,9 +21,10 @@ The sizes: 4.4 MB of source, 0.84 MB written.
 Usage: python3 tools/derive_opensim_rajagopal_walk.py OPENSIM_CORE_CHECKOUT [OUT_DIR]
 """
 import os
-import re
 import shutil
 import sys
+
+from opensim_source_cuts import cut_rows, strip_model
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = sys.argv[1]
@@ -33,44 +34,16 @@ EXAMPLE = os.path.join(SRC, "OpenSim", "Examples", "Moco", "example3DWalking")
 TEST = os.path.join(SRC, "OpenSim", "Moco", "Test")
 
 
-def cut_rows(src, name, t0, t1, every):
-    with open(src) as f:
-        lines = f.read().splitlines()
-    end = next(i for i, line in enumerate(lines) if line.strip() == "endheader")
-    header, columns, rows = lines[:end], lines[end + 1], lines[end + 2:]
-    kept = [r for r in rows if r.strip() and t0 - 1e-9 <= float(r.split()[0]) <= t1 + 1e-9]
-    kept = kept[::every]
-    out = []
-    for line in header:
-        if line.startswith("nRows="):
-            line = "nRows=%d" % len(kept)
-        out.append(line)
-    with open(os.path.join(OUT, name), "w") as f:
-        f.write("\n".join(out + ["endheader", columns] + kept) + "\n")
-
-
-def strip_forces():
-    with open(os.path.join(EXAMPLE, "subject_walk_scaled.osim")) as f:
-        text = f.read()
-    stripped, n = re.subn(r"[ \t]*<ForceSet\b.*?</ForceSet>[ \t]*\n", "", text, flags=re.S)
-    if n != 1:
-        sys.exit("expected one ForceSet in subject_walk_scaled.osim, found %d" % n)
-    for tag in ("WrapObjectSet", "attached_geometry"):
-        # The element with its content (<tag> or <tag name="...">); a self-closed <tag /> stays.
-        stripped = re.sub(r"[ \t]*<%s(\s[^>]*[^/>])?>.*?</%s>[ \t]*\n" % (tag, tag), "", stripped,
-                          flags=re.S)
-    with open(os.path.join(OUT, "subject_walk_scaled.osim"), "w") as f:
-        f.write(stripped)
-
-
 def main():
     os.makedirs(OUT, exist_ok=True)
     shutil.copyfile(os.path.join(TEST, "subject_walk_armless_coordinates.mot"),
                     os.path.join(OUT, "subject_walk_armless_coordinates.mot"))
-    cut_rows(os.path.join(EXAMPLE, "coordinates.sto"), "coordinates.sto", 0.45, 1.10, 5)
-    cut_rows(os.path.join(EXAMPLE, "id_walk.sto"), "id_walk.sto", 0.45, 1.10, 5)
-    cut_rows(os.path.join(EXAMPLE, "grf_walk.mot"), "grf_walk.mot", 0.0, 1.6, 2)
-    strip_forces()
+    for name, t0, t1, every in (("coordinates.sto", 0.45, 1.10, 5), ("id_walk.sto", 0.45, 1.10, 5),
+                                ("grf_walk.mot", 0.0, 1.6, 2)):
+        cut_rows(os.path.join(EXAMPLE, name), os.path.join(OUT, name), t0, t1, every)
+    strip_model(os.path.join(EXAMPLE, "subject_walk_scaled.osim"),
+                os.path.join(OUT, "subject_walk_scaled.osim"),
+                ("WrapObjectSet", "attached_geometry"))
 
 
 if __name__ == "__main__":
