@@ -12,7 +12,6 @@
 namespace og::api {
 namespace {
 
-constexpr double kContactN = 20;    // a plate is loaded above this (raw)
 constexpr double kLoadedBw = 0.05;  // a filtered foot force counts from this (grf_plausibility)
 constexpr int kMinGrid = 200, kMaxGrid = 1000;  // filter grid intervals over the stride
 
@@ -31,8 +30,8 @@ struct Contact {
 };
 
 // A loaded run's onset and release where the force leaves and reaches the plate's floor, not where
-// it crosses kContactN: the force rising from zero before that threshold is the foot's too. With
-// the interval cut at 20 N, a stride whose heel strike fell between the rise and the threshold
+// it crosses kPlateLoadedN: the force rising from zero before that threshold is the foot's too.
+// With the interval cut at 20 N, a stride whose heel strike fell between the rise and the threshold
 // read zero at its first sample, where the filtered force was already 97 N (gait-pig), and that
 // filtered force from its second (docs/stride_edges.md). Walked back while the force still falls,
 // and for no longer than kRiseS, so that a plate's drifting zero is not taken for a rise.
@@ -60,7 +59,7 @@ std::vector<Contact> contacts_in(const PlateGrfInput& in, double t0, double t1) 
     bool in_contact = false;
     std::size_t first = 0;
     for (std::size_t i = 0; i <= t.size(); ++i) {
-      const bool loaded = i < t.size() && fy[i] > kContactN;
+      const bool loaded = i < t.size() && fy[i] > kPlateLoadedN;
       if (loaded && !in_contact) {
         in_contact = true;
         first = i;
@@ -383,7 +382,7 @@ MeasuredFoot foot_series(const PlateGrfInput& in, const std::vector<Contact>& mi
   return g;
 }
 
-// A plate loaded (> kContactN) in every frame of a file that spans the stride carries no one
+// A plate loaded (> kPlateLoadedN) in every frame of a file that spans the stride carries no one
 // foot's stance, which ends within every stride: its zero is off, its channels are not in N (a
 // raw amplifier output labelled mV read as N does this), or both feet are on it. Refused for a
 // plate mapped to a foot, naming its least vertical force, rather than put under the nearest foot

@@ -20,6 +20,11 @@
 
 namespace og::api {
 
+// A plate carries a foot where its vertical force exceeds this: a foot's contact begins and ends
+// here, and the readers judge a plate's sign and frame on the samples above it. Drift and
+// cross-talk on an idle plate stay under it.
+constexpr double kPlateLoadedN = 20;
+
 // How the plates are filtered. cutoff_hz > 0: the kinematics' Butterworth gain at that cutoff
 // (the default: the kinematics' own). 0: raw, each channel taken at the kinematics' frames
 // (frame_times_s, the file's clock) and linear between them: the frame's own analog sample, as

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "c3d_plate_zero.hpp"
+#include "plate_sign.hpp"
 #include "text_table.hpp"
 
 namespace og::api {
@@ -14,7 +15,6 @@ namespace {
 
 constexpr std::size_t kMinFrames = 20;
 constexpr double kMaxPositionM = 1e4, kMaxForceN = 1e5;  // positions: the plates' CoP
-constexpr double kLoadedN = 20;  // a plate carries someone above this (as plate_grf counts)
 
 [[noreturn]] void fail(const std::string& field, const std::string& message,
                        const std::string& code = "invalid_c3d") {
@@ -336,10 +336,10 @@ std::string fixed(double v, int digits) {
 }
 std::string newtons(double v) { return fixed(v, 1); }
 
-// An offset removed: one that alone reads as a foot's contact (kLoadedN). Under it the plate is
-// left as read, so that a zeroed plate's reading does not change (the sample sets' zeroed plates
+// An offset removed: one that alone reads as a foot's contact (kPlateLoadedN). Under it the plate
+// is left as read, so that a zeroed plate's reading does not change (the sample sets' zeroed plates
 // read 0-7 N while unloaded: their noise and drift), but from kZeroOffsetKeptN on it is said.
-constexpr double kZeroOffsetN = kLoadedN, kZeroOffsetKeptN = 10;
+constexpr double kZeroOffsetN = kPlateLoadedN, kZeroOffsetKeptN = 10;
 constexpr std::size_t kMinUnloadedFrames = 5;
 
 // A plate that reads a force while no foot is over it has its zero offset left in (the lab's
@@ -401,7 +401,7 @@ void remove_zero_offset(const C3dFile& f, PlateReader& r, const LabAxes& axes,
 }
 
 // The plate's force on the body and its CoP, projected on the sagittal axes, at every analog
-// sample; a plate pulling down throughout its loaded samples is reversed, with a warning.
+// sample; a plate pulling down while loaded is reversed (plate_sign.hpp), with a warning.
 PlateSeries plate_series(const C3dFile& f, PlateReader r, const LabAxes& axes,
                          const std::string& field, std::vector<Warning>& warnings) {
   if (!r.unit_note.empty())
@@ -416,7 +416,6 @@ PlateSeries plate_series(const C3dFile& f, PlateReader r, const LabAxes& axes,
   const Eigen::Vector3d up = axes.up_sign * Eigen::Vector3d::Unit(axes.up);
   const std::size_t samples = f.frames * f.analog_per_frame;
   PlateSeries p{r.name, {}, {}, {}, {}};
-  double vertical_sum = 0;
   for (std::size_t s = 0; s < samples; ++s) {
     const PlateSample ps = plate_sample(f, r, s, moment_to_nm, field);
     if (ps.force.cwiseAbs().maxCoeff() > kMaxForceN)
@@ -430,18 +429,14 @@ PlateSeries plate_series(const C3dFile& f, PlateReader r, const LabAxes& axes,
     const bool far = cop.cwiseAbs().maxCoeff() > kMaxPositionM;
     p.cop_x_m.push_back(far ? r.centre.dot(fwd) : cop.dot(fwd));
     p.cop_y_m.push_back(far ? r.centre.dot(up) : cop.dot(up));
-    if (on_body.norm() > kLoadedN) vertical_sum += p.fy_n.back();
   }
-  if (vertical_sum < 0) {
-    for (auto* v : {&p.fx_n, &p.fy_n})
-      for (double& x : *v) x = -x;
+  if (reverse_if_downward(p))
     warnings.push_back(
         {"plate_force_reversed",
          r.name + "'s channels give a downward force on the body while loaded: taken as the "
                   "ground's force already (the sign reversed); the centre of pressure does not "
                   "depend on it",
          field});
-  }
   return p;
 }
 

@@ -58,7 +58,8 @@ C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field);
 // lie on the plate under a foot's load: moments labelled N·m that put it there only as N·mm are
 // read as N·mm with a warning, a CoP off the plate either way is refused naming the plate. The
 // force on the body is minus the plate's (a plate measures what presses on it), and a plate whose
-// vertical force points down throughout is taken as already reversed (a warning says so). Plates
+// vertical force points down while loaded is taken as already reversed (plate_sign.hpp; a
+// warning says so). Plates
 // are named plate_1, plate_2, ... in FORCE_PLATFORM order; the series is at the analog rate, on
 // the markers' clock. A plate named in `unused` (mapped to no foot) that cannot be read is kept
 // unloaded with a warning; any other plate's fault is an error naming `field` and the parameter,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "plate_sign.hpp"
 #include "text_table.hpp"
 
 namespace og::api {
@@ -72,9 +73,6 @@ void check_magnitude(const text::Table& t, std::size_t c, double limit, const ch
                      " to " + text::num(limit));
 }
 
-// Above this a plate is loaded (the analysis's own threshold).
-constexpr double kLoadedN = 20;
-
 // OpenSim's external loads are in its ground frame, y up: the vertical force, about a body weight
 // in stance, outweighs the others. A lab frame written as it is (z up, or x up) would put the
 // weight in another column and the plates' loads under no foot: refused, naming the axis.
@@ -88,7 +86,7 @@ void check_vertical_is_y(const text::Table& t, const std::string& stem, std::siz
     const double x = t.columns[vx][i], y = t.columns[vy][i], z = vz ? t.columns[*vz][i] : 0;
     const double norm = std::sqrt(x * x + y * y + z * z);
     largest = std::max(largest, norm);
-    if (norm <= kLoadedN) continue;
+    if (norm <= kPlateLoadedN) continue;
     sx += std::abs(x), sy += std::abs(y), sz += std::abs(z);
   }
   if (largest < kFootOnItN || (sy >= sx && sy >= sz)) return;
@@ -104,15 +102,10 @@ void check_vertical_is_y(const text::Table& t, const std::string& stem, std::siz
 }
 
 // A plate whose vertical force points down while loaded gives the force on the plate, not on
-// the body (a plate's own sign, as some exports leave it): the sign is reversed with a warning,
-// as the C3D path does; the point (and Tz/fy) does not depend on it.
+// the body: reversed (plate_sign.hpp) with a warning, as the C3D path does; the point (and
+// Tz/fy) does not depend on it.
 std::optional<Warning> reverse_if_on_the_plate(PlateSeries& p) {
-  double vertical_sum = 0;
-  for (std::size_t i = 0; i < p.fy_n.size(); ++i)
-    if (std::hypot(p.fx_n[i], p.fy_n[i]) > kLoadedN) vertical_sum += p.fy_n[i];
-  if (vertical_sum >= 0) return std::nullopt;
-  for (auto* v : {&p.fx_n, &p.fy_n})
-    for (double& x : *v) x = -x;
+  if (!reverse_if_downward(p)) return std::nullopt;
   return Warning{"plate_force_reversed",
                  "plate '" + p.name + "': " + p.name + "_vy points down while loaded: taken as " +
                      "the force on the plate, its sign reversed (OpenSim's external loads give "
