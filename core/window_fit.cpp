@@ -301,12 +301,19 @@ struct CmaProblem {
 };
 #endif
 
+// Where a CMA-ES search ended: the cost at its best point (as the search evaluated it) and
+// whether it stopped on its tolerances before the budget.
+struct CmaesEnd {
+  double cost = 0;
+  bool stopped = false;
+};
+
 // CMA-ES (pagmo) over one window from x with step sigma0 (the variables' units) and a population
 // of `population` (0: CMA-ES's default): x gets its best point. Candidates are ranked on whole
-// costs (no early stop). True when it stopped on its tolerances before the budget.
-bool cmaes_search(WindowObjective& o, std::vector<double>& x, const std::vector<double>& lo,
-                  const std::vector<double>& hi, double sigma0, double xtol, long budget,
-                  unsigned long seed, unsigned population, double ftol = 0.0) {
+// costs (no early stop).
+CmaesEnd cmaes_search(WindowObjective& o, std::vector<double>& x, const std::vector<double>& lo,
+                      const std::vector<double>& hi, double sigma0, double xtol, long budget,
+                      unsigned long seed, unsigned population, double ftol = 0.0) {
 #ifdef ORTHOGAIT_HAVE_PAGMO
   o.abort_factor = std::numeric_limits<double>::infinity();
   const unsigned n = static_cast<unsigned>(x.size());
@@ -330,7 +337,7 @@ bool cmaes_search(WindowObjective& o, std::vector<double>& x, const std::vector<
                       static_cast<unsigned>(seed));
     pop = algo.evolve(pop);
     x = pop.champion_x();
-    return o.evaluations - before < static_cast<long>(gens) * lambda;
+    return {pop.champion_f()[0], o.evaluations - before < static_cast<long>(gens) * lambda};
   }
   // In chunks of generations, the adaptation carried over (pagmo's memory): stop once a chunk
   // improves the best cost by less than ftol (rad^2 and (rad/s)^2, as the cost).
@@ -344,12 +351,12 @@ bool cmaes_search(WindowObjective& o, std::vector<double>& x, const std::vector<
     const double now = pop.champion_f()[0];
     if (g >= (kMinChunks - 1) * kChunk && best - now < ftol) {
       x = pop.champion_x();
-      return true;
+      return {now, true};
     }
     best = now;
   }
   x = pop.champion_x();
-  return false;
+  return {pop.champion_f()[0], false};
 #else
   (void)o, (void)x, (void)lo, (void)hi, (void)sigma0, (void)xtol, (void)budget, (void)seed,
       (void)population, (void)ftol;
@@ -388,29 +395,22 @@ bool whitened_cmaes(WindowObjective& o, std::vector<double>& x, const std::vecto
     if (left <= 0) break;
     const long share = knot_tol > 0 ? std::min(left, budget / rounds) : left / (rounds - r);
     const double dist = opt.adaptive_windows ? w.step_to_min : std::sqrt(w.start_cost);
-    const bool stopped =
+    const CmaesEnd end =
         cmaes_search(o, z, zlo, zhi, opt.cmaes_sigma0 * dist / std::sqrt(double(x.size())), 1e-6,
                      share, seed + 7919UL * r, population_of(opt), ftol);
     o.whitening = nullptr;
     w.to_x(z, x);
+    const double gain = w.start_cost - end.cost;  // end.cost: the cost at x
     if (knot_tol > 0) {
       // A round that gained (almost) none of the gain the linearisation predicted ends the
       // window: its next rounds start from the same Jacobian at the same point and find nothing
       // either (docs/fit_windows.md, "Rounds that gain nothing").
-      if (opt.stall_fraction > 0) {
-        std::vector<double> g;
-        const double gain = w.start_cost - window_objective(x, g, &o);
-        done = gain < opt.stall_fraction * w.step_to_min * w.step_to_min;
-      }
+      if (opt.stall_fraction > 0) done = gain < opt.stall_fraction * w.step_to_min * w.step_to_min;
       continue;
     }
-    done = stopped;
-    if (opt.adaptive_windows && stopped) {
-      // A round that gains (almost) nothing has found the window's minimum: re-taking the
-      // Jacobian there would not move the search.
-      std::vector<double> g;
-      done = w.start_cost - window_objective(x, g, &o) <= kRoundTol * w.start_cost;
-    }
+    // A stopped round that gains (almost) nothing has found the window's minimum: re-taking the
+    // Jacobian there would not move the search.
+    done = end.stopped && (!opt.adaptive_windows || gain <= kRoundTol * w.start_cost);
   }
   return done;
 }
@@ -556,7 +556,8 @@ class RunSearch {
         : opt_.whiten_windows
             ? whitened_cmaes(o, x, lo, hi, opt_, budget_, wseed)
             : cmaes_search(o, x, lo, hi, opt_.cmaes_sigma0 * 0.3 * opt_.global_bound_rad_s2, 1e-3,
-                           budget_, wseed, population_of(opt_));
+                           budget_, wseed, population_of(opt_))
+                  .stopped;
     out_.converged = out_.converged && done;
     finish_window(o, w, x, n_, found_, out_);
     // Progress by windows searched (the per-sample stage after it reports the last tenth).
