@@ -329,7 +329,10 @@ CmaesEnd cmaes_search(WindowObjective& o, std::vector<double>& x, const std::vec
     cube_hi[c] = std::min(hi[c], x[c] + kReach * sigma0);
   pagmo::problem prob{CmaProblem{&o, cube_lo, cube_hi}};
   pagmo::population pop{prob, 0u, static_cast<unsigned>(seed)};
-  for (unsigned l = 0; l < lambda; ++l) pop.push_back(x);
+  // CMA-ES's first population: lambda copies of x, evaluated once.
+  std::vector<double> g;
+  const pagmo::vector_double fx{window_objective(x, g, &o)};
+  for (unsigned l = 0; l < lambda; ++l) pop.push_back(x, fx);
   const long before = o.evaluations;
   const unsigned gens = static_cast<unsigned>(std::max<long>(1, budget / lambda - 1));
   if (ftol <= 0) {
