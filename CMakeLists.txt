@@ -106,7 +106,7 @@ add_library(og_api_objects OBJECT
   validation/force_plate_sets.cpp validation/recordings.cpp validation/support_validation.cpp
   validation/table_derivation.cpp validation/corpus_report.cpp validation/k_interval_validation.cpp
   api/batch_summary.cpp api/request_json.cpp api/request_fields.cpp api/response_json.cpp
-  api/model_request.cpp api/corpus_json.cpp)
+  api/model_request.cpp api/corpus_json.cpp api/measurements_json.cpp)
 target_link_libraries(og_api_objects PUBLIC og_core nlohmann_json::nlohmann_json pugixml::pugixml)
 
 add_executable(write_validated_tables tools/write_validated_tables.cpp

@@ -177,10 +177,13 @@ struct KinematicsInput {
   // .mot: the OpenSim model family whose signs were used (gait2392, rajagopal), what decided it
   // (given, header, coordinate_set, knee_sign, default) and the evidence in words.
   std::string convention_used, convention_decided_by, convention_evidence;
-  std::string lab_axes;  // C3D: the lab axes the sagittal plane was taken from, in words
+  std::string lab_axes;  // C3D, a clinical .trc: the lab axes the sagittal plane was taken from
   // A marker file (.trc) walked towards -X: its frame was turned 180 deg about up (X -> -X), and a
   // force-plate file recorded with it is turned the same way (api/request_json).
   bool turned_about_up = false;
+  // A .trc whose markers put up or forward on other axes than its convention's (up +Y, forward
+  // +-X): read on the axes found (lab_axes), which a force-plate file's Y-up frame is not.
+  bool markers_off_opensim_frame = false;
   std::vector<Warning> warnings;  // suspicious but readable, found while reading the input
   // A C3D trial: its marker set, joint centres, the lab's own results and events, where it has
   // them.

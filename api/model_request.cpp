@@ -7,6 +7,7 @@
 #include "formats/osim_model.hpp"
 #include "formats/osim_pose.hpp"
 #include "formats/osim_segments.hpp"
+#include "formats/trc_landmarks.hpp"
 #include "formats/trc_text.hpp"
 #include "request_fields.hpp"
 
@@ -31,7 +32,8 @@ LabModel parse_lab_model(const json& j, KinematicsInput* pose) {
   return lab;
 }
 
-SagittalCentres parse_static_trial(const json& j, const std::optional<KinematicsInput>& walking) {
+SagittalCentres parse_static_trial(const json& j, const std::optional<KinematicsInput>& walking,
+                                   const SubjectMeasurements& measurements) {
   only_keys(object_at(j, "static"), "static", {"format", "text", "data_base64"});
   const std::string format = required_text(j, "format", "static");
   if (!walking || walking->landmark_markers.empty())
@@ -43,13 +45,16 @@ SagittalCentres parse_static_trial(const json& j, const std::optional<Kinematics
   const std::string field = format == "trc" ? "static.text" : "static.data_base64";
   try {  // the readers name the kinematics' fields: said here as the static trial's
     if (format == "trc") {
-      const MarkerTrajectories m = parse_trc(required_text(j, "text", "static"));
-      return static_trial_centres(walking->turned_about_up ? turned_about_up(m) : m,
-                                  walking->landmark_markers, field);
+      MarkerTrajectories m = parse_trc(required_text(j, "text", "static"));
+      if (walking->turned_about_up) m = turned_about_up(m);
+      if (const auto c = clinical_trc_landmarks(m, measurements, field))
+        return static_trial_centres(marker_keys(m.names), c->sagittal.landmarks,
+                                    &c->sagittal.marker_set, walking->landmark_markers, field);
+      return static_trial_centres(m, walking->landmark_markers, field);
     }
     const C3dFile file =
         read_c3d(decode_base64(required_text(j, "data_base64", "static"), field), field);
-    const C3dMarkers m = markers_from_c3d(file, field);
+    const C3dMarkers m = markers_from_c3d(file, field, measurements);
     const std::vector<std::string> labels = marker_keys(file.point_labels);  // as matched
     return static_trial_centres(labels, m.landmarks, &m.marker_set, walking->landmark_markers,
                                 field);

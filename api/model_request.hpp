@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/types.hpp"
+#include "formats/clinical_landmarks.hpp"
 
 namespace og::api {
 
@@ -14,8 +15,10 @@ namespace og::api {
 // or nullptr.
 LabModel parse_lab_model(const nlohmann::json& j, KinematicsInput* pose = nullptr);
 
-// walking: the request's kinematics (a marker trial: its landmarks name the markers to match).
+// walking: the request's kinematics (a marker trial: its landmarks name the markers to match);
+// measurements: the request's subject.measurements_m, for a clinical set's joint centres.
 SagittalCentres parse_static_trial(const nlohmann::json& j,
-                                   const std::optional<KinematicsInput>& walking);
+                                   const std::optional<KinematicsInput>& walking,
+                                   const SubjectMeasurements& measurements = {});
 
 }  // namespace og::api

@@ -17,6 +17,7 @@
 #include "formats/base64.hpp"
 #include "formats/c3d_input.hpp"
 #include "formats/registry.hpp"
+#include "measurements_json.hpp"
 #include "model_request.hpp"
 #include "request_fields.hpp"
 
@@ -50,7 +51,8 @@ double subject_value(const json& j, const char* key, double lo, double hi,
 
 SubjectInput parse_subject(const json& j, KinematicsInput* k) {
   object_at(j, "subject");
-  only_keys(j, "subject", {"height_m", "mass_kg", "segment_lengths_m", "age_years"});
+  only_keys(j, "subject",
+            {"height_m", "mass_kg", "segment_lengths_m", "age_years", "measurements_m"});
   SubjectInput s;
   s.height_m = subject_value(j, "height_m", kHeightBoundsM.lo, kHeightBoundsM.hi,
                              k ? k->file_height_m : std::nullopt, k);
@@ -308,9 +310,11 @@ std::string kinematics_bytes(const json& j, const FileFormat& f, const RequestFi
 
 // The options a format's reader takes: stride_time_s (a percent_gait_cycle column) and the
 // OpenSim model family.
-KinematicsReadOptions read_options(const json& j, const FileFormat& f, const std::string& field) {
+KinematicsReadOptions read_options(const json& j, const FileFormat& f, const std::string& field,
+                                   const SubjectMeasurements& measurements) {
   KinematicsReadOptions o;
   o.field = field;
+  o.measurements = measurements;
   if (j.contains("stride_time_s") && f.takes_stride_time)
     o.stride_time_s = number(j["stride_time_s"], "kinematics.stride_time_s", 0.3, 5.0);
   else if (j.contains("stride_time_s"))
@@ -327,19 +331,21 @@ KinematicsReadOptions read_options(const json& j, const FileFormat& f, const std
 
 // A file of the registry's (formats/registry): text in "kinematics.text", or a binary one.
 KinematicsInput parse_kinematics_file(const json& j, const FileFormat& f, const RequestFiles& files,
-                                      std::optional<C3dTrial>& c3d) {
+                                      std::optional<C3dTrial>& c3d,
+                                      const SubjectMeasurements& measurements) {
   const bool binary = f.content == FileContent::kBinary;
   const std::string field = binary ? "kinematics.data_base64" : "kinematics.text";
   no_array_keys(j, f.name, field);
   const std::string content = binary ? kinematics_bytes(j, f, files) : kinematics_text(j, f.name);
-  KinematicsFile file = read_kinematics(f, content, read_options(j, f, field));
+  KinematicsFile file = read_kinematics(f, content, read_options(j, f, field, measurements));
   if (!file.kinematics.recording) check_one_stride(file.kinematics, field);
   c3d = std::move(file.c3d);
   return std::move(file.kinematics);
 }
 
 KinematicsInput parse_kinematics(const json& j, const RequestFiles& files,
-                                 std::optional<C3dTrial>& c3d) {
+                                 std::optional<C3dTrial>& c3d,
+                                 const SubjectMeasurements& measurements) {
   const std::string path = "kinematics";
   object_at(j, path);
   only_keys(j, path,
@@ -357,7 +363,7 @@ KinematicsInput parse_kinematics(const json& j, const RequestFiles& files,
   if (format == "segment_angles" || format == "joint_angles") {
     k = parse_kinematics_arrays(j, format);
   } else if (file_format && file_format->holds_kinematics()) {
-    k = parse_kinematics_file(j, *file_format, files, c3d);
+    k = parse_kinematics_file(j, *file_format, files, c3d, measurements);
   } else {
     fail("kinematics.format",
          "'kinematics.format' must be segment_angles, joint_angles, " +
@@ -720,7 +726,11 @@ AnalysisRequest parse_request(const json& body, const RequestFiles& files) {
   AnalysisRequest r;
   std::optional<C3dTrial> c3d;  // a C3D kinematics file, whose plates grf.format c3d takes
   if (body.contains("subject")) object_at(body["subject"], "subject");
-  if (body.contains("kinematics")) r.kinematics = parse_kinematics(body["kinematics"], files, c3d);
+  // What a marker trial's joint centres take: the reader needs them.
+  const SubjectMeasurements measurements =
+      parse_measurements(body.contains("subject") ? body["subject"] : json::object());
+  if (body.contains("kinematics"))
+    r.kinematics = parse_kinematics(body["kinematics"], files, c3d, measurements);
   const bool file_subject =
       r.kinematics && r.kinematics->file_mass_kg && r.kinematics->file_height_m;
   if (!body.contains("subject") && !file_subject)
@@ -735,6 +745,14 @@ AnalysisRequest parse_request(const json& body, const RequestFiles& files) {
         fail("grf.format",
              "a force-plate file needs the kinematics recorded with it ('kinematics'): the plates' "
              "centres of pressure are in the lab frame and their times on the lab's clock");
+      if (r.kinematics->markers_off_opensim_frame)
+        fail("grf.format",
+             "the .trc's markers are not in OpenSim's frame (up +Y): its hip lies above its heels "
+             "and its toes ahead of them along " +
+                 r.kinematics->lab_axes +
+                 ", while a force-plate file's plates are read with up +Y and forward +X: write "
+                 "both files in one Y-up frame (OpenSim's), or send the trial as a C3D with its "
+                 "plates");
       if (r.kinematics->turned_about_up) turn_about_up(*r.grf_plates);
     } else {
       only_keys(g, "grf", {"right", "left"});
@@ -748,7 +766,8 @@ AnalysisRequest parse_request(const json& body, const RequestFiles& files) {
   if (body.contains("model"))
     r.lab_model =
         parse_lab_model(body["model"], r.kinematics && model_lengths ? &*r.kinematics : nullptr);
-  if (body.contains("static")) r.static_trial = parse_static_trial(body["static"], r.kinematics);
+  if (body.contains("static"))
+    r.static_trial = parse_static_trial(body["static"], r.kinematics, measurements);
   // A lab's scaled model gives the HAT's centre of mass: the calibration, which stands in for an
   // unknown one, is then off unless asked for (docs/subject_model.md has what it cost).
   const bool calibration_asked = body.contains("options") && body["options"].is_object() &&

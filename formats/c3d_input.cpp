@@ -21,8 +21,6 @@ constexpr double kMaxPositionM = 1e4, kMaxForceN = 1e5;  // positions: the plate
   throw RequestError(code, field, "C3D file: " + message, ErrorKind::kUnprocessable);
 }
 
-const char* kAxisNames[] = {"X", "Y", "Z"};
-
 const C3dParameter& plate_parameter(const C3dFile& f, const std::string& name,
                                     const std::string& field) {
   const C3dParameter* p = f.parameter("FORCE_PLATFORM:" + name);
@@ -461,11 +459,6 @@ double metres_per_unit(const std::string& units, const std::string& field) {
   if (units == "m" || units == "mete" || units == "meter" || units == "meters" || units == "metre")
     return 1.0;
   fail(field, "POINT:UNITS is '" + units + "'; mm, cm or m are read");
-}
-
-std::string LabAxes::text() const {
-  return std::string("forward ") + (forward_sign < 0 ? "-" : "+") + kAxisNames[forward] + ", up " +
-         (up_sign < 0 ? "-" : "+") + kAxisNames[up];
 }
 
 PlateGrfInput plates_from_c3d(const C3dFile& f, const LabAxes& axes, const std::string& field,

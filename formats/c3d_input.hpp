@@ -15,27 +15,17 @@
 #include "c3d_file.hpp"
 #include "c3d_plate_zero.hpp"
 #include "marker_kinematics.hpp"
+#include "marker_landmarks.hpp"
 #include "trc_text.hpp"
 
 namespace og::api {
 
-struct LabAxes {
-  int forward = 0, up = 2;  // lab axis index: 0 X, 1 Y, 2 Z
-  double forward_sign = 1, up_sign = 1;
-  std::string text() const;  // "forward +X, up +Z"
-};
-
 // POINT:UNITS (mm, cm or m) in m; another unit is an error on `field`.
 double metres_per_unit(const std::string& units, const std::string& field);
 
-struct C3dMarkers {
-  std::vector<double> time_s;
-  std::array<SideLandmarks, 2> landmarks;  // [right, left], (forward, up) in m
-  LabAxes axes;
+// warnings: the reader's (C3dFile::warnings), gaps filled, frames left out.
+struct C3dMarkers : SagittalLandmarks {
   std::vector<std::string> ignored_labels;  // the file's other points
-  MarkerSetReport marker_set;
-  JointCentreTracks joint_centres;
-  std::vector<Warning> warnings;  // the reader's (C3dFile::warnings), gaps filled, frames left out
   // PROCESSING's body mass and height, where the lab entered them.
   std::optional<double> mass_kg, height_m;
 };
@@ -46,8 +36,10 @@ struct C3dMarkers {
 // kMaxFilledGapFrames frames are filled (gap_fill.hpp) with a warning naming marker, frames and
 // length; frames at the start or end where a landmark is missing are left out (a warning says
 // which); a longer gap inside is an error naming the marker and the frame. Time:
-// (first frame - 1 + i) / POINT:RATE.
-C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field);
+// (first frame - 1 + i) / POINT:RATE. given: the subject's measurements the request gives, used
+// before PROCESSING's.
+C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field,
+                            const SubjectMeasurements& given = {});
 
 // FORCE_PLATFORM: types 1 (Fx, Fy, Fz, CoPx, CoPy, Tz), 2 (Fx, Fy, Fz, Mx, My, Mz in the plate's
 // axes), 3 (Kistler's eight channels, ORIGIN the sensors' offsets) and 4 (type 2 through its

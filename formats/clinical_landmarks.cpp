@@ -19,9 +19,13 @@ const Names kAsis{{"RASI", "R.ASIS", "R_IAS", "R_ASIS", "RASIS"},
                   {"LASI", "L.ASIS", "L_IAS", "L_ASIS", "LASIS"}};
 const Names kPsis{{"RPSI", "R.PSIS", "R_IPS", "R_PSIS", "RPSIS"},
                   {"LPSI", "L.PSIS", "L_IPS", "L_PSIS", "LPSIS"}};
-const std::vector<std::string> kSacrum = {"SACR", "VSAC", "SACRUM", "sacrum"};
-const Names kThighWand{{"RTHI", "R.Ant.Fem."}, {"LTHI", "L.Ant.Fem."}};
-const Names kShankWand{{"RTIB", "RSHA", "R.Ant.Tib."}, {"LTIB", "LSHA", "L.Ant.Tib."}};
+// V.Sacral: OpenSim's gait2392 and Motion Analysis' Helen Hayes; S2: Rajagopal's walk.
+const std::vector<std::string> kSacrum = {"SACR", "VSAC", "SACRUM", "V.Sacral", "S2"};
+// R.Thigh/R.Shank: Motion Analysis' Helen Hayes wands; r bar 1/2: BTS' Davis protocol.
+const Names kThighWand{{"RTHI", "R.Ant.Fem.", "R.Thigh", "r bar 1"},
+                       {"LTHI", "L.Ant.Fem.", "L.Thigh", "l bar 1"}};
+const Names kShankWand{{"RTIB", "RSHA", "R.Ant.Tib.", "R.Shank", "r bar 2"},
+                       {"LTIB", "LSHA", "L.Ant.Tib.", "L.Shank", "l bar 2"}};
 // The centres the lab's software writes: pyCGM2's, then Nexus Plug-in Gait's segment points
 // (femur proximal = hip, femur origin = knee, tibia origin = ankle).
 const Names kHipCentre{{"RHJC", "RFEP"}, {"LHJC", "LFEP"}};
@@ -107,7 +111,9 @@ class Builder {
 std::optional<double> Builder::marker_radius() {
   if (m_.marker_diameter) return *m_.marker_diameter / 2;
   if (!radius_noted_)
-    out_.notes.push_back("marker diameter 14 mm (Plug-in Gait's default; PROCESSING gives none)");
+    out_.notes.push_back(
+        "marker diameter 14 mm (Plug-in Gait's default; neither the file's PROCESSING nor "
+        "subject.measurements_m.marker_diameter gives one)");
   radius_noted_ = true;
   return kDefaultMarkerDiameterM / 2;
 }
@@ -150,7 +156,8 @@ void Builder::hip(Side s) {
          davis ? "Davis et al. 1991 (Plug-in Gait): leg length, ASIS-trochanter distance, "
                  "inter-ASIS distance, marker radius"
                : "Harrington et al. 2007: pelvis width (ASIS to ASIS) and depth (mid-ASIS to "
-                 "mid-PSIS or sacrum); no leg length in PROCESSING",
+                 "mid-PSIS or sacrum); no leg length given (the file's PROCESSING or "
+                 "subject.measurements_m.leg_length)",
          pelvis_.names());
 }
 
@@ -180,7 +187,7 @@ void Builder::knee_or_ankle(Side s, Landmark l) {
   origin(s, l, "computed",
          std::string("Plug-in Gait's chord function: ") + (knee ? "hip centre" : "knee centre") +
              ", " + wand.name + ", " + lateral.name + ", " + (knee ? "knee" : "ankle") +
-             " width from PROCESSING and marker radius",
+             " width (PROCESSING or subject.measurements_m) and marker radius",
          {wand.name, lateral.name});
 }
 
@@ -213,7 +220,9 @@ ClinicalLandmarks Builder::build() {
   const bool pig = points_("RTHI") || points_("LTHI") || points_("RFEP") || points_("RHJC");
   const bool coda = points_("R.ASIS") || points_("L.ASIS");
   const bool cast = points_("R_IAS") || points_("R_FTC");
+  const bool bts = points_("r bar 1") || points_("r knee 1");
   out_.recognised = pig    ? "Plug-in Gait / Helen Hayes / CGM (lower body)"
+                    : bts  ? "BTS Davis protocol (SMART)"
                     : coda ? "Codamotion gait wands"
                     : cast ? "Qualisys CAST"
                            : "pelvis and leg markers (Helen Hayes names)";
@@ -235,6 +244,20 @@ bool is_clinical_set(const PointLookup& points) {
   const Pelvis p = find_pelvis(points);
   return p.complete() || first_of(points, kHipCentre.right).path ||
          first_of(points, kHipCentre.left).path;
+}
+
+SubjectMeasurements given_or(const SubjectMeasurements& given, const SubjectMeasurements& file) {
+  SubjectMeasurements m;
+  for (int k = 0; k < 2; ++k) {
+    m.leg_length[k] = given.leg_length[k] ? given.leg_length[k] : file.leg_length[k];
+    m.knee_width[k] = given.knee_width[k] ? given.knee_width[k] : file.knee_width[k];
+    m.ankle_width[k] = given.ankle_width[k] ? given.ankle_width[k] : file.ankle_width[k];
+    m.asis_trochanter[k] =
+        given.asis_trochanter[k] ? given.asis_trochanter[k] : file.asis_trochanter[k];
+  }
+  m.inter_asis = given.inter_asis ? given.inter_asis : file.inter_asis;
+  m.marker_diameter = given.marker_diameter ? given.marker_diameter : file.marker_diameter;
+  return m;
 }
 
 ClinicalLandmarks clinical_landmarks(const PointLookup& points, const SubjectMeasurements& m,

@@ -7,6 +7,8 @@
 //    SACR/VSAC, RTHI, RKNE, RTIB/RSHA, RANK, RHEE, RTOE; the centres Nexus' Plug-in Gait writes
 //    (RFEP hip, RFEO knee, RTIO ankle) or pyCGM2's (RHJC, RKJC, RAJC);
 //  - Codamotion gait wands (R.ASIS, R.PSIS, R.Knee, R.Ankle, R.Heel, R.Toe);
+//  - BTS' Davis protocol (SMART: r asis, sacrum, r bar 1 / r bar 2 wands, r knee 1, r mall,
+//    r heel, r met);
 //  - Qualisys / CAST (R_IAS, R_IPS, R_FTC, R_FLE, R_FAL, R_FCC, R_FM5) and C-Motion's names
 //    (RGRT, RLFC, RLMA, RCAL).
 // The trunk: a shoulder or C7 marker where the file has one; without, upright on average and
@@ -28,11 +30,15 @@ using Path3 = std::vector<Eigen::Vector3d>;  // one position per frame, m; NaN w
 // A marker's path by its bare name (gaps already filled), nullptr where the file has none.
 using PointLookup = std::function<const Path3*(const std::string& name)>;
 
-// The subject's measurements the lab entered (C3D PROCESSING), m; nullopt where not given.
+// The subject's measurements the lab entered (C3D PROCESSING, or the request's
+// subject.measurements_m), m; nullopt where not given. [right, left].
 struct SubjectMeasurements {
   std::array<std::optional<double>, 2> leg_length, knee_width, ankle_width, asis_trochanter;
   std::optional<double> inter_asis, marker_diameter;
 };
+
+// Each of `given`'s measurements where it has one, else `file`'s.
+SubjectMeasurements given_or(const SubjectMeasurements& given, const SubjectMeasurements& file);
 
 struct ClinicalLandmarks {
   std::string recognised;                                 // the set the names belong to, in words

@@ -122,6 +122,11 @@ LegCentres leg_centres(const Landmarks& p, const std::vector<std::string>& foref
   return leg;
 }
 
+// What a clinical set's hip centre is computed or read from, where no trochanter marker is.
+constexpr const char* kHipCentreFrom =
+    "; or, for the hip's centre, a clinical set's pelvis markers: RASI and LASI with RPSI and LPSI "
+    "or SACR (R.ASIS, R_IAS, ...), or the lab's hip centres RHJC/LHJC (RFEP/LFEP)";
+
 // The required landmarks missing from one side's paths (null where absent), as a message lists
 // them.
 // A missing heel is not missing: the foot's line then runs from the ankle (foot_rear).
@@ -132,7 +137,8 @@ std::string missing_landmarks(const Landmarks& p, Side side) {
     if (landmark == Landmark::kHeel && p[static_cast<int>(Landmark::kAnkle)]) continue;
     if (!p[l] && !landmark_optional(landmark, side))
       missing += std::string(missing.empty() ? "" : "; ") + landmark_name(landmark) + " (" +
-                 accepted(landmark, side) + ")";
+                 accepted(landmark, side) + (landmark == Landmark::kHip ? kHipCentreFrom : "") +
+                 ")";
   }
   return missing;
 }
@@ -337,10 +343,21 @@ std::string landmark_points(const std::array<SideLandmarks, 2>& landmarks,
 
 }  // namespace
 
+Warning walking_towards_minus_x(double travel_m, const std::string& field) {
+  return {"walking_towards_minus_x",
+          "the file: the right hip travels " + text::num(std::round(travel_m * 1000) / 1000) +
+              " m towards -X: the lab frame was turned 180 deg about up (X -> -X), so that the "
+              "walk is along +X, and a force-plate file recorded with it is turned the same way "
+              "(its centres of pressure and fore-aft forces)",
+          field};
+}
+
 MarkerTrajectories turned_about_up(const MarkerTrajectories& m) {
   MarkerTrajectories turned = m;
   for (auto& [name, path] : turned.xy_m)
     for (Vec2& p : path) p.x() = -p.x();
+  for (auto& [name, path] : turned.z_m)  // a turn, not a mirror: Z -> -Z too
+    for (double& z : path) z = -z;
   return turned;
 }
 
@@ -354,14 +371,7 @@ MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_
     if (hip_travel_m(x) <= -kMinHipTravelM) {
       MarkerKinematics out = kinematics_from_markers(turned_about_up(m), both_sides, field);
       out.kinematics.turned_about_up = true;
-      out.kinematics.warnings.push_back(
-          {"walking_towards_minus_x",
-           "the file: the right hip travels " +
-               text::num(std::round(-hip_travel_m(x) * 1000) / 1000) +
-               " m towards -X: the lab frame was turned 180 deg about up (X -> -X), so that the "
-               "walk is along +X, and a force-plate file recorded with it is turned the same way "
-               "(its centres of pressure and fore-aft forces)",
-           field});
+      out.kinematics.warnings.push_back(walking_towards_minus_x(-hip_travel_m(x), field));
       return out;
     }
   }

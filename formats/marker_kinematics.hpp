@@ -32,6 +32,8 @@ MarkerKinematics kinematics_from_landmarks(const std::vector<double>& time_s,
 // The trajectories in a lab frame turned 180 deg about up (X -> -X): a .trc walked towards -X
 // is read so (KinematicsInput::turned_about_up), and its static trial with it.
 MarkerTrajectories turned_about_up(const MarkerTrajectories& m);
+// The warning that says so: the right hip travelled travel_m (> 0) towards -X.
+Warning walking_towards_minus_x(double travel_m, const std::string& field);
 
 // both_sides: a request needs both legs (a RequestError naming the missing markers otherwise);
 // false reads what one side gives (e.g. Winter's right-side film). field: the request field that

@@ -9,6 +9,7 @@
 #include "grf_text.hpp"
 #include "kinematics_text.hpp"
 #include "marker_kinematics.hpp"
+#include "trc_landmarks.hpp"
 #include "trc_text.hpp"
 
 namespace og::api {
@@ -26,31 +27,42 @@ KinematicsFile read_mot(std::string_view text, const KinematicsReadOptions& o) {
   return {parse_kinematics_mot(text, o.convention), std::nullopt};
 }
 
-KinematicsFile read_trc(std::string_view text, const KinematicsReadOptions&) {
-  return {kinematics_from_markers(parse_trc(text)).kinematics, std::nullopt};
+// A clinical marker set through the C3D's landmarks (trc_landmarks.hpp), else the trochanter
+// sets on the .trc's own frame.
+KinematicsFile read_trc(std::string_view text, const KinematicsReadOptions& o) {
+  const MarkerTrajectories m = parse_trc(text);
+  std::optional<TrcLandmarks> clinical = clinical_trc_landmarks(m, o.measurements, o.field);
+  if (!clinical) return {kinematics_from_markers(m, true, o.field).kinematics, std::nullopt};
+  SagittalLandmarks& s = clinical->sagittal;
+  const bool opensim = opensim_frame(s.axes), turned = opensim && s.axes.forward_sign < 0;
+  if (turned && !s.landmarks[0][static_cast<int>(Landmark::kHip)].empty()) {
+    const auto& hip = s.landmarks[0][static_cast<int>(Landmark::kHip)];
+    s.warnings.push_back(walking_towards_minus_x(hip.back().x() - hip.front().x(), o.field));
+  }
+  KinematicsFile out{kinematics_of(std::move(s), o.field), std::nullopt};
+  out.kinematics.turned_about_up = turned;
+  out.kinematics.markers_off_opensim_frame = !opensim;
+  out.kinematics.ignored_columns = std::move(clinical->ignored_markers);
+  return out;
 }
 
 // A C3D trial's markers; the file is kept for its force plates (grf.format c3d).
 KinematicsFile read_c3d_trial(std::string_view bytes, const KinematicsReadOptions& o) {
   C3dFile file = read_c3d(bytes, o.field);
-  C3dMarkers m = markers_from_c3d(file, o.field);
+  C3dMarkers m = markers_from_c3d(file, o.field, o.measurements);
   // Both legs are needed: where one lacks a landmark, the refusal names the file's cause.
   refuse_unmatched_landmarks(file, landmarks_found(m.landmarks), kC3dMinFrames, o.field);
-  KinematicsFile out{
-      kinematics_from_landmarks(m.time_s, m.landmarks, true, o.field, &m.marker_set).kinematics,
-      std::nullopt};
+  const LabAxes axes = m.axes;
+  const FeetSpans feet = feet_spans(m.time_s, m.landmarks);
+  KinematicsFile out{kinematics_of(std::move(m), o.field), std::nullopt};
   KinematicsInput& k = out.kinematics;
   k.ignored_columns = std::move(m.ignored_labels);
-  k.lab_axes = m.axes.text();
-  k.warnings.insert(k.warnings.end(), m.warnings.begin(), m.warnings.end());
-  // A clinical trial's marker set, joint centres, the lab's results and events, and subject.
-  k.marker_set = std::move(m.marker_set);
-  k.joint_centres = std::move(m.joint_centres);
-  k.lab = lab_results_from_c3d(file, m.axes);
+  // A clinical trial's lab results and events, and subject.
+  k.lab = lab_results_from_c3d(file, axes);
   k.file_events = usable_file_events(events_from_c3d(file), k.time_s, k.warnings, o.field);
   k.file_mass_kg = m.mass_kg;
   k.file_height_m = m.height_m;
-  out.c3d = C3dTrial{std::move(file), m.axes, feet_spans(m.time_s, m.landmarks)};
+  out.c3d = C3dTrial{std::move(file), axes, feet};
   return out;
 }
 

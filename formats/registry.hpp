@@ -24,6 +24,7 @@ struct KinematicsReadOptions {
   std::string field;                            // the request field that held the file
   std::optional<double> stride_time_s;          // with FileFormat::takes_stride_time
   std::optional<OpenSimConvention> convention;  // with FileFormat::takes_convention
+  SubjectMeasurements measurements;  // the request's subject.measurements_m (marker trials)
 };
 
 // A C3D trial, kept while the request is read: its force plates are grf.format c3d's.

@@ -42,6 +42,23 @@ double read_units(const std::vector<text::Line>& lines) {
   fail(text::at_line(lines[1].number), "no 'Units' in the header (mm, cm or m)", "missing_column");
 }
 
+// One marker's X, Y and Z cells of a row, in m, onto its paths.
+void read_position(const std::vector<std::string>& cells, int line, const std::string& name,
+                   std::size_t c, double scale, MarkerTrajectories& m) {
+  if (c + 1 >= cells.size() || cells[c].empty() || cells[c + 1].empty())
+    fail(text::at_cell(line, c, name),
+         "marker '" + name + "' has no position (a gap): fill gaps first");
+  const double x = text::cell_number(kField, cells[c], text::at_cell(line, c, name));
+  const double y = text::cell_number(kField, cells[c + 1], text::at_cell(line, c + 1, name));
+  const bool has_z = c + 2 < cells.size() && !cells[c + 2].empty();
+  const double z =
+      has_z ? text::cell_number(kField, cells[c + 2], text::at_cell(line, c + 2, name)) : 0.0;
+  if (std::abs(x * scale) > 1e4 || std::abs(y * scale) > 1e4 || std::abs(z * scale) > 1e4)
+    fail(text::at_cell(line, c, name), "a position beyond 10 km: check Units");
+  m.xy_m[name].emplace_back(x * scale, y * scale);
+  m.z_m[name].push_back(has_z ? z * scale : std::nan(""));
+}
+
 }  // namespace
 
 MarkerTrajectories parse_trc(std::string_view content) {
@@ -65,10 +82,11 @@ MarkerTrajectories parse_trc(std::string_view content) {
       if (n == names[c]) fail(text::at_cell(lines[3].number, c, names[c]), "marker appears twice");
     markers.emplace_back(names[c], c);
   }
+  MarkerTrajectories m;
+  for (const auto& [name, _] : markers) m.names.push_back(name);
   if (markers.empty()) fail(text::at_line(lines[3].number), "no markers", "missing_column");
   const std::size_t width = markers.back().second + 3;
 
-  MarkerTrajectories m;
   for (std::size_t i = 5; i < lines.size(); ++i) {
     if (text::trim(lines[i].text).empty()) continue;
     const auto cells = split_tabs(lines[i].text);
@@ -78,16 +96,7 @@ MarkerTrajectories parse_trc(std::string_view content) {
     if (!m.time_s.empty() && !(t > m.time_s.back()))
       fail(text::at_cell(line, 1, "Time"), "time must be strictly increasing");
     m.time_s.push_back(t);
-    for (const auto& [name, c] : markers) {
-      if (c + 1 >= cells.size() || cells[c].empty() || cells[c + 1].empty())
-        fail(text::at_cell(line, c, name),
-             "marker '" + name + "' has no position (a gap): fill gaps first");
-      const double x = text::cell_number(kField, cells[c], text::at_cell(line, c, name));
-      const double y = text::cell_number(kField, cells[c + 1], text::at_cell(line, c + 1, name));
-      if (std::abs(x * scale) > 1e4 || std::abs(y * scale) > 1e4)
-        fail(text::at_cell(line, c, name), "a position beyond 10 km: check Units");
-      m.xy_m[name].emplace_back(x * scale, y * scale);
-    }
+    for (const auto& [name, c] : markers) read_position(cells, line, name, c, scale, m);
     if (cells.size() > width && !cells[width].empty())
       fail(text::at_line(line), std::to_string(cells.size()) + " cells, more than the " +
                                     std::to_string(width) + " the markers take");

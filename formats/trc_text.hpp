@@ -14,13 +14,17 @@ namespace og::api {
 struct MarkerTrajectories {
   std::vector<double> time_s;
   std::map<std::string, std::vector<Vec2>> xy_m;  // per marker: (X forward, Y up) in m
+  // per marker: Z (across the plane in OpenSim's frame) in m; NaN where the cell is empty
+  std::map<std::string, std::vector<double>> z_m;
+  std::vector<std::string> names;  // the markers in the file's order
 };
 
 // Line 1 "PathFileType ...", line 2 the names and line 3 the values of DataRate, ..., Units
 // (mm, cm or m), ...; line 4 "Frame#", "Time" and the marker names (each over its X, Y, Z
 // columns), line 5 the X1 Y1 Z1 ... labels; then one row per frame (tab separated). X is taken
-// as the walking direction and Y as up (OpenSim's ground frame); Z, across the plane, is unused.
-// A marker with an empty cell (a gap) is an error naming it: fill gaps before sending.
+// as the walking direction and Y as up (OpenSim's ground frame); Z, across the plane, is kept for
+// the clinical marker sets' joint centres (trc_landmarks.hpp). A marker with an empty X or Y cell
+// (a gap) is an error naming it: fill gaps before sending.
 MarkerTrajectories parse_trc(std::string_view text);
 
 }  // namespace og::api

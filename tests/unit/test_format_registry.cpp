@@ -131,7 +131,7 @@ TEST(FormatRegistry, Visual3dExportReadsAsTheCsvSample) {
   const FileFormat* v3d = og::api::format_for_extension("txt");
   ASSERT_NE(v3d, nullptr);
   EXPECT_STREQ(v3d->name, "visual3d");
-  const og::api::KinematicsReadOptions at_text{"kinematics.text", std::nullopt, std::nullopt};
+  const og::api::KinematicsReadOptions at_text{"kinematics.text", std::nullopt, std::nullopt, {}};
   const auto a =
       og::api::read_kinematics(*v3d, og::test::sample("winter_gait_visual3d.txt"), at_text);
   const auto b = og::api::read_kinematics(*og::api::find_format("csv"),
@@ -176,14 +176,14 @@ TEST(FormatRegistry, Visual3dNormalisedStrideAndItsErrors) {
   for (int i = 1; i <= 21; ++i) text += std::to_string(i) + "\t1\t2\t3\t4\t5\t6\t7\n";
   const FileFormat& v3d = *og::api::find_format("visual3d");
   const auto one_stride =
-      og::api::read_kinematics(v3d, text, {"kinematics.text", 1.2, std::nullopt});
+      og::api::read_kinematics(v3d, text, {"kinematics.text", 1.2, std::nullopt, {}});
   EXPECT_FALSE(one_stride.kinematics.recording);
   ASSERT_EQ(one_stride.kinematics.time_s.size(), 21u);
   EXPECT_DOUBLE_EQ(one_stride.kinematics.time_s.front(), 0.0);
   EXPECT_DOUBLE_EQ(one_stride.kinematics.time_s.back(), 1.2);
   EXPECT_EQ(one_stride.kinematics.angles_deg.at("knee_r"), std::vector<double>(21, 3.0));
   try {
-    og::api::read_kinematics(v3d, text, {"kinematics.text", std::nullopt, std::nullopt});
+    og::api::read_kinematics(v3d, text, {"kinematics.text", std::nullopt, std::nullopt, {}});
     ADD_FAILURE() << "a normalised stride without its duration";
   } catch (const og::api::RequestError& e) {
     EXPECT_EQ(e.field, "kinematics.stride_time_s");
@@ -191,7 +191,7 @@ TEST(FormatRegistry, Visual3dNormalisedStrideAndItsErrors) {
   std::string no_left_knee = text;
   no_left_knee.replace(no_left_knee.find("LKneeAngles"), 11, "LKneeForce");
   try {
-    og::api::read_kinematics(v3d, no_left_knee, {"kinematics.text", 1.2, std::nullopt});
+    og::api::read_kinematics(v3d, no_left_knee, {"kinematics.text", 1.2, std::nullopt, {}});
     ADD_FAILURE() << "a file without the left knee's angle";
   } catch (const og::api::RequestError& e) {
     EXPECT_EQ(e.field, "kinematics.text");

@@ -1,0 +1,100 @@
+#include "trc_landmarks.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "text_table.hpp"
+
+namespace og::api {
+namespace {
+
+// The .trc's markers by marker_keys (as a C3D's points are matched: case, separators and a
+// subject prefix aside), each 3-D path made once, when first asked for.
+class TrcPoints {
+ public:
+  explicit TrcPoints(const MarkerTrajectories& m) : m_(m) {
+    const std::vector<std::string> keys = marker_keys(m.names);
+    for (std::size_t i = 0; i < keys.size(); ++i) index_[keys[i]].push_back(m.names[i]);
+  }
+
+  const Path3* get(const std::string& name) {
+    const auto at = index_.find(marker_key(name));
+    if (at == index_.end()) return nullptr;
+    if (at->second.size() > 1)
+      throw RequestError("ambiguous_marker", "kinematics.text",
+                         "the file: the marker name '" + at->first + "' matches two markers, '" +
+                             at->second[0] + "' and '" + at->second[1] +
+                             "': rename or remove one (names match whatever their case)",
+                         ErrorKind::kUnprocessable);
+    const std::string& label = at->second[0];
+    auto [path, fresh] = read_.try_emplace(label);
+    if (fresh) {
+      const auto& xy = m_.xy_m.at(label);
+      const auto z = m_.z_m.find(label);
+      for (std::size_t i = 0; i < xy.size(); ++i)
+        path->second.emplace_back(xy[i].x(), xy[i].y(),
+                                  z != m_.z_m.end() ? z->second[i] : std::nan(""));
+    }
+    return &path->second;
+  }
+  PointLookup lookup() {
+    return [this](const std::string& n) { return get(n); };
+  }
+  std::vector<std::string> unread() const {
+    std::vector<std::string> out;
+    for (const std::string& n : m_.names)
+      if (!read_.count(n)) out.push_back(n);
+    return out;
+  }
+
+ private:
+  const MarkerTrajectories& m_;
+  std::map<std::string, std::vector<std::string>> index_;  // key -> the file's names
+  std::map<std::string, Path3> read_;                      // the file's name -> its path
+};
+
+// Every landmark the kinematics need placed at every frame; else an error naming it.
+void require_placed(const Landmarks3& p, const MarkerSetReport& report,
+                    const std::vector<double>& time_s, const std::string& field) {
+  for (int k = 0; k < 2; ++k)
+    for (int l = 0; l < kLandmarkCount; ++l)
+      for (std::size_t i = 0; i < p[k][l].size(); ++i) {
+        if (p[k][l][i].allFinite()) continue;
+        const std::string key =
+            std::string(landmark_name(static_cast<Landmark>(l))) + (k == 0 ? "_r" : "_l");
+        std::string from;
+        for (const LandmarkSource& s : report.landmarks)
+          if (s.landmark == key)
+            for (const std::string& n : s.points) from += (from.empty() ? "" : ", ") + n;
+        throw RequestError("invalid_value", field,
+                           "the file: the " + key + " (from " + from +
+                               ") cannot be placed at the row of time " + text::num(time_s[i]) +
+                               " s: a marker's Z cell is empty, or its markers lie in line",
+                           ErrorKind::kUnprocessable);
+      }
+}
+
+}  // namespace
+
+bool opensim_frame(const LabAxes& axes) {
+  return axes.up == 1 && axes.up_sign > 0 && axes.forward == 0;
+}
+
+std::optional<TrcLandmarks> clinical_trc_landmarks(const MarkerTrajectories& m,
+                                                   const SubjectMeasurements& given,
+                                                   const std::string& field) {
+  TrcPoints points(m);
+  const PointLookup lookup = points.lookup();
+  if (!is_clinical_set(lookup)) return std::nullopt;
+  const std::size_t n = m.time_s.size();
+  TrialLandmarks3 p = landmarks_3d(lookup, given, n);
+  require_placed(p.paths, p.report, m.time_s, field);
+  TrcLandmarks out;
+  out.sagittal.marker_set = p.report;
+  out.sagittal.axes = find_axes(p.paths, 0, n, field, "the .trc file");
+  project_landmarks(p, m.time_s, 0, n, out.sagittal);
+  out.ignored_markers = points.unread();
+  return out;
+}
+
+}  // namespace og::api

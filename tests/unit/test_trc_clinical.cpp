@@ -1,0 +1,293 @@
+// A .trc with a clinical marker set (Plug-in Gait) read through the same landmarks as a C3D's:
+// the shipped Plug-in Gait trial's points written out as a .trc (every value as the C3D holds it,
+// 17 significant digits) give the C3D's joint centres and moments, with the lab's centres and
+// with centres computed from the markers and the subject's measurements; and a .trc with
+// neither trochanters nor pelvis markers is refused naming what is missing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "formats/c3d_file.hpp"
+#include "request_helpers.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+const char* kTrial = "btk_pig_motion3_ff.c3d";
+
+// The trial's points named in `names` (file label -> .trc name) as a .trc in mm, over the frames
+// at which all of them are recorded (the C3D's own values, no gap filled).
+std::string trc_of(const og::api::C3dFile& f,
+                   const std::vector<std::pair<std::string, std::string>>& names) {
+  std::vector<std::size_t> index;
+  for (const auto& [label, _] : names) {
+    std::size_t at = 0;
+    while (at < f.point_labels.size() && f.point_labels[at] != label) ++at;
+    EXPECT_LT(at, f.point_labels.size()) << label;
+    index.push_back(at);
+  }
+  const std::size_t n = f.point_labels.size();
+  std::vector<std::size_t> frames;
+  for (std::size_t i = 0; i < f.frames; ++i) {
+    bool all = true;
+    for (std::size_t p : index)
+      for (double v : f.points[i * n + p]) all = all && std::isfinite(v);
+    if (all) frames.push_back(i);
+  }
+  std::string out = "PathFileType\t4\t(X/Y/Z)\ttrial.trc\n";
+  out +=
+      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\t"
+      "OrigNumFrames\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%g\t%g\t%zu\t%zu\t%s\t%g\t%ld\t%zu\n", f.point_rate_hz,
+                f.point_rate_hz, frames.size(), names.size(), f.point_units.c_str(),
+                f.point_rate_hz, f.first_frame, f.frames);
+  out += line;
+  out += "Frame#\tTime";
+  for (const auto& [_, name] : names) out += "\t" + name + "\t\t";
+  out += "\n\t";
+  for (std::size_t k = 1; k <= names.size(); ++k)
+    out += "\tX" + std::to_string(k) + "\tY" + std::to_string(k) + "\tZ" + std::to_string(k);
+  out += "\n\n";
+  for (std::size_t i : frames) {
+    std::snprintf(line, sizeof line, "%zu\t%.17g", f.first_frame + i,
+                  (f.first_frame - 1 + static_cast<double>(i)) / f.point_rate_hz);
+    out += line;
+    for (std::size_t p : index)
+      for (double v : f.points[i * n + p]) {
+        std::snprintf(line, sizeof line, "\t%.17g", v);
+        out += line;
+      }
+    out += "\n";
+  }
+  return out;
+}
+
+// The Plug-in Gait lower body's surface markers.
+std::vector<std::pair<std::string, std::string>> surface_markers() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const char* s : {"R", "L"})
+    for (const char* m : {"ASI", "PSI", "THI", "KNE", "TIB", "ANK", "HEE", "TOE"})
+      out.emplace_back(std::string(s) + m, std::string(s) + m);
+  return out;
+}
+
+// The C3D's bytes with its Plug-in Gait centres' labels (RFEP, RFEO, RTIO, ...) renamed, so that
+// its centres are computed from the markers as the .trc's are.
+std::string without_lab_centres(std::string bytes) {
+  for (const char* label : {"RFEP", "RFEO", "RTIO", "LFEP", "LFEO", "LTIO"}) {
+    const std::string padded = std::string(label) + "  ";
+    const std::size_t at = bytes.find(padded);
+    EXPECT_NE(at, std::string::npos) << label;
+    EXPECT_EQ(bytes.find(padded, at + 1), std::string::npos) << label;  // the label, only once
+    bytes[at + 3] = 'X';
+  }
+  return bytes;
+}
+
+double processing_m(const og::api::C3dFile& f, const char* name) {
+  return f.parameter(std::string("PROCESSING:") + name)->numbers[0] * 1e-3;
+}
+
+// PROCESSING's measurements as the request gives them.
+json measurements_of(const og::api::C3dFile& f) {
+  return {{"leg_length",
+           {{"right", processing_m(f, "RLEGLENGTH")}, {"left", processing_m(f, "LLEGLENGTH")}}},
+          {"knee_width",
+           {{"right", processing_m(f, "RKNEEWIDTH")}, {"left", processing_m(f, "LKNEEWIDTH")}}},
+          {"ankle_width",
+           {{"right", processing_m(f, "RANKLEWIDTH")}, {"left", processing_m(f, "LANKLEWIDTH")}}},
+          {"asis_trochanter",
+           {{"right", processing_m(f, "RASISTROCANTERDISTANCE")},
+            {"left", processing_m(f, "LASISTROCANTERDISTANCE")}}},
+          {"inter_asis", processing_m(f, "INTERASISDISTANCE")}};
+  // This trial's PROCESSING gives no MARKERDIAMETER: both take Plug-in Gait's 14 mm, said so.
+}
+
+json c3d_request(const std::string& bytes) {
+  return {{"kinematics", {{"format", "c3d"}, {"data_base64", og::test::base64(bytes)}}},
+          {"options", {{"fit", {{"method", "none"}}}}}};
+}
+
+json trc_request(const std::string& text, const og::api::C3dFile& f) {
+  return {{"subject",
+           {{"height_m", processing_m(f, "HEIGHT")},
+            {"mass_kg", f.parameter("PROCESSING:BODYMASS")->numbers[0]},
+            {"measurements_m", measurements_of(f)}}},
+          {"kinematics", {{"format", "trc"}, {"text", text}}},
+          {"options", {{"fit", {{"method", "none"}}}}}};
+}
+
+// The events a result analysed, in the recording's clock, as the request gives them.
+json events_of(const og::api::AnalysisResult& r) {
+  const double t0 = r.stride.start_s;
+  return {{"heel_strike_r_s", t0},
+          {"toe_off_l_s", t0 + r.events.toe_off_l_s},
+          {"heel_strike_l_s", t0 + r.events.heel_strike_l_s},
+          {"toe_off_r_s", t0 + r.events.toe_off_r_s},
+          {"stride_time_s", r.events.stride_time_s}};
+}
+
+struct Difference {
+  double centre_m = 0, moment_nm = 0, largest_moment_nm = 0;
+};
+
+// The two requests' joint centres (as read) and moments (as analysed on the same events).
+Difference compared(json c3d, json trc) {
+  const auto kc = og::api::parse_request(c3d).kinematics;
+  const auto kt = og::api::parse_request(trc).kinematics;
+  Difference d;
+  EXPECT_TRUE(kc->joint_centres && kt->joint_centres);
+  EXPECT_EQ(kc->time_s.size(), kt->time_s.size());
+  EXPECT_EQ(kc->lab_axes, kt->lab_axes);
+  for (int k = 0; k < 2; ++k) {
+    const auto &a = kc->joint_centres->legs[k], &b = kt->joint_centres->legs[k];
+    for (auto m :
+         {&og::api::JointCentreTracks::Leg::hip_m, &og::api::JointCentreTracks::Leg::knee_m,
+          &og::api::JointCentreTracks::Leg::ankle_m}) {
+      EXPECT_EQ((a.*m).size(), (b.*m).size());
+      for (std::size_t i = 0; i < (a.*m).size() && i < (b.*m).size(); ++i)
+        for (int c = 0; c < 3; ++c)
+          d.centre_m = std::max(d.centre_m, std::abs((a.*m)[i][c] - (b.*m)[i][c]));
+    }
+  }
+  const auto a = og::test::analysed(c3d);
+  trc["kinematics"]["events"] = c3d["kinematics"]["events"] = events_of(a);
+  const auto ra = og::test::analysed(c3d), rb = og::test::analysed(trc);
+  for (std::size_t j = 0; j < ra.moments_nm.size(); ++j) {
+    EXPECT_EQ(ra.moments_nm[j].size(), rb.moments_nm[j].size());
+    for (std::size_t i = 0; i < ra.moments_nm[j].size() && i < rb.moments_nm[j].size(); ++i) {
+      d.moment_nm = std::max(d.moment_nm, std::abs(ra.moments_nm[j][i] - rb.moments_nm[j][i]));
+      d.largest_moment_nm = std::max(d.largest_moment_nm, std::abs(ra.moments_nm[j][i]));
+    }
+  }
+  EXPECT_TRUE(ra.marker_set && rb.marker_set);
+  EXPECT_EQ(ra.marker_set->recognised, rb.marker_set->recognised);
+  EXPECT_EQ(ra.marker_set->notes, rb.marker_set->notes);
+  EXPECT_EQ(ra.marker_set->landmarks.size(), rb.marker_set->landmarks.size());
+  for (std::size_t l = 0;
+       l < ra.marker_set->landmarks.size() && l < rb.marker_set->landmarks.size(); ++l) {
+    EXPECT_EQ(ra.marker_set->landmarks[l].landmark, rb.marker_set->landmarks[l].landmark);
+    EXPECT_EQ(ra.marker_set->landmarks[l].source, rb.marker_set->landmarks[l].source);
+  }
+  return d;
+}
+
+int sources(const og::api::AnalysisResult& r, const char* source) {
+  int n = 0;
+  for (const auto& l : r.marker_set->landmarks) n += l.source == source;
+  return n;
+}
+
+// The surface markers alone: the .trc's hips from Davis et al. and its knees and ankles from the
+// chord function, with the request's measurements, land where the C3D's (its own centres renamed
+// away, PROCESSING's measurements) do.
+TEST(TrcClinical, APlugInGaitTrcGivesTheC3dsComputedCentresAndMoments) {
+  const std::string bytes = og::test::real_c3d(kTrial);
+  ASSERT_FALSE(bytes.empty());
+  const auto f = og::api::read_c3d(bytes, "x");
+  const std::string trc = trc_of(f, surface_markers());
+  const json c3d = c3d_request(without_lab_centres(bytes)), t = trc_request(trc, f);
+  const auto r = og::test::analysed(t);
+  ASSERT_TRUE(r.marker_set);
+  EXPECT_NE(r.marker_set->recognised.find("Plug-in Gait"), std::string::npos);
+  EXPECT_EQ(sources(r, "computed"), 7);  // hips, knees, ankles and the trunk
+  for (const auto& l : r.marker_set->landmarks)
+    if (l.landmark == "hip_r") {
+      EXPECT_NE(l.method.find("Davis"), std::string::npos);
+    }
+  ASSERT_EQ(r.marker_set->notes.size(), 1u);
+  EXPECT_NE(r.marker_set->notes[0].find("marker diameter 14 mm"), std::string::npos);
+  const Difference d = compared(c3d, t);
+  std::printf(
+      ".trc vs C3D, centres computed: centres %.2g m, moments %.2g N m apart (largest %.0f)\n",
+      d.centre_m, d.moment_nm, d.largest_moment_nm);
+  EXPECT_LT(d.centre_m, 1e-6);
+  EXPECT_LT(d.moment_nm, 1e-6);
+  EXPECT_GT(d.largest_moment_nm, 20.0);
+}
+
+// The lab's own centres in the .trc (pyCGM2's names RHJC/RKJC/RAJC for Nexus' RFEP/RFEO/RTIO) are
+// read from it, as the C3D's are.
+TEST(TrcClinical, TheLabsOwnCentresInATrcAreReadAsTheC3dsAre) {
+  const std::string bytes = og::test::real_c3d(kTrial);
+  ASSERT_FALSE(bytes.empty());
+  const auto f = og::api::read_c3d(bytes, "x");
+  auto names = surface_markers();
+  for (const char* s : {"R", "L"})
+    for (const auto& [nexus, cgm] : {std::pair{"FEP", "HJC"}, {"FEO", "KJC"}, {"TIO", "AJC"}})
+      names.emplace_back(std::string(s) + nexus, std::string(s) + cgm);
+  json t = trc_request(trc_of(f, names), f);
+  t["subject"].erase("measurements_m");  // centres from the file need none
+  const auto r = og::test::analysed(t);
+  ASSERT_TRUE(r.marker_set);
+  EXPECT_EQ(sources(r, "file"), 6);
+  for (const auto& l : r.marker_set->landmarks)
+    if (l.landmark == "knee_l") {
+      EXPECT_EQ(l.points, std::vector<std::string>{"LKJC"});
+    }
+  const Difference d = compared(c3d_request(bytes), t);
+  std::printf(".trc vs C3D, the lab's centres: centres %.2g m, moments %.2g N m apart\n",
+              d.centre_m, d.moment_nm);
+  EXPECT_LT(d.centre_m, 1e-6);
+  EXPECT_LT(d.moment_nm, 1e-6);
+}
+
+// Without measurements the .trc's hips are Harrington's and its knees and ankles the lateral
+// markers, each said as such; the lab's Z-up frame is found as a C3D's.
+TEST(TrcClinical, WithoutMeasurementsTheRegressionAndTheMarkersStandInSaidAsSuch) {
+  const std::string bytes = og::test::real_c3d(kTrial);
+  ASSERT_FALSE(bytes.empty());
+  const auto f = og::api::read_c3d(bytes, "x");
+  json t = trc_request(trc_of(f, surface_markers()), f);
+  t["subject"].erase("measurements_m");
+  const auto k = og::api::parse_request(t).kinematics;
+  ASSERT_TRUE(k->marker_set);
+  for (const auto& l : k->marker_set->landmarks) {
+    if (l.landmark == "hip_r") {
+      EXPECT_EQ(l.source, "computed");
+      EXPECT_NE(l.method.find("Harrington"), std::string::npos);
+      EXPECT_NE(l.method.find("subject.measurements_m.leg_length"), std::string::npos);
+    }
+    if (l.landmark == "knee_r") {
+      EXPECT_EQ(l.source, "marker");
+    }
+  }
+  EXPECT_TRUE(k->marker_set->notes.empty());    // neither regression takes the marker's diameter
+  EXPECT_EQ(k->lab_axes, "forward +Y, up +Z");  // the lab's frame, found as a C3D's
+}
+
+TEST(TrcClinical, MeasurementsAreCheckedFieldByField) {
+  const std::string bytes = og::test::real_c3d(kTrial);
+  ASSERT_FALSE(bytes.empty());
+  const auto f = og::api::read_c3d(bytes, "x");
+  json t = trc_request(trc_of(f, surface_markers()), f);
+  t["subject"]["measurements_m"]["knee_width"]["left"] = 1.2;
+  EXPECT_EQ(og::test::error_of(t).field, "subject.measurements_m.knee_width.left");
+  t["subject"]["measurements_m"]["knee_width"] = {{"middle", 0.1}};
+  EXPECT_EQ(og::test::error_of(t).code, "unknown_field");
+  t["subject"]["measurements_m"] = {{"leg_lenght", 0.9}};
+  EXPECT_EQ(og::test::error_of(t).field, "subject.measurements_m.leg_lenght");
+}
+
+// Neither trochanters nor ASIS/PSIS: the refusal names the hip's missing markers, both kinds.
+TEST(TrcClinical, ASetWithNeitherTrochantersNorPelvisMarkersIsRefusedNamingThem) {
+  const std::string bytes = og::test::real_c3d(kTrial);
+  ASSERT_FALSE(bytes.empty());
+  const auto f = og::api::read_c3d(bytes, "x");
+  std::vector<std::pair<std::string, std::string>> legs;
+  for (const auto& m : surface_markers())
+    if (m.first.find("SI") == std::string::npos) legs.push_back(m);
+  const auto e = og::test::error_of(trc_request(trc_of(f, legs), f));
+  std::printf("refused: %s\n", e.what());
+  EXPECT_EQ(e.field, "kinematics.text");
+  const std::string message = e.what();
+  EXPECT_NE(message.find("RGT"), std::string::npos);   // a trochanter
+  EXPECT_NE(message.find("RASI"), std::string::npos);  // and the pelvis markers
+  EXPECT_NE(message.find("RPSI"), std::string::npos);
+}
+
+}  // namespace
