@@ -110,9 +110,9 @@ def main():
                     f.write(show(repo, grf)[1])
                 cmd += ["--grf", g]
                 with_ += ", `" + os.path.basename(grf) + "`"
-            out = subprocess.run(cmd, capture_output=True, text=True).stdout
-            try:
-                text = describe(json.loads(out))
+            run = subprocess.run(cmd, capture_output=True, text=True)
+            try:  # a refusal's JSON comes on stderr
+                text = describe(json.loads(run.stdout if run.returncode == 0 else run.stderr))
             except (json.JSONDecodeError, KeyError) as e:
                 text = f"no JSON answer ({e})"
             rows.append(f"| `{path}` ({repo}@{commit}) | {licence} | {with_} | "
