@@ -12,7 +12,9 @@ usage: tools/stride_edge_rates.py BUILD_DIR [--sets DIR ...] [--json OUT.json] [
 The sets default to /work/c3dsets/{BTKData,ezc3d-testFiles,c3dio}. Every file is sent as it is
 (subject from its PROCESSING group), else with a nominal subject (1.70 m, 70 kg), as
 tools/clinical_c3d_table.py does; a file the analysis refuses is left out of the table (its row is in
-docs/c3d_files.md). Two files at a time.
+docs/c3d_files.md). Two files at a time. Its output is docs/stride_edges.md's table:
+    python3 tools/stride_edge_rates.py build | python3 tools/replace_between_markers.py \
+        docs/stride_edges.md stride_edge_rates
 """
 import base64
 import json
