@@ -6,13 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <sstream>
 
 #include "api/response_json.hpp"
 #include "formats/grf_text.hpp"
 #include "formats/text_table.hpp"
+#include "recording_request.hpp"
 #include "request_helpers.hpp"
 
 namespace {
@@ -66,11 +66,7 @@ TEST(GrfText, ThePlatesTorqueAboutZMovesItsPointByTzOverFy) {
 }
 
 std::string data_file(const char* name) {
-  std::ifstream f(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "opensim_subject01" /
-                  name);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
+  return og::test::source_file(std::string("data/opensim_subject01/") + name);
 }
 
 using Row = std::function<void(const std::vector<std::string>& names, std::vector<double>& v)>;

@@ -8,12 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include "api/response_json.hpp"
+#include "recording_request.hpp"
 #include "request_helpers.hpp"
 
 namespace {
@@ -21,11 +20,7 @@ namespace {
 using nlohmann::json;
 
 std::string data_file(const char* name) {
-  std::ifstream f(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "opensim_rajagopal_walk" /
-                  name);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
+  return og::test::source_file(std::string("data/opensim_rajagopal_walk/") + name);
 }
 
 // The scaled model's segment masses (OpenSim's ID uses them); the height is not in the source:

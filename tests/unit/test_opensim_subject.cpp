@@ -8,8 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
@@ -19,18 +17,15 @@
 #include "formats/osim_model.hpp"
 #include "formats/osim_pose.hpp"
 #include "formats/osim_segments.hpp"
+#include "recording_request.hpp"
 #include "request_helpers.hpp"
 
 namespace {
 
 using nlohmann::json;
-namespace fs = std::filesystem;
 
 std::string data_file(const char* name) {
-  std::ifstream f(fs::path(ORTHOGAIT_SOURCE_DIR) / "data" / "opensim_subject01" / name);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
+  return og::test::source_file(std::string("data/opensim_subject01/") + name);
 }
 
 constexpr double kMassKg = 72.6, kHeightM = 1.8034;  // subject01_Setup_Scale.xml
