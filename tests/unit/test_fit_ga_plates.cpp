@@ -12,7 +12,7 @@
 // recordings whose name has it, or one of its '|'-separated parts; OG_GA_KNOT_S, OG_GA_WINDOW_S and
 // OG_GA_STEP_S: the windows' knot spacing and length and the search's RK4 step, s; OG_GA_KNOT_TOL,
 // OG_GA_BUDGET_FACTOR, OG_GA_STALL: the knots' test, its budget cap and the stalled-round fraction;
-// none of which the API exposes).
+// OG_GA_POPULATION: CMA-ES's population; none of which the API exposes).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -159,6 +159,7 @@ void tweak(og::FitOptions& o) {
   if (const char* v = std::getenv("OG_GA_KNOT_TOL")) o.knot_tol_nm_per_kg = std::atof(v);
   if (const char* v = std::getenv("OG_GA_BUDGET_FACTOR")) o.window_budget_factor = std::atof(v);
   if (const char* v = std::getenv("OG_GA_STALL")) o.stall_fraction = std::atof(v);
+  if (const char* v = std::getenv("OG_GA_POPULATION")) o.cmaes_population = std::atoi(v);
 }
 
 bool wanted(const std::string& what) {
