@@ -42,37 +42,6 @@ SubjectMeasurements measurements(const C3dFile& f) {
   return m;
 }
 
-bool known(const Eigen::Vector3d& v) { return v.allFinite(); }
-
-bool required(Side side, int l, const Landmarks3& p) {
-  const auto landmark = static_cast<Landmark>(l);
-  return !p[static_cast<int>(side)][l].empty() && !landmark_optional(landmark, side);
-}
-
-bool frame_complete(const Landmarks3& p, std::size_t i) {
-  for (Side side : {Side::kRight, Side::kLeft})
-    for (int l = 0; l < kLandmarkCount; ++l)
-      if (required(side, l, p) && !known(p[static_cast<int>(side)][l][i])) return false;
-  return true;
-}
-
-// The longest run of consecutive frames at which every landmark is known: a long gap on a
-// landmark outside that run costs the frames on its far side, not the whole trial.
-std::pair<std::size_t, std::size_t> kept_span(const Landmarks3& p, std::size_t frames) {
-  std::size_t best_a = 0, best_b = 0;
-  for (std::size_t a = 0; a < frames;) {
-    if (!frame_complete(p, a)) {
-      ++a;
-      continue;
-    }
-    std::size_t b = a;
-    while (b < frames && frame_complete(p, b)) ++b;
-    if (b - a > best_b - best_a) best_a = a, best_b = b;
-    a = b;
-  }
-  return {best_a, best_b};
-}
-
 // The unfilled gap that leaves a landmark unknown at frame i, as a message names it; empty when
 // the frame's landmark could not be placed for another reason.
 std::string gap_at(const C3dFile& f, C3dPoints& points, const MarkerSetReport& report,

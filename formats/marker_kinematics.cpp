@@ -341,6 +341,17 @@ std::string landmark_points(const std::array<SideLandmarks, 2>& landmarks,
   return clinical ? report->recognised + " landmarks" : std::string(kLandmarkCentres);
 }
 
+// A gap on a marker a landmark uses (the table's first name the file has): the error naming its
+// cell; gaps on the file's other markers are no matter.
+void require_no_gaps(const MarkerTrajectories& m, const std::string& field) {
+  for (Side side : {Side::kRight, Side::kLeft})
+    for (int l = 0; l < kLandmarkCount; ++l)
+      if (const std::string* name = found_name(m, static_cast<Landmark>(l), side))
+        if (const auto gap = m.gap_at.find(*name); gap != m.gap_at.end())
+          text::fail(field, gap->second,
+                     "marker '" + *name + "' has no position (a gap): fill gaps first");
+}
+
 }  // namespace
 
 Warning walking_towards_minus_x(double travel_m, const std::string& field) {
@@ -363,6 +374,7 @@ MarkerTrajectories turned_about_up(const MarkerTrajectories& m) {
 
 MarkerKinematics kinematics_from_markers(const MarkerTrajectories& m, bool both_sides,
                                          const std::string& field) {
+  require_no_gaps(m, field);
   // A .trc's frame has X forward by convention, but labs walk both ways: a walk towards -X is
   // turned 180 deg about up (X -> -X; Z, across the plane, is unused), not refused.
   if (const auto* hip = find(m, Landmark::kHip, Side::kRight)) {
@@ -428,6 +440,7 @@ SagittalCentres static_trial_centres(const std::vector<std::string>& static_mark
 SagittalCentres static_trial_centres(const MarkerTrajectories& m,
                                      const std::vector<std::string>& walking_markers,
                                      const std::string& field) {
+  require_no_gaps(m, field);
   std::array<SideLandmarks, 2> landmarks;
   MarkerSetReport report;
   for (Side side : {Side::kRight, Side::kLeft})

@@ -85,7 +85,34 @@ void record_centres(const Landmarks3& p3, std::size_t a, std::size_t b, Sagittal
   out.joint_centres.time_s = out.time_s;
 }
 
+bool required(Side side, int l, const Landmarks3& p) {
+  const auto landmark = static_cast<Landmark>(l);
+  return !p[static_cast<int>(side)][l].empty() && !landmark_optional(landmark, side);
+}
+
 }  // namespace
+
+bool frame_complete(const Landmarks3& p, std::size_t i) {
+  for (Side side : {Side::kRight, Side::kLeft})
+    for (int l = 0; l < kLandmarkCount; ++l)
+      if (required(side, l, p) && !p[static_cast<int>(side)][l][i].allFinite()) return false;
+  return true;
+}
+
+std::pair<std::size_t, std::size_t> kept_span(const Landmarks3& p, std::size_t frames) {
+  std::size_t best_a = 0, best_b = 0;
+  for (std::size_t a = 0; a < frames;) {
+    if (!frame_complete(p, a)) {
+      ++a;
+      continue;
+    }
+    std::size_t b = a;
+    while (b < frames && frame_complete(p, b)) ++b;
+    if (b - a > best_b - best_a) best_a = a, best_b = b;
+    a = b;
+  }
+  return {best_a, best_b};
+}
 
 std::string LabAxes::text() const {
   return std::string("forward ") + (forward_sign < 0 ? "-" : "+") + kAxisNames[forward] + ", up " +

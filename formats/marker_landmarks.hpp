@@ -35,6 +35,12 @@ struct TrialLandmarks3 {
 TrialLandmarks3 landmarks_3d(const PointLookup& points, const SubjectMeasurements& m,
                              std::size_t frames);
 
+// Whether every landmark a leg needs (landmark_optional aside) is known at frame i, and the
+// longest run [a, b) of consecutive frames at which that holds: a long gap on a landmark outside
+// that run costs the frames on its far side, not the whole trial.
+bool frame_complete(const Landmarks3& p, std::size_t i);
+std::pair<std::size_t, std::size_t> kept_span(const Landmarks3& p, std::size_t frames);
+
 // Up: the lab axis along which the hip lies above the heel (or ankle); forward: the other along
 // which the forefoot lies ahead of it, averaged over frames [a, b). A missing hip, heel or
 // forefoot, or axes that cannot be told, is a RequestError on `field`, its message starting with

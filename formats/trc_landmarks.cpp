@@ -53,25 +53,60 @@ class TrcPoints {
   std::map<std::string, Path3> read_;                      // the file's name -> its path
 };
 
-// Every landmark the kinematics need placed at every frame; else an error naming it.
-void require_placed(const Landmarks3& p, const MarkerSetReport& report,
-                    const std::vector<double>& time_s, const std::string& field) {
+constexpr std::size_t kMinRows = 20;  // as parse_trc's
+
+// Why a needed landmark is unknown at row i: its marker's gap (the cell), or that it cannot be
+// placed there; empty when every needed landmark is known.
+std::string unplaced(const Landmarks3& p, const MarkerSetReport& report,
+                     const MarkerTrajectories& m, std::size_t i) {
   for (int k = 0; k < 2; ++k)
-    for (int l = 0; l < kLandmarkCount; ++l)
-      for (std::size_t i = 0; i < p[k][l].size(); ++i) {
-        if (p[k][l][i].allFinite()) continue;
-        const std::string key =
-            std::string(landmark_name(static_cast<Landmark>(l))) + (k == 0 ? "_r" : "_l");
-        std::string from;
-        for (const LandmarkSource& s : report.landmarks)
-          if (s.landmark == key)
-            for (const std::string& n : s.points) from += (from.empty() ? "" : ", ") + n;
+    for (int l = 0; l < kLandmarkCount; ++l) {
+      if (p[k][l].empty() || p[k][l][i].allFinite()) continue;
+      const std::string key =
+          std::string(landmark_name(static_cast<Landmark>(l))) + (k == 0 ? "_r" : "_l");
+      std::string from;
+      for (const LandmarkSource& s : report.landmarks)
+        if (s.landmark == key)
+          for (const std::string& n : s.points) {
+            from += (from.empty() ? "" : ", ") + n;
+            for (const auto& [label, where] : m.gap_at)
+              if (marker_key(label) == marker_key(n))
+                return "marker '" + label + "' has no position (a gap; its first at " + where + ")";
+          }
+      return "the " + key + " (from " + from + ") cannot be placed at the row of time " +
+             text::num(m.time_s[i]) + " s: a marker's Z cell is empty, or its markers lie in line";
+    }
+  return "";
+}
+
+// The rows [a, b) analysed: the longest run at which every needed landmark is known (kept_span,
+// as a C3D trial's), with a warning naming what bounds it; too short, an error naming the first
+// unknown landmark.
+std::pair<std::size_t, std::size_t> kept_rows(const TrialLandmarks3& p, const MarkerTrajectories& m,
+                                              const std::string& field,
+                                              std::vector<Warning>& warnings) {
+  const std::size_t n = m.time_s.size();
+  const auto [a, b] = kept_span(p.paths, n);
+  if (b - a < kMinRows)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!frame_complete(p.paths, i))
         throw RequestError("invalid_value", field,
-                           "the file: the " + key + " (from " + from +
-                               ") cannot be placed at the row of time " + text::num(time_s[i]) +
-                               " s: a marker's Z cell is empty, or its markers lie in line",
+                           "the file: " + unplaced(p.paths, p.report, m, i) +
+                               ": fill gaps first (fewer than " + std::to_string(kMinRows) +
+                               " rows in a row have every landmark)",
                            ErrorKind::kUnprocessable);
-      }
+  if (a > 0 || b < n) {
+    const std::string before = a > 0 ? unplaced(p.paths, p.report, m, a - 1) : "";
+    const std::string after = b < n ? unplaced(p.paths, p.report, m, b) : "";
+    warnings.push_back({"frames_left_out",
+                        "the file: only the rows of time " + text::num(m.time_s[a]) + " to " +
+                            text::num(m.time_s[b - 1]) + " s of " + text::num(m.time_s.front()) +
+                            " to " + text::num(m.time_s.back()) +
+                            " s are analysed: a landmark is unknown before or after them (" +
+                            before + (before.empty() || after.empty() ? "" : "; ") + after + ")",
+                        field});
+  }
+  return {a, b};
 }
 
 }  // namespace
@@ -86,13 +121,12 @@ std::optional<TrcLandmarks> clinical_trc_landmarks(const MarkerTrajectories& m,
   TrcPoints points(m);
   const PointLookup lookup = points.lookup();
   if (!is_clinical_set(lookup)) return std::nullopt;
-  const std::size_t n = m.time_s.size();
-  TrialLandmarks3 p = landmarks_3d(lookup, given, n);
-  require_placed(p.paths, p.report, m.time_s, field);
+  TrialLandmarks3 p = landmarks_3d(lookup, given, m.time_s.size());
   TrcLandmarks out;
+  const auto [a, b] = kept_rows(p, m, field, out.sagittal.warnings);
   out.sagittal.marker_set = p.report;
-  out.sagittal.axes = find_axes(p.paths, 0, n, field, "the .trc file");
-  project_landmarks(p, m.time_s, 0, n, out.sagittal);
+  out.sagittal.axes = find_axes(p.paths, a, b, field, "the .trc file");
+  project_landmarks(p, m.time_s, a, b, out.sagittal);
   out.ignored_markers = points.unread();
   return out;
 }

@@ -21,9 +21,10 @@ struct TrcLandmarks {
 // nullopt where the names are not a clinical set. `given`: the request's subject measurements
 // (leg length, knee and ankle widths, marker diameter, ...), which a .trc cannot carry; where it
 // gives none the clinical models' regressions stand in, said in the marker set's report. The lab's
-// up and forward axes are found from the hip, heel and forefoot as for a C3D trial. A landmark
-// that cannot be placed at a frame (a marker's Z cell empty, its markers in line) is a
-// RequestError on `field` naming it and the frame.
+// up and forward axes are found from the hip, heel and forefoot as for a C3D trial. Rows at the
+// start or end where a landmark is unknown (its marker's gap, a Z cell empty) are left out, with
+// the warning frames_left_out naming why, as a C3D trial's frames are; fewer than 20 rows left is
+// a RequestError on `field` naming the first unknown landmark and its marker's cell.
 std::optional<TrcLandmarks> clinical_trc_landmarks(const MarkerTrajectories& m,
                                                    const SubjectMeasurements& given,
                                                    const std::string& field);

@@ -33,7 +33,14 @@ double unit_to_m(const std::string& units, int line) {
 
 // The Units value from the header's name row (line 2) and value row (line 3).
 double read_units(const std::vector<text::Line>& lines) {
-  const auto names = split_tabs(lines[1].text), values = split_tabs(lines[2].text);
+  const auto names = split_tabs(lines[1].text);
+  auto values = split_tabs(lines[2].text);
+  std::vector<std::string> filled;  // "100.0\t\t100.0\t\t238 ...": one value per name
+  for (const auto& v : values)
+    if (!v.empty()) filled.push_back(v);
+  std::size_t named = 0;
+  for (const auto& n : names) named += !n.empty();
+  if (values.size() != names.size() && filled.size() == named) values = filled;
   for (std::size_t c = 0; c < names.size(); ++c)
     if (names[c] == "Units") {
       if (c >= values.size()) fail(text::at_line(lines[2].number), "no value under 'Units'");
@@ -42,15 +49,41 @@ double read_units(const std::vector<text::Line>& lines) {
   fail(text::at_line(lines[1].number), "no 'Units' in the header (mm, cm or m)", "missing_column");
 }
 
+// Each marker's name and X column: where its name heads it (every third column from column 3),
+// else, where the names do not (a MATLAB writer's two tabs per name), the k-th name's is the k-th
+// X column, as OpenSim reads the names in order.
+std::vector<std::pair<std::string, std::size_t>> marker_columns(
+    const std::vector<std::string>& names, int line) {
+  std::vector<std::pair<std::string, std::size_t>> markers;
+  bool aligned = true;
+  for (std::size_t c = 2; c < names.size(); ++c) {
+    if (names[c].empty()) continue;
+    aligned = aligned && (c - 2) % 3 == 0;
+    for (const auto& [n, _] : markers)
+      if (n == names[c]) fail(text::at_cell(line, c, names[c]), "marker appears twice");
+    markers.emplace_back(names[c], c);
+  }
+  if (!aligned)
+    for (std::size_t k = 0; k < markers.size(); ++k) markers[k].second = 2 + 3 * k;
+  return markers;
+}
+
 // One marker's X, Y and Z cells of a row, in m, onto its paths.
 void read_position(const std::vector<std::string>& cells, int line, const std::string& name,
                    std::size_t c, double scale, MarkerTrajectories& m) {
-  if (c + 1 >= cells.size() || cells[c].empty() || cells[c + 1].empty())
-    fail(text::at_cell(line, c, name),
-         "marker '" + name + "' has no position (a gap): fill gaps first");
+  const auto missing = [&](std::size_t k) {
+    return k >= cells.size() || cells[k].empty() || cells[k] == "NaN" || cells[k] == "nan" ||
+           cells[k] == "NAN";
+  };
+  if (missing(c) || missing(c + 1)) {
+    m.gap_at.try_emplace(name, text::at_cell(line, c, name));
+    m.xy_m[name].emplace_back(std::nan(""), std::nan(""));
+    m.z_m[name].push_back(std::nan(""));
+    return;
+  }
   const double x = text::cell_number(kField, cells[c], text::at_cell(line, c, name));
   const double y = text::cell_number(kField, cells[c + 1], text::at_cell(line, c + 1, name));
-  const bool has_z = c + 2 < cells.size() && !cells[c + 2].empty();
+  const bool has_z = !missing(c + 2);
   const double z =
       has_z ? text::cell_number(kField, cells[c + 2], text::at_cell(line, c + 2, name)) : 0.0;
   if (std::abs(x * scale) > 1e4 || std::abs(y * scale) > 1e4 || std::abs(z * scale) > 1e4)
@@ -68,20 +101,11 @@ MarkerTrajectories parse_trc(std::string_view content) {
          "missing_column");
   const double scale = read_units(lines);
   const auto names = split_tabs(lines[3].text);
-  if (names.size() < 3 || names[0] != "Frame#" || names[1] != "Time")
+  if (names.size() < 3 || names[0] != "Frame#" || (names[1] != "Time" && names[1] != "Times"))
     fail(text::at_line(lines[3].number), "the marker row starts with 'Frame#' and 'Time'",
          "missing_column");
   // A marker's name heads the first of its three columns.
-  std::vector<std::pair<std::string, std::size_t>> markers;  // name, first column
-  for (std::size_t c = 2; c < names.size(); ++c) {
-    if (names[c].empty()) continue;
-    if ((c - 2) % 3 != 0)
-      fail(text::at_cell(lines[3].number, c, names[c]),
-           "a marker's name must head its X column (every third column from column 3)");
-    for (const auto& [n, _] : markers)
-      if (n == names[c]) fail(text::at_cell(lines[3].number, c, names[c]), "marker appears twice");
-    markers.emplace_back(names[c], c);
-  }
+  std::vector<std::pair<std::string, std::size_t>> markers = marker_columns(names, lines[3].number);
   MarkerTrajectories m;
   for (const auto& [name, _] : markers) m.names.push_back(name);
   if (markers.empty()) fail(text::at_line(lines[3].number), "no markers", "missing_column");

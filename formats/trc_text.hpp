@@ -17,14 +17,20 @@ struct MarkerTrajectories {
   // per marker: Z (across the plane in OpenSim's frame) in m; NaN where the cell is empty
   std::map<std::string, std::vector<double>> z_m;
   std::vector<std::string> names;  // the markers in the file's order
+  // per marker with a gap (an empty or NaN X or Y cell; its positions NaN there): where the first
+  // is, as messages name a cell ("line 7, column 3 (R.Shoulder)")
+  std::map<std::string, std::string> gap_at;
 };
 
 // Line 1 "PathFileType ...", line 2 the names and line 3 the values of DataRate, ..., Units
 // (mm, cm or m), ...; line 4 "Frame#", "Time" and the marker names (each over its X, Y, Z
 // columns), line 5 the X1 Y1 Z1 ... labels; then one row per frame (tab separated). X is taken
 // as the walking direction and Y as up (OpenSim's ground frame); Z, across the plane, is kept for
-// the clinical marker sets' joint centres (trc_landmarks.hpp). A marker with an empty X or Y cell
-// (a gap) is an error naming it: fill gaps before sending.
+// the clinical marker sets' joint centres (trc_landmarks.hpp). An empty or NaN cell is a gap
+// (NaN, gap_at says where): an error naming it only where a landmark uses the marker (OpenSim's
+// and BTKData's exports leave unused markers empty). A header whose values are spread over empty
+// cells, and marker names that do not head their X columns (MATLAB-written files) but come one
+// per marker, in order, are read as OpenSim reads them.
 MarkerTrajectories parse_trc(std::string_view text);
 
 }  // namespace og::api

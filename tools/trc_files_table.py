@@ -31,6 +31,8 @@ FILES = [
      1.70, 70),
     ("opensim-org/opensim-core", "OpenSim/Common/Test/std_walking2_markers.trc", "Apache-2.0",
      None, 1.70, 70),
+    ("opensim-org/opensim-core", "OpenSim/Common/Test/std_walking5_markers.trc", "Apache-2.0",
+     None, 1.70, 70),
     ("opensim-org/opensim-core", "OpenSim/Sandbox/MatlabScripts/test_walking.trc", "Apache-2.0",
      None, 1.70, 70),
     ("opensim-org/opensim-core", "OpenSim/Examples/Moco/example3DWalking/markers_walk.trc",

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <sstream>
 
 #include "formats/c3d_file.hpp"
 #include "request_helpers.hpp"
@@ -288,6 +289,77 @@ TEST(TrcClinical, ASetWithNeitherTrochantersNorPelvisMarkersIsRefusedNamingThem)
   EXPECT_NE(message.find("RGT"), std::string::npos);   // a trochanter
   EXPECT_NE(message.find("RASI"), std::string::npos);  // and the pelvis markers
   EXPECT_NE(message.find("RPSI"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+// The .trc's rows and cells, and back.
+std::vector<std::vector<std::string>> rows_of(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, '\t');) rows.back().push_back(c);
+    if (!line.empty() && line.back() == '\t') rows.back().push_back("");
+  }
+  return rows;
+}
+
+std::string text_of(const std::vector<std::vector<std::string>>& rows) {
+  std::string out;
+  for (const auto& r : rows) {
+    for (std::size_t c = 0; c < r.size(); ++c) out += (c ? "\t" : "") + r[c];
+    out += "\n";
+  }
+  return out;
+}
+
+// Reader variants of real exports: a marker no landmark uses may have gaps (BTKData's and
+// OpenSim's files leave them empty or NaN); a used marker's gap at the start leaves those rows
+// out with a warning, as a C3D's frames are; names two tabs apart (a MATLAB writer's) and header
+// values spread over empty cells read as OpenSim reads them.
+TEST(TrcClinical, RealExportsVariantsReadAsTheCleanFile) {
+  const std::string bytes = og::test::real_c3d(kTrial);
+  ASSERT_FALSE(bytes.empty());
+  const auto f = og::api::read_c3d(bytes, "x");
+  auto names = surface_markers();
+  names.emplace_back("RFEP", "XTRA");  // a marker no landmark takes
+  const std::string clean = trc_of(f, names);
+  const auto clean_k = og::api::parse_request(trc_request(clean, f)).kinematics;
+  auto rows = rows_of(clean);
+  const std::size_t extra = 2 + 3 * (names.size() - 1), knee = 2 + 3 * 3;  // XTRA, RKNE
+  for (std::size_t i = 6; i < rows.size(); i += 7) rows[i][extra] = rows[i][extra + 1] = "";
+  rows[10][extra + 2] = "NaN";
+  const auto unused_gaps = og::api::parse_request(trc_request(text_of(rows), f)).kinematics;
+  EXPECT_EQ(unused_gaps->hip_x_m, clean_k->hip_x_m);
+  EXPECT_EQ(unused_gaps->angles_deg, clean_k->angles_deg);
+
+  for (std::size_t i = 6; i < 11; ++i) rows[i][knee] = "NaN";  // RKNE's first 5 rows
+  const auto left_out = og::api::parse_request(trc_request(text_of(rows), f)).kinematics;
+  EXPECT_EQ(left_out->time_s.size() + 5, clean_k->time_s.size());
+  EXPECT_EQ(left_out->time_s.front(), clean_k->time_s[5]);
+  bool warned = false;
+  for (const auto& w : left_out->warnings)
+    warned = warned || (w.code == "frames_left_out" &&
+                        w.message.find("marker 'RKNE' has no position") != std::string::npos);
+  EXPECT_TRUE(warned);
+
+  auto spread = rows_of(clean);
+  for (std::size_t r : {1u, 2u}) {  // DataRate\t\tCameraRate... and its values the same way
+    std::vector<std::string> wide;
+    for (const auto& c : spread[r]) wide.insert(wide.end(), {c, ""});
+    spread[r] = wide;
+  }
+  spread[1] = rows_of(clean)[1];  // the names stay one a cell, the values spread
+  std::vector<std::string> names_row = {"Frame#", "Time", ""};
+  for (const auto& [_, n] : names) names_row.insert(names_row.end(), {n, ""});
+  spread[3] = names_row;  // two tabs after each name, one more after Time
+  const auto variant = og::api::parse_request(trc_request(text_of(spread), f)).kinematics;
+  EXPECT_EQ(variant->hip_x_m, clean_k->hip_x_m);
+  EXPECT_EQ(variant->angles_deg, clean_k->angles_deg);
 }
 
 }  // namespace
