@@ -1,6 +1,7 @@
 #include "trc_text.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "text_table.hpp"
@@ -31,8 +32,9 @@ double unit_to_m(const std::string& units, int line) {
   fail(text::at_line(line), "Units must be mm, cm or m, not '" + units + "'");
 }
 
-// The Units value from the header's name row (line 2) and value row (line 3).
-double read_units(const std::vector<text::Line>& lines) {
+// The header's value under `name` (the name row is line 2, the value row line 3); empty when the
+// header has no such name.
+std::string header_value(const std::vector<text::Line>& lines, const std::string& name) {
   const auto names = split_tabs(lines[1].text);
   auto values = split_tabs(lines[2].text);
   std::vector<std::string> filled;  // "100.0\t\t100.0\t\t238 ...": one value per name
@@ -42,11 +44,20 @@ double read_units(const std::vector<text::Line>& lines) {
   for (const auto& n : names) named += !n.empty();
   if (values.size() != names.size() && filled.size() == named) values = filled;
   for (std::size_t c = 0; c < names.size(); ++c)
-    if (names[c] == "Units") {
-      if (c >= values.size()) fail(text::at_line(lines[2].number), "no value under 'Units'");
-      return unit_to_m(values[c], lines[2].number);
+    if (names[c] == name) {
+      if (c >= values.size() || values[c].empty())
+        fail(text::at_line(lines[2].number), "no value under '" + name + "'");
+      return values[c];
     }
-  fail(text::at_line(lines[1].number), "no 'Units' in the header (mm, cm or m)", "missing_column");
+  return "";
+}
+
+double read_units(const std::vector<text::Line>& lines) {
+  const std::string units = header_value(lines, "Units");
+  if (units.empty())
+    fail(text::at_line(lines[1].number), "no 'Units' in the header (mm, cm or m)",
+         "missing_column");
+  return unit_to_m(units, lines[2].number);
 }
 
 // Each marker's name and X column: where its name heads it (every third column from column 3),
@@ -75,7 +86,13 @@ void read_position(const std::vector<std::string>& cells, int line, const std::s
     return k >= cells.size() || cells[k].empty() || cells[k] == "NaN" || cells[k] == "nan" ||
            cells[k] == "NAN";
   };
-  if (missing(c) || missing(c + 1)) {
+  // 0, 0, 0 is a marker not seen, as a C3D's all-zero point (exporters from C3D write it so)
+  const auto zero = [&](std::size_t k) {
+    if (k >= cells.size() || cells[k].empty()) return false;
+    char* end = nullptr;
+    return std::strtod(cells[k].c_str(), &end) == 0.0 && *end == '\0';
+  };
+  if (missing(c) || missing(c + 1) || (zero(c) && zero(c + 1) && zero(c + 2))) {
     m.gap_at.try_emplace(name, text::at_cell(line, c, name));
     m.xy_m[name].emplace_back(std::nan(""), std::nan(""));
     m.z_m[name].push_back(std::nan(""));

@@ -26,7 +26,8 @@ struct MarkerTrajectories {
 // (mm, cm or m), ...; line 4 "Frame#", "Time" and the marker names (each over its X, Y, Z
 // columns), line 5 the X1 Y1 Z1 ... labels; then one row per frame (tab separated). X is taken
 // as the walking direction and Y as up (OpenSim's ground frame); Z, across the plane, is kept for
-// the clinical marker sets' joint centres (trc_landmarks.hpp). An empty or NaN cell is a gap
+// the clinical marker sets' joint centres (trc_landmarks.hpp). An empty or NaN cell, or a
+// position of exactly 0, 0, 0 (a marker not seen, as exporters from C3D write it), is a gap
 // (NaN, gap_at says where): an error naming it only where a landmark uses the marker (OpenSim's
 // and BTKData's exports leave unused markers empty). A header whose values are spread over empty
 // cells, and marker names that do not head their X columns (MATLAB-written files) but come one

@@ -319,8 +319,8 @@ std::string text_of(const std::vector<std::vector<std::string>>& rows) {
 
 // Reader variants of real exports: a marker no landmark uses may have gaps (BTKData's and
 // OpenSim's files leave them empty or NaN); a used marker's gap at the start leaves those rows
-// out with a warning, as a C3D's frames are; names two tabs apart (a MATLAB writer's) and header
-// values spread over empty cells read as OpenSim reads them.
+// out with a warning, as a C3D's frames are, and so does 0, 0, 0; names two tabs apart (a MATLAB
+// writer's) and header values spread over empty cells read as OpenSim reads them.
 TEST(TrcClinical, RealExportsVariantsReadAsTheCleanFile) {
   const std::string bytes = og::test::real_c3d(kTrial);
   ASSERT_FALSE(bytes.empty());
@@ -346,6 +346,15 @@ TEST(TrcClinical, RealExportsVariantsReadAsTheCleanFile) {
     warned = warned || (w.code == "frames_left_out" &&
                         w.message.find("marker 'RKNE' has no position") != std::string::npos);
   EXPECT_TRUE(warned);
+
+  // 0, 0, 0 (a marker not seen, as exporters from C3D write it) on RHEE's last 4 rows
+  auto zeros = rows_of(clean);
+  const std::size_t heel = 2 + 3 * 6;
+  for (std::size_t i = zeros.size() - 4; i < zeros.size(); ++i)
+    zeros[i][heel] = zeros[i][heel + 1] = zeros[i][heel + 2] = "0";
+  const auto unseen = og::api::parse_request(trc_request(text_of(zeros), f)).kinematics;
+  EXPECT_EQ(unseen->time_s.size() + 4, clean_k->time_s.size());
+  EXPECT_EQ(unseen->time_s.front(), clean_k->time_s.front());
 
   auto spread = rows_of(clean);
   for (std::size_t r : {1u, 2u}) {  // DataRate\t\tCameraRate... and its values the same way
