@@ -1,7 +1,9 @@
 // markers_from_c3d (c3d_input.hpp): a C3D trial's landmarks, from a clinical marker set's joint
 // centres or from the landmark table's markers, on the sagittal axes found from them.
+#include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "c3d_input.hpp"
@@ -40,6 +42,34 @@ SubjectMeasurements measurements(const C3dFile& f) {
   m.inter_asis = processing_mm(f, "INTERASISDISTANCE");
   m.marker_diameter = processing_mm(f, "MARKERDIAMETER");
   return m;
+}
+
+// A request measurement that differs from the file's own PROCESSING value is used, and said: the
+// lab entered the file's at the session, so a difference is more likely a mistyped or another
+// session's value than a correction. Differences under 1 mm are rounding.
+void warn_where_request_differs(const SubjectMeasurements& given, const SubjectMeasurements& file,
+                                std::vector<Warning>& warnings) {
+  const auto check = [&](const std::optional<double>& g, const std::optional<double>& f,
+                         const std::string& name, const std::string& processing) {
+    if (!g || !f || std::abs(*g - *f) < 1e-3) return;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "%.3f m from the request is used; the file's PROCESSING:%s gives %.3f m", *g,
+                  processing.c_str(), *f);
+    warnings.push_back({"measurement_differs_from_file", text, "subject.measurements_m." + name});
+  };
+  const std::array<std::string, 2> side = {"right", "left"}, initial = {"R", "L"};
+  for (int k = 0; k < 2; ++k) {
+    const auto sided = [&](const char* name) { return std::string(name) + "." + side[k]; };
+    check(given.leg_length[k], file.leg_length[k], sided("leg_length"), initial[k] + "LEGLENGTH");
+    check(given.knee_width[k], file.knee_width[k], sided("knee_width"), initial[k] + "KNEEWIDTH");
+    check(given.ankle_width[k], file.ankle_width[k], sided("ankle_width"),
+          initial[k] + "ANKLEWIDTH");
+    check(given.asis_trochanter[k], file.asis_trochanter[k], sided("asis_trochanter"),
+          initial[k] + "ASISTROCANTERDISTANCE");
+  }
+  check(given.inter_asis, file.inter_asis, "inter_asis", "INTERASISDISTANCE");
+  check(given.marker_diameter, file.marker_diameter, "marker_diameter", "MARKERDIAMETER");
 }
 
 // The unfilled gap that leaves a landmark unknown at frame i, as a message names it; empty when
@@ -224,7 +254,9 @@ C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field,
   C3dPoints points(f, metres_per_unit(f.point_units, field), kMinFrames, field);
   C3dMarkers out;
   out.warnings = f.warnings;
-  TrialLandmarks3 p = landmarks_3d(points.lookup(), given_or(given, measurements(f)), f.frames);
+  const SubjectMeasurements from_file = measurements(f);
+  warn_where_request_differs(given, from_file, out.warnings);
+  TrialLandmarks3 p = landmarks_3d(points.lookup(), given_or(given, from_file), f.frames);
   out.marker_set = p.report;
   if (const C3dParameter* sets = f.parameter("SUBJECTS:MARKER_SETS");
       sets && !sets->strings.empty())

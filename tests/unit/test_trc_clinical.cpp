@@ -274,6 +274,47 @@ TEST(TrcClinical, MeasurementsAreCheckedFieldByField) {
   EXPECT_EQ(og::test::error_of(t).field, "subject.measurements_m.leg_lenght");
 }
 
+// A C3D sent with subject.measurements_m: the request's value comes before the file's PROCESSING
+// one, and where the two differ the response says so, naming the field; the same value as the
+// file's changes nothing and is not remarked on.
+TEST(TrcClinical, AC3dsRequestMeasurementComesBeforeItsProcessingAndADifferenceIsSaid) {
+  const std::string bytes = without_lab_centres(og::test::real_c3d(kTrial));
+  const auto f = og::api::read_c3d(bytes, "x");
+  const auto warned = [](const og::api::KinematicsInput& k) {
+    std::vector<std::string> fields;
+    for (const auto& w : k.warnings)
+      if (w.code == "measurement_differs_from_file") fields.push_back(w.field);
+    return fields;
+  };
+  const auto plain = og::api::parse_request(c3d_request(bytes)).kinematics;
+  json same = c3d_request(bytes);
+  same["subject"] = {{"measurements_m", measurements_of(f)}};
+  const auto k_same = og::api::parse_request(same).kinematics;
+  EXPECT_TRUE(warned(*k_same).empty());
+  json longer = same;
+  longer["subject"]["measurements_m"]["leg_length"]["right"] = processing_m(f, "RLEGLENGTH") + 0.05;
+  const auto k_longer = og::api::parse_request(longer).kinematics;
+  EXPECT_EQ(warned(*k_longer), std::vector<std::string>{"subject.measurements_m.leg_length.right"});
+  // Davis' hip centres both take the mean leg length (as Plug-in Gait does): both hips move, by
+  // the same amount.
+  double same_m = 0, right_moved_m = 0, left_moved_m = 0;
+  const auto &hp = plain->joint_centres->legs, &hs = k_same->joint_centres->legs,
+             &hl = k_longer->joint_centres->legs;
+  const auto apart_m = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  };
+  for (std::size_t i = 0; i < hp[0].hip_m.size(); ++i) {
+    same_m = std::max(same_m, apart_m(hp[0].hip_m[i], hs[0].hip_m[i]));
+    right_moved_m = std::max(right_moved_m, apart_m(hp[0].hip_m[i], hl[0].hip_m[i]));
+    left_moved_m = std::max(left_moved_m, apart_m(hp[1].hip_m[i], hl[1].hip_m[i]));
+  }
+  std::printf("right leg 5 cm longer: right hip moved %.4f m, left %.4f m\n", right_moved_m,
+              left_moved_m);
+  EXPECT_EQ(same_m, 0.0);
+  EXPECT_GT(right_moved_m, 1e-3);
+  EXPECT_NEAR(left_moved_m, right_moved_m, 1e-9);
+}
+
 // Neither trochanters nor ASIS/PSIS: the refusal names the hip's missing markers, both kinds.
 TEST(TrcClinical, ASetWithNeitherTrochantersNorPelvisMarkersIsRefusedNamingThem) {
   const std::string bytes = og::test::real_c3d(kTrial);
