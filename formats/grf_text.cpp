@@ -196,8 +196,10 @@ PlateGrfInput parse_grf_mot(std::string_view content) {
   const text::OpenSimHeader header = text::read_opensim_header(kField, lines);
   text::Table t;
   const GrfColumns columns = read_labels(lines[header.label_index], t);
-  text::read_opensim_rows(kField, lines, header, t, *columns.time, kMinRows);
+  const std::optional<Warning> n_rows =
+      text::read_opensim_rows(kField, lines, header, t, *columns.time, kMinRows);
   PlateGrfInput g;
+  if (n_rows) g.warnings.push_back(*n_rows);
   g.time_s = t.columns[*columns.time];
   g.ignored_columns = columns.ignored;
   if (auto w = text::repeated_rows_warning(kField, t)) g.warnings.push_back(*w);

@@ -389,7 +389,8 @@ KinematicsInput parse_kinematics_mot(std::string_view text,
   const text::OpenSimHeader header = read_mot_header(lines);
   const int label_line = lines[header.label_index].number;
   MotColumns m = read_mot_labels(lines[header.label_index]);
-  text::read_opensim_rows(kField, lines, header, m.table, m.column_of["time"], kMinRows);
+  const std::optional<Warning> n_rows =
+      text::read_opensim_rows(kField, lines, header, m.table, m.column_of["time"], kMinRows);
   const MotDegrees deg_column{m, *header.in_degrees ? 1.0 : 180.0 / kPi};
   std::optional<Warning> off_axis;
   if (m.column_of.contains("pelvis_rotation"))
@@ -408,6 +409,7 @@ KinematicsInput parse_kinematics_mot(std::string_view text,
   k.convention_decided_by = convention_source_name(choice.source);
   k.convention_evidence = choice.evidence;
   k.warnings = choice.warnings;
+  if (n_rows) k.warnings.push_back(*n_rows);
   if (off_axis) k.warnings.push_back(*off_axis);
   if (auto w = text::repeated_rows_warning(kField, m.table)) k.warnings.push_back(*w);
   k.ignored_columns = std::move(m.ignored);

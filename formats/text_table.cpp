@@ -154,19 +154,25 @@ OpenSimHeader read_opensim_header(const std::string& field, const std::vector<Li
   return h;
 }
 
-void read_opensim_rows(const std::string& field, const std::vector<Line>& lines,
-                       const OpenSimHeader& h, Table& t, std::size_t time_column,
-                       std::size_t min_rows) {
+std::optional<Warning> read_opensim_rows(const std::string& field, const std::vector<Line>& lines,
+                                         const OpenSimHeader& h, Table& t, std::size_t time_column,
+                                         std::size_t min_rows) {
   t.columns.resize(t.names.size());
   for (std::size_t i = h.label_index + 1; i < lines.size(); ++i)
     if (!trim(lines[i].text).empty())
       add_row(field, t, split_blanks(lines[i].text), lines[i].number, time_column);
   check_rows(field, t, min_rows);
   const auto rows = static_cast<long>(t.row_lines.size() + t.repeated_lines.size());
-  if (h.n_rows && *h.n_rows != rows)
-    fail(field, "the file",
-         "the header says nRows=" + std::to_string(*h.n_rows) + " but there are " +
-             std::to_string(rows) + " data rows (truncated?)");
+  if (!h.n_rows || *h.n_rows == rows) return std::nullopt;
+  return Warning{"n_rows_mismatch",
+                 "the header says nRows=" + std::to_string(*h.n_rows) + " but the file has " +
+                     std::to_string(rows) + " data rows: the " + std::to_string(rows) +
+                     " rows present were read, as OpenSim 4 reads them (" +
+                     (*h.n_rows > rows ? "truncated, or the header written before the last rows "
+                                         "were cut?"
+                                       : "rows added after the header was written?") +
+                     ")",
+                 field};
 }
 
 }  // namespace og::api::text

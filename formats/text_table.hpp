@@ -59,9 +59,10 @@ struct OpenSimHeader {
 };
 OpenSimHeader read_opensim_header(const std::string& field, const std::vector<Line>& lines);
 // The data rows after the labels, blank lines skipped, checked against the header's nRows (which
-// counts the repeated rows: OpenSim counts them too).
-void read_opensim_rows(const std::string& field, const std::vector<Line>& lines,
-                       const OpenSimHeader& h, Table& t, std::size_t time_column,
-                       std::size_t min_rows);
+// counts the repeated rows: OpenSim counts them too). A count that disagrees is not refused, as
+// OpenSim 4 reads such files: the rows present are read, and the warning says both counts.
+std::optional<Warning> read_opensim_rows(const std::string& field, const std::vector<Line>& lines,
+                                         const OpenSimHeader& h, Table& t, std::size_t time_column,
+                                         std::size_t min_rows);
 
 }  // namespace og::api::text

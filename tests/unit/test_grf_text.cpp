@@ -50,6 +50,22 @@ TEST(GrfText, AnyStemNamingAForceIsAPlate) {
   }
 }
 
+// A force-plate file whose header's nRows is not its row count is read as OpenSim 4 reads it: the
+// rows present, with the warning naming both counts.
+TEST(GrfText, APlateFileWhoseNRowsDisagreesIsReadWithAWarning) {
+  const auto g = og::api::parse_grf_mot(
+      "grf.mot\nversion=1\nnRows=30\nnColumns=5\nendheader\n"
+      "time\tground_force_vx\tground_force_vy\tground_force_px\tground_force_py\n" +
+      rows(25, "1\t600\t0.2\t0"));
+  ASSERT_EQ(g.plates.size(), 1u);
+  EXPECT_EQ(g.plates[0].fy_n.size(), 25u);
+  ASSERT_EQ(g.warnings.size(), 1u);
+  EXPECT_EQ(g.warnings[0].code, "n_rows_mismatch");
+  EXPECT_EQ(g.warnings[0].field, "grf.text");
+  EXPECT_NE(g.warnings[0].message.find("nRows=30 but the file has 25 data rows"), std::string::npos)
+      << g.warnings[0].message;
+}
+
 // OpenSim's ID applies a plate's torque at its point with the force: a file whose point is the
 // plate's centre and whose torque carries the moment is the same loading as its CoP form. Each
 // stem's torque column is found by turning force into torque.
@@ -228,7 +244,8 @@ TEST(GrfText, ARepeatedRowIsReadOnceWithAWarning) {
   t.columns.resize(2);
   const auto lines = og::api::text::lines_of(mot);
   const auto h = og::api::text::read_opensim_header("kinematics.text", lines);
-  og::api::text::read_opensim_rows("kinematics.text", lines, h, t, 0, 3);
+  // nRows counts the repeated row, as OpenSim does: no n_rows_mismatch.
+  EXPECT_FALSE(og::api::text::read_opensim_rows("kinematics.text", lines, h, t, 0, 3));
   EXPECT_EQ(t.columns[0].size(), 3u);
   EXPECT_EQ(t.repeated_lines, std::vector<int>{10});
   const auto w = og::api::text::repeated_rows_warning("kinematics.text", t);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -192,6 +193,30 @@ TEST(KinematicsText, MotReadsOpenSim4CoordinatePaths) {
   EXPECT_EQ(k.ignored_columns, (std::vector<std::string>{"/jointset/hip_r/hip_flexion_r/speed"}));
 }
 
+// OpenSim 4 reads a file whose header's nRows disagrees with its rows: so do we, with a warning
+// naming both counts; a header that agrees gives none.
+TEST(KinematicsText, MotWhoseNRowsDisagreesIsReadWithAWarning) {
+  const std::string values = "0\t0\t0\t0\t0\t0\t0\t0\t0\t0\t0";
+  const auto count_warnings = [](const og::api::KinematicsInput& k) {
+    return std::ranges::count_if(k.warnings,
+                                 [](const auto& w) { return w.code == "n_rows_mismatch"; });
+  };
+  for (const int n_rows : {30, 22}) {
+    const auto k = parsed(file(
+        "mot", mot(kMotHeader + "nRows=" + std::to_string(n_rows) + "\n", kMotLabels, values)));
+    EXPECT_EQ(k.time_s.size(), 25u);
+    ASSERT_EQ(count_warnings(k), 1) << n_rows;
+    const auto& w = *std::ranges::find_if(
+        k.warnings, [](const auto& w) { return w.code == "n_rows_mismatch"; });
+    EXPECT_NE(w.message.find("nRows=" + std::to_string(n_rows) + " but the file has 25 data rows"),
+              std::string::npos)
+        << w.message;
+    EXPECT_EQ(w.field, "kinematics.text");
+  }
+  EXPECT_EQ(count_warnings(parsed(file("mot", mot(kMotHeader + "nRows=25\n", kMotLabels, values)))),
+            0);
+}
+
 TEST(KinematicsText, EveryErrorNamesItsFieldLineAndColumn) {
   struct Case {
     const char* what;
@@ -274,9 +299,6 @@ TEST(KinematicsText, EveryErrorNamesItsFieldLineAndColumn) {
             kMotHeader + "endheader\n" + kMotLabels + "\n0\tx\t0\t0\t0\t0\t0\t0\t0\t0\t0\t0\n"),
        "kinematics.text", "invalid_value", "line 6, column 2 (pelvis_tilt): 'x' is not a number",
        400},
-      {"nRows mismatch",
-       file("mot", mot(kMotHeader + "nRows=30\n", kMotLabels, "0\t0\t0\t0\t0\t0\t0\t0\t0\t0\t0")),
-       "kinematics.text", "invalid_value", "nRows=30 but there are 25 data rows", 400},
       {"unknown format", file("xls", "x"), "kinematics.format", "invalid_value", "csv or mot", 400},
       {"text missing", json{{"format", "csv"}}, "kinematics.text", "missing_field", "required",
        400},
