@@ -15,6 +15,7 @@
 #include "hip_centres.hpp"
 #include "lab_reference.hpp"
 #include "measured_feet.hpp"
+#include "mirrored_sides.hpp"
 #include "moment_uncertainty.hpp"
 #include "plate_grf.hpp"
 #include "report.hpp"
@@ -146,6 +147,27 @@ std::vector<Warning> check_file_events(const Stride& s, const BothFeetEvents& de
            "kinematics.data_base64"}};
 }
 
+// The stride to analyse is a left one (kinematics.stride_side, or a recording whose only complete
+// strides are left ones): analyze() runs the request mirrored (analysis/mirrored_sides.hpp).
+struct LeftStrideChosen {};
+
+// The events with the feet swapped: a left stride's, as complete_strides reads a right one's.
+BothFeetEvents feet_swapped(const BothFeetEvents& ev) { return {ev[1], ev[0]}; }
+
+// Why the detected or file events hold no stride to analyse, and what to do.
+std::string no_stride_message(const KinematicsInput& k, const BothFeetEvents& ev) {
+  return std::string(k.file_events ? "the file's events (EVENT group): " : "") + "no complete " +
+         (k.stride_side ? "right " : "") +
+         "stride in the recording (a right heel strike, then a left toe-off, a left heel strike "
+         "and a right toe-off, then the next right heel strike" +
+         (k.stride_side ? "" : "; or the same from a left heel strike") + "); " +
+         (k.file_events ? "there are " : "detected ") + std::to_string(ev[0].heel_strike_s.size()) +
+         " right and " + std::to_string(ev[1].heel_strike_s.size()) +
+         " left heel strikes. Give 'kinematics.events' to name the stride; a file of one stride "
+         "can use a percent_gait_cycle column" +
+         events_set_aside_note(k) + frames_left_out_note(k);
+}
+
 // One stride of the request's kinematics (from a right heel strike to the next), its events
 // relative to that heel strike, and where they came from.
 struct ChosenStride {
@@ -193,18 +215,11 @@ Stride recorded_stride(const KinematicsInput& k, const SegmentAngles& recorded, 
         k.file_events ? file_events_from_zero(*k.file_events, k.time_s) : detected;
     const auto strides = complete_strides(ev);
     const int index = k.stride_index.value_or(0);
+    if (k.stride_side == Side::kLeft ||
+        (strides.empty() && !k.stride_side && !complete_strides(feet_swapped(ev)).empty()))
+      throw LeftStrideChosen{};
     if (strides.empty())
-      throw RequestError("no_complete_stride", "kinematics",
-                         std::string(k.file_events ? "the file's events (EVENT group): " : "") +
-                             "no complete stride in the recording (a right heel strike, then a "
-                             "left toe-off, a left heel strike and a right toe-off, then the next "
-                             "right heel strike); " +
-                             (k.file_events ? "there are " : "detected ") +
-                             std::to_string(ev[0].heel_strike_s.size()) + " right and " +
-                             std::to_string(ev[1].heel_strike_s.size()) +
-                             " left heel strikes. Give 'kinematics.events' to name the stride; "
-                             "a file of one stride can use a percent_gait_cycle column" +
-                             frames_left_out_note(k),
+      throw RequestError("no_complete_stride", "kinematics", no_stride_message(k, ev),
                          ErrorKind::kUnprocessable);
     if (index >= static_cast<int>(strides.size()))
       throw RequestError("no_complete_stride", "kinematics.stride_index",
@@ -765,13 +780,12 @@ AnalysisResult analyze_once(const AnalysisRequest& req, const AnalysisControl& c
   return r;
 }
 
-}  // namespace
-
 // Plates the nearest-foot rule mapped and a plausibility finding refuses are left out, each
 // at most once, and the analysis runs again without them; if that leaves no plate under a foot,
 // the first finding stands (it then concerns every plate: the request's units or mass, or a file
 // whose plates cannot be read).
-AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& control) {
+AnalysisResult analyze_leaving_out_plates(const AnalysisRequest& req,
+                                          const AnalysisControl& control) {
   std::optional<AnalysisRequest> without;
   std::vector<Warning> left_out;
   std::optional<RequestError> first;
@@ -801,6 +815,50 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
                           e.field});
     }
   }
+}
+
+// The warning of a stride that starts at the left heel strike, and why it was that one.
+Warning left_stride_warning(const AnalysisRequest& req, const AnalysisResult& r) {
+  const bool asked = req.kinematics->stride_side == Side::kLeft;
+  return {"left_stride",
+          std::string(asked ? "kinematics.stride_side asks for a left stride"
+                            : "the recording holds no complete right stride (a right heel strike "
+                              "to the next) but a left one") +
+              ": the stride analysed runs from the left heel strike at " +
+              std::to_string(r.stride.start_s) +
+              " s to the next (events.stride_starts_with), so percent_gait_cycle and time_s "
+              "start there; it was solved with the left leg leading, as the right leads a right "
+              "stride, and every left and right in the response names the real foot",
+          "kinematics"};
+}
+
+}  // namespace
+
+// A left stride is the mirrored request's right one (analysis/mirrored_sides.hpp): solved so,
+// and mirrored back; a refusal then names the real feet too.
+AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& control) {
+  try {
+    return analyze_leaving_out_plates(req, control);
+  } catch (const LeftStrideChosen&) {
+  }
+  AnalysisRequest m = mirrored(req);
+  m.kinematics->stride_side = Side::kRight;  // the mirror's right stride, and no other
+  try {
+    AnalysisResult r = mirrored_back(analyze_leaving_out_plates(m, control), req);
+    r.warnings.insert(r.warnings.begin(), left_stride_warning(req, r));
+    return r;
+  } catch (const RequestError& e) {
+    throw RequestError(e.code, sides_swapped_in_words(e.field), sides_swapped_in_words(e.what()),
+                       e.kind);
+  }
+}
+
+std::string events_set_aside_note(const KinematicsInput& k) {
+  for (const Warning& w : k.warnings)
+    if (w.code == "file_events_incomplete")
+      return ". The file's own events (EVENT group) were set aside, holding no complete stride, "
+             "and these were detected from the kinematics";
+  return "";
 }
 
 std::string frames_left_out_note(const KinematicsInput& k) {

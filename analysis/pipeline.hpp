@@ -12,4 +12,8 @@ AnalysisResult analyze(const AnalysisRequest& request, const AnalysisControl& co
 // every frame was kept.
 std::string frames_left_out_note(const KinematicsInput& k);
 
+// Where the reader set a file's own events aside (its file_events_incomplete warning), a sentence
+// saying so to end an error about the detected stride; empty otherwise.
+std::string events_set_aside_note(const KinematicsInput& k);
+
 }  // namespace og::api

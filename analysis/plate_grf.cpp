@@ -472,7 +472,8 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const Contact& c = contacts[k];
     const PlateAssignment& a = out.contacts[k];
-    const auto named = foot_in_name(a.plate);
+    auto named = foot_in_name(a.plate);
+    if (named && in.names_mirrored) named = other(*named);
     if (named && a.foot && *named != *a.foot && a.decided_by == "nearest_foot")
       out.warnings.push_back({"plate_name_disagrees",
                               "plate '" + a.plate + "' is named for the " + side_name(*named) +

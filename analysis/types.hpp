@@ -173,6 +173,9 @@ struct KinematicsInput {
   // one the given events name.
   bool recording = false;
   std::optional<int> stride_index;
+  // Which foot's heel strike starts the stride to cut (kinematics.stride_side); absent: the right
+  // where the recording holds a complete right stride, else the left.
+  std::optional<Side> stride_side;
   std::vector<std::string> ignored_columns;  // .mot coordinates the planar model does not use
   // .mot: the OpenSim model family whose signs were used (gait2392, rajagopal), what decided it
   // (given, header, coordinate_set, knee_sign, default) and the evidence in words.
@@ -199,7 +202,10 @@ enum class EventsSource { kDefaultGait, kGiven, kDetected, kFile };
 // Which stride of the request's kinematics was analysed, and where its events came from.
 struct StrideOrigin {
   EventsSource events = EventsSource::kDefaultGait;
-  double start_s = 0;        // its right heel strike, in the request's time base
+  double start_s = 0;  // its first heel strike, in the request's time base
+  // The foot whose heel strike starts the stride (0 % of the cycle): the right, or the left where
+  // the stride analysed is a left one (analysis/mirrored_sides.hpp).
+  Side lead = Side::kRight;
   std::optional<int> index;  // detected in a recording: which complete stride
   int complete_strides = 0;  // detected in a recording: how many there were
   std::vector<std::string> ignored_columns;
@@ -229,7 +235,10 @@ struct PlateGrfInput {
   // Plates the analysis left out itself: under no foot it could have carried (analyze()).
   std::vector<std::string> left_out;
   std::string field = "grf.text";  // the request field holding the plates' file, for errors
-  std::vector<Warning> warnings;   // found while reading the file
+  // The request's legs swapped (analysis/mirrored_sides.hpp): a plate named for the right foot
+  // stood under the model's left.
+  bool names_mirrored = false;
+  std::vector<Warning> warnings;  // found while reading the file
 };
 
 // One loaded interval of a plate within the analysed stride, the foot it was given to, and why.

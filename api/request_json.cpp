@@ -343,6 +343,24 @@ KinematicsInput parse_kinematics_file(const json& j, const FileFormat& f, const 
   return std::move(file.kinematics);
 }
 
+// Which foot's heel strike starts the stride cut from a recording (with stride_index: the
+// index-th of that foot's complete strides).
+Side parse_stride_side(const json& j, const KinematicsInput& k) {
+  const std::string field = "kinematics.stride_side";
+  if (!k.recording)
+    fail(field,
+         "'kinematics.stride_side' picks a stride of a recording (csv with time_s, mot, trc or "
+         "c3d); these series are one stride, from a right heel strike");
+  if (j.contains("events"))
+    fail(field,
+         "give 'kinematics.events' or 'kinematics.stride_side', not both: given events name a "
+         "right stride");
+  const std::string side = text(j["stride_side"], field);
+  if (side != "right" && side != "left")
+    fail(field, "'kinematics.stride_side' must be right or left, not '" + side + "'");
+  return side == "right" ? Side::kRight : Side::kLeft;
+}
+
 KinematicsInput parse_kinematics(const json& j, const RequestFiles& files,
                                  std::optional<C3dTrial>& c3d,
                                  const SubjectMeasurements& measurements) {
@@ -351,7 +369,7 @@ KinematicsInput parse_kinematics(const json& j, const RequestFiles& files,
   only_keys(j, path,
             {"format", "time_s", "percent_gait_cycle", "stride_time_s", "angles_deg",
              "hip_position_m", "left_hip_position_m", "marker_lengths_m", "events", "text",
-             "data_base64", "stride_index", "convention"});
+             "data_base64", "stride_index", "stride_side", "convention"});
   const std::string format =
       j.contains("format") ? text(j["format"], "kinematics.format") : "segment_angles";
   const FileFormat* file_format = find_format(format);
@@ -381,6 +399,7 @@ KinematicsInput parse_kinematics(const json& j, const RequestFiles& files,
            "the stride");
     k.stride_index = integer(j["stride_index"], "kinematics.stride_index", 0, 100000);
   }
+  if (j.contains("stride_side")) k.stride_side = parse_stride_side(j, k);
   // Without events they are detected in the pipeline (core/gait_events).
   if (j.contains("events")) {
     const GaitEvents e = parse_events(j["events"]);

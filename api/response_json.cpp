@@ -217,6 +217,8 @@ json events_json(const AnalysisResult& r) {
                  {"toe_off_r_s", r.events.toe_off_r_s},
                  {"stride_time_s", r.events.stride_time_s}};
   const EventsSource events_source = r.stride.events;
+  events["stride_starts_with"] =
+      r.stride.lead == Side::kRight ? "right_heel_strike" : "left_heel_strike";
   events["source"] = events_source_name(events_source);
   events["stride_start_s"] = r.stride.start_s;
   if (r.stride.index) {
@@ -634,7 +636,9 @@ json marker_set_json(const MarkerSetReport& m) {
   return out;
 }
 
-json units_json() {
+json units_json(Side lead) {
+  const std::string heel_strike =
+      lead == Side::kRight ? "right heel strike" : "left heel strike (events.stride_starts_with)";
   return {{"angles", "deg"},
           {"moments",
            "net internal joint moment: ankle plantarflexor +, knee extensor +, hip extensor +; N m "
@@ -642,8 +646,8 @@ json units_json() {
           {"grf", "ground on foot, N (_bw: body weights); x forward, y up"},
           {"cop_x_m",
            "m, centre of pressure forward of that foot's ankle joint centre (null: foot unloaded)"},
-          {"time_s", "s from the right heel strike"},
-          {"percent_gait_cycle", "% of the stride, 0 = right heel strike"}};
+          {"time_s", "s from the " + heel_strike},
+          {"percent_gait_cycle", "% of the stride, 0 = " + heel_strike}};
 }
 
 // Where the root foot stood on a plate, the residual the chain needs at its hips; null elsewhere.
@@ -702,7 +706,7 @@ json to_json(const AnalysisResult& r) {
   if (r.reference) out["reference"] = winter_reference_json(*r.reference);
   if (r.lab_reference) out["reference"]["lab"] = lab_reference_json(*r.lab_reference);
   if (r.marker_set) out["marker_set"] = marker_set_json(*r.marker_set);
-  out["units"] = units_json();
+  out["units"] = units_json(r.stride.lead);
   return out;
 }
 

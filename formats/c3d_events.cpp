@@ -88,7 +88,8 @@ std::optional<FileEvents> usable_file_events(std::optional<FileEvents> events,
     for (double t : events->toe_off_s[k])
       if (t >= t0 && t <= t1) within[k].toe_off_s.push_back(t);
   }
-  if (!complete_strides(within).empty()) return events;
+  if (!complete_strides(within).empty() || !complete_strides({within[1], within[0]}).empty())
+    return events;  // a right stride, or a left one (analysed mirrored)
   const auto count = [](const std::vector<double>& v, const char* what) {
     return std::to_string(v.size()) + " " + what;
   };
@@ -99,8 +100,8 @@ std::optional<FileEvents> usable_file_events(std::optional<FileEvents> events,
            count(within[1].heel_strike_s, "left Foot Strike, ") +
            count(within[0].toe_off_s, "right and ") + count(within[1].toe_off_s, "left Foot Off") +
            "; a stride needs a right strike, a left off, a left strike, a right off and the next "
-           "right strike): the stride's events were detected from the kinematics instead; give "
-           "'kinematics.events' to name them",
+           "right strike, or the same from a left strike): the stride's events were detected "
+           "from the kinematics instead; give 'kinematics.events' to name them",
        field});
   return std::nullopt;
 }

@@ -17,8 +17,8 @@ namespace og::api {
 // nullopt when the file has no usable foot events.
 std::optional<FileEvents> events_from_c3d(const C3dFile& f);
 
-// The file's events where they hold a complete stride (core/gait_events' complete_strides) within
-// the trial's frames (time_s, the trial's clock); nullopt, with the warning
+// The file's events where they hold a complete stride (core/gait_events' complete_strides), right
+// or left, within the trial's frames (time_s, the trial's clock); nullopt, with the warning
 // `file_events_incomplete` naming what they hold, where they do not: labs often mark only the
 // strikes on the plates (biomechZoo's sample study: one right and one left Foot Strike), and the
 // stride's events are then detected from the kinematics as for a file without events.

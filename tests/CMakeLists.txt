@@ -18,6 +18,7 @@ add_executable(unit_tests
   unit/test_format_registry.cpp
   unit/test_kinematics_text.cpp unit/test_grf_text.cpp unit/test_plate_sign.cpp unit/test_opensim_convention.cpp unit/test_opensim_subject.cpp unit/test_opensim_rajagopal_walk.cpp unit/test_plate_grf.cpp unit/test_plate_filtering.cpp unit/test_subject_lengths.cpp unit/test_result_export.cpp unit/test_report.cpp unit/test_marker_kinematics.cpp
   unit/test_c3d.cpp unit/test_c3d_variants.cpp unit/test_c3d_plate_zero.cpp unit/test_clinical_c3d.cpp unit/test_trc_clinical.cpp unit/test_marker_names.cpp
+  unit/test_left_stride.cpp
   unit/test_robustness.cpp
   unit/test_segment_stretch.cpp
   unit/test_stretching_chain.cpp

@@ -521,7 +521,7 @@ TEST(C3dVariants, LockedParametersAndGroupsAreRead) {
 
 // A lab that marks only the strikes on its plates (biomechZoo's sample study: one right and one
 // left Foot Strike and Foot Off) gives no complete stride: the events are left to detection with
-// a warning saying what the file holds; a complete stride in the file is kept.
+// a warning saying what the file holds; a complete stride in the file, right or left, is kept.
 TEST(C3dVariants, AnEventGroupWithoutACompleteStrideGivesWayToDetection) {
   C3dTrial t = long_trial(200);  // 2 s at 100 Hz, frame 1 at 0 s
   t.extra_groups = {"EVENT"};
@@ -560,6 +560,13 @@ TEST(C3dVariants, AnEventGroupWithoutACompleteStrideGivesWayToDetection) {
   ASSERT_TRUE(whole);
   EXPECT_TRUE(w3.empty());
   EXPECT_NEAR(whole->heel_strike_s[0].back(), 1.3, 1e-6);  // EVENT:TIMES are floats
+  // A complete left stride (left strike, right off, right strike, left off, left strike) is kept
+  // too: the analysis takes it mirrored.
+  auto [left, w4] = events({"Left", "Right", "Right", "Left", "Left"},
+                           {"Foot Strike", "Foot Off", "Foot Strike", "Foot Off", "Foot Strike"},
+                           {0.2, 0.3, 0.75, 0.85, 1.3});
+  ASSERT_TRUE(left);
+  EXPECT_TRUE(w4.empty());
 }
 
 // The side in the label under a "General" context (Simu_Marche_Casadi's trials: RHS, LTO, LHS,
