@@ -18,6 +18,7 @@ PROCESSING group gives the subject where it holds one); where the request needs 
 nominal one (1.75 m, 70 kg). The file's plates are used where it has any.
 """
 import base64
+import hashlib
 import json
 import os
 import subprocess
@@ -193,10 +194,20 @@ def main():
     other_totals = {k: 0 for k in keys}
     sections, summary = [], []
     pool = ThreadPoolExecutor(max_workers=2)
+    seen = set()  # the bytes of every file before: an other lab's copy of one is left out
     for spec in specs:
         name, folder, source, licence = parse_spec(spec)
         files = sorted(os.path.join(d, f) for d, _, fs in os.walk(folder) for f in fs
                        if f.lower().endswith(".c3d"))
+        kept, copies = [], 0
+        for path in files:
+            digest = hashlib.sha256(open(path, "rb").read()).hexdigest()
+            if name in other and digest in seen:
+                copies += 1
+            else:
+                kept.append(path)
+            seen.add(digest)
+        files = kept
         rows = []
         for r in pool.map(lambda path: row(build, folder, path), files):
             rows.append(r[:5])
@@ -211,7 +222,7 @@ def main():
             if name in other:
                 summary.append(summary_row(name, source, licence, r))
             print(name, r[0], "|", r[2][:60], "|", r[4][:60], file=sys.stderr)
-        sections.append((name, source.replace("@", " at "), rows))
+        sections.append((name, source.replace("@", " at "), rows, copies))
     with open(out_path, "w") as out:
         out.write(HEADER)
         out.write(TOTALS % totals)
@@ -224,8 +235,11 @@ def main():
                 r[1] = "%s@%s" % (repo, commit[:10]) if commit else repo
                 out.write("| " + " | ".join(cell(x) for x in r) + " |\n")
             out.write("\n")
-        for name, source, rows in sections:
+        for name, source, rows, copies in sections:
             out.write("## %s (%s)\n\n" % (name, source))
+            if copies:
+                out.write("%d more of its files are byte for byte a file before them (an "
+                          "earlier set's or its own), and are left out.\n\n" % copies)
             out.write("| file | KB | OrthoGait's reader | ezc3d: its reading, max difference from "
                       "ours | `orthogait analyze` |\n|---|---|---|---|---|\n")
             for r in rows:
@@ -267,11 +281,19 @@ NOTES = {
     "DonneesMouvement/equincocont11_out.c3d":
         "the file's EVENT group holds two left toe-offs (LTO) in its one stride, at 0.135 s and "
         "0.44 s, the second at the very time of the left strike (LHS 0.44 s): a mislabelled "
-        "event, so the events make no complete stride (file_events_incomplete); the kinematics' "
-        "own detection then misses the right strike at 0.025 s, the trial's 6th frame",
+        "event, so the events make no complete right stride (and the kinematics' own detection "
+        "misses the right strike at 0.025 s, the trial's 6th frame); they make a complete left "
+        "one from the left strike at 0.44 s, which is analysed mirrored (left_stride)",
     "OpenSim/Tests/shared/walking2.c3d":
         "the markers hold positions in frames ~400-1000 of 1249 only, and the hip centres "
-        "(RHJC/LHJC) in fewer; within the frames every landmark has, the right foot strikes once",
+        "(RHJC/LHJC) in fewer; within the frames every landmark has, the right foot strikes once "
+        "and the left twice, so its one complete stride is a left one, analysed mirrored "
+        "(left_stride)",
+    "Baseline/Sample Data/FAILT01_SLDJ05.c3d":
+        "not a walk: a single-leg drop jump as its name says (SLDJ, as FAILT01_SLDJ01-06), the "
+        "hip moving 0.24 m/s; the kinematics' detection finds a left stride of 2.02 s in it, and "
+        "it is analysed as one, with a right plate at 1.32 body weights in what the model takes "
+        "for single support (fy_off_body_weight): a hop the analysis does not tell from a stride",
     "data/ViconNexus/walking_1.c3d":
         "ezc3d takes FORCE_PLATFORM:ORIGIN (-241.3, -819, 0) as written, and its CoP lies 0.78 m "
         "off the belts; ours reads it negated (plate_origin_sign), which puts the CoP under the "
@@ -286,7 +308,8 @@ FOOTER = """## How this table was made
 
 (each set fetched first and its `.c3d` files taken from the repository at the commit named in
 its heading; files stored as Git LFS pointers or absent from the mirror are listed as not fetched,
-and a file identical byte for byte to one of an earlier set is left out).
+and in the other labs' sets a file identical byte for byte to one before it, an earlier set's or
+its own set's, is left out, the set's section saying how many).
 """
 
 HEADER = """# Real C3D files: OrthoGait's reader against ezc3d, and end-to-end analysis
