@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <set>
 #include <sstream>
@@ -17,6 +16,7 @@
 #include "analysis/sampled_series.hpp"
 #include "api/response_json.hpp"
 #include "core/vec2.hpp"
+#include "recording_request.hpp"
 #include "request_helpers.hpp"
 
 namespace {
@@ -173,11 +173,7 @@ TEST(LeftStride, SidesAreSwappedInWordsButNotInQuotes) {
 
 // OpenSim's subject01 (data/opensim_subject01): its IK and plates as the lab wrote them.
 std::string subject01_file(const char* name) {
-  std::ifstream f(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "opensim_subject01" /
-                  name);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
+  return og::test::source_file(std::string("data/opensim_subject01/") + name);
 }
 
 // An OpenSim file's rows from t0 to t1, each column renamed by rename and negated where negate
