@@ -204,7 +204,10 @@ std::string rewritten(const std::string& text, double t0, double t1,
   for (const std::string& h : header)
     out += (h.starts_with("nRows=") ? "nRows=" + std::to_string(rows.size()) : h) + "\n";
   out += "endheader\n";
-  for (std::size_t c = 0; c < names.size(); ++c) out += (c ? "\t" : "") + rename(names[c]);
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (c) out += '\t';
+    out += rename(names[c]);
+  }
   out += "\n";
   for (const std::string& r : rows) out += r + "\n";
   return out;
@@ -277,8 +280,11 @@ TEST(LeftStride, ARecordingCutToItsLeftStrideIsItsTextMirrored) {
       plated += s == "measured_grf";
     EXPECT_GT(plated, 20);  // the left leg's stance stood on a plate
   }
-  for (const json& p : cut["grf"]["plates"])
-    if (p["plate"] == "l_ground_force") EXPECT_EQ(p["foot"], "left");
+  for (const json& p : cut["grf"]["plates"]) {
+    if (p["plate"] == "l_ground_force") {
+      EXPECT_EQ(p["foot"], "left");
+    }
+  }
   EXPECT_FALSE(has_warning(cut, "plate_name_disagrees"));
   EXPECT_NEAR(cut["model"]["hip_joint_centres"]["right_in_pelvis_m"]["z"].get<double>(),
               -seen["model"]["hip_joint_centres"]["left_in_pelvis_m"]["z"].get<double>(), 1e-12);
