@@ -114,7 +114,9 @@ def file_cases(readable=None):
     back[10], back[11] = back[11], back[10]
     out.append(req({"format": "trc", "text": "\n".join(back)}))
     out.append(req({"format": "trc", "text": trc, "stride_time_s": 1.0}))
-    out.append(req({"format": "trc", "text": trc.replace("\tRGT\t", "\t\tRGT", 1)}))
+    # A name more than the file's marker columns hold: every later name one triple off (a name
+    # that merely does not head its X column is read in order, as OpenSim reads it).
+    out.append(req({"format": "trc", "text": trc.replace("\tRKNE\t", "\tRKNE\tXKNE", 1)}))
     out += c3d_cases(req, kin_mot, readable)
     return out
 
