@@ -23,47 +23,31 @@ constexpr std::size_t kMinFrames = kC3dMinFrames;
   throw RequestError(code, field, "C3D file: " + message, ErrorKind::kUnprocessable);
 }
 
-// PROCESSING's lengths are in mm, as Vicon Nexus and pyCGM2 write them.
-SubjectMeasurements measurements(const C3dFile& f) {
-  SubjectMeasurements m;
-  for (int k = 0; k < 2; ++k) {
-    const std::string s = k == 0 ? "R" : "L";
-    m.leg_length[k] = processing_mm(f, s + "LEGLENGTH");
-    m.knee_width[k] = processing_mm(f, s + "KNEEWIDTH");
-    m.ankle_width[k] = processing_mm(f, s + "ANKLEWIDTH");
-    m.asis_trochanter[k] = processing_mm(f, s + "ASISTROCANTERDISTANCE");
-  }
-  m.inter_asis = processing_mm(f, "INTERASISDISTANCE");
-  m.marker_diameter = processing_mm(f, "MARKERDIAMETER");
-  return m;
-}
-
 // A request measurement that differs from the file's own PROCESSING value is used, and said: the
 // lab entered the file's at the session, so a difference is more likely a mistyped or another
 // session's value than a correction. Differences under 1 mm are rounding.
-void warn_where_request_differs(const SubjectMeasurements& given, const SubjectMeasurements& file,
+void warn_where_request_differs(const SubjectMeasurements& given, const FileMeasurements& file,
                                 std::vector<Warning>& warnings) {
   const auto check = [&](const std::optional<double>& g, const std::optional<double>& f,
-                         const std::string& name, const std::string& processing) {
+                         const std::string& name) {
     if (!g || !f || std::abs(*g - *f) < 1e-3) return;
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "%.3f m from the request is used; the file's PROCESSING:%s gives %.3f m", *g,
-                  processing.c_str(), *f);
+    char text[200];
+    std::snprintf(text, sizeof text, "%.3f m from the request is used; the file's %s gives %.3f m",
+                  *g, file.parameter.at(name).c_str(), *f);
     warnings.push_back({"measurement_differs_from_file", text, "subject.measurements_m." + name});
   };
-  const std::array<std::string, 2> side = {"right", "left"}, initial = {"R", "L"};
+  const SubjectMeasurements& v = file.values;
   for (int k = 0; k < 2; ++k) {
-    const auto sided = [&](const char* name) { return std::string(name) + "." + side[k]; };
-    check(given.leg_length[k], file.leg_length[k], sided("leg_length"), initial[k] + "LEGLENGTH");
-    check(given.knee_width[k], file.knee_width[k], sided("knee_width"), initial[k] + "KNEEWIDTH");
-    check(given.ankle_width[k], file.ankle_width[k], sided("ankle_width"),
-          initial[k] + "ANKLEWIDTH");
-    check(given.asis_trochanter[k], file.asis_trochanter[k], sided("asis_trochanter"),
-          initial[k] + "ASISTROCANTERDISTANCE");
+    const auto sided = [&](const char* name) {
+      return std::string(name) + (k == 0 ? ".right" : ".left");
+    };
+    check(given.leg_length[k], v.leg_length[k], sided("leg_length"));
+    check(given.knee_width[k], v.knee_width[k], sided("knee_width"));
+    check(given.ankle_width[k], v.ankle_width[k], sided("ankle_width"));
+    check(given.asis_trochanter[k], v.asis_trochanter[k], sided("asis_trochanter"));
   }
-  check(given.inter_asis, file.inter_asis, "inter_asis", "INTERASISDISTANCE");
-  check(given.marker_diameter, file.marker_diameter, "marker_diameter", "MARKERDIAMETER");
+  check(given.inter_asis, v.inter_asis, "inter_asis");
+  check(given.marker_diameter, v.marker_diameter, "marker_diameter");
 }
 
 // The unfilled gap that leaves a landmark unknown at frame i, as a message names it; empty when
@@ -258,10 +242,12 @@ C3dMarkers markers_from_c3d(const C3dFile& f, const std::string& field,
   C3dPoints points(f, metres_per_unit(f.point_units, field), kMinFrames, field);
   C3dMarkers out;
   out.warnings = f.warnings;
-  const SubjectMeasurements from_file = measurements(f);
+  const FileMeasurements from_file = measurements_from_c3d(f);
   warn_where_request_differs(given, from_file, out.warnings);
-  TrialLandmarks3 p = landmarks_3d(points.lookup(), given_or(given, from_file), f.frames);
+  TrialLandmarks3 p = landmarks_3d(points.lookup(), given_or(given, from_file.values), f.frames);
   out.marker_set = p.report;
+  if (!from_file.subject_group_note.empty())
+    out.marker_set.notes.push_back(from_file.subject_group_note);
   if (const C3dParameter* sets = f.parameter("SUBJECTS:MARKER_SETS");
       sets && !sets->strings.empty())
     out.marker_set.lab_name = sets->strings[0];

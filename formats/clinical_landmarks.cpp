@@ -185,11 +185,12 @@ void Builder::knee_or_ankle(Side s, Landmark l) {
     if (const auto c = chord_joint_centre(proximal[i], (*wand.path)[i], (*lateral.path)[i], offset))
       p[i] = *c;
   if (knee) centre_[k][1] = true;
-  origin(s, l, "computed",
-         std::string("Plug-in Gait's chord function: ") + (knee ? "hip centre" : "knee centre") +
-             ", " + wand.name + ", " + lateral.name + ", " + (knee ? "knee" : "ankle") +
-             " width (PROCESSING or subject.measurements_m) and marker radius",
-         {wand.name, lateral.name});
+  origin(
+      s, l, "computed",
+      std::string("Plug-in Gait's chord function: ") + (knee ? "hip centre" : "knee centre") +
+          ", " + wand.name + ", " + lateral.name + ", " + (knee ? "knee" : "ankle") +
+          " width (the file's PROCESSING or SUBJECT, or subject.measurements_m) and marker radius",
+      {wand.name, lateral.name});
 }
 
 void Builder::from_table(Side s, Landmark l) {

@@ -8,8 +8,10 @@
 // the plates' strikes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 
 #include "c3d_writer.hpp"
 #include "formats/c3d_events.hpp"
@@ -658,4 +660,79 @@ TEST(C3dVariants, TheSubjectIsReadFromProcessingOrFromASubjectGroup) {
   EXPECT_EQ(s.mass_kg, 74.0);
   EXPECT_NEAR(*s.height_m, 1.76, 1e-9);
   EXPECT_EQ(s.mass_from, "PROCESSING:BODYMASS");
+}
+
+// The clinical set's measurements: PROCESSING's (mm), else BTS SMART's SUBJECT lengths (mm, no
+// unit said: RIGHT LEG, RIGHT KNEE, PELVIS WIDTH, RIGHT PELVIS DEPTH, ...), each named by the
+// parameter it came from; a SUBJECT value outside a person's range is not taken.
+TEST(C3dVariants, TheMeasurementsAreReadFromProcessingOrFromBtsSubjectLengths) {
+  C3dTrial t = long_trial(30);
+  t.extra_groups = {"SUBJECT", "PROCESSING"};
+  t.extra = {{"Right Leg", 4, 2, {}, {820}, {}},       {"Left Leg", 4, 2, {}, {815}, {}},
+             {"Right Knee", 4, 2, {}, {85}, {}},       {"Left Ankle", 4, 2, {}, {60}, {}},
+             {"Pelvis Width", 4, 2, {}, {195}, {}},    {"Right Pelvis Depth", 4, 2, {}, {55}, {}},
+             {"Left Pelvis Depth", 4, 2, {}, {9}, {}},  // not a person's: not taken
+             {"LLegLength", 5, 4, {}, {830}, {}}};      // PROCESSING's wins
+  const auto m = og::api::measurements_from_c3d(og::api::read_c3d(og::test::c3d_file(t), kField));
+  EXPECT_NEAR(*m.values.leg_length[0], 0.820, 1e-12);
+  EXPECT_NEAR(*m.values.leg_length[1], 0.830, 1e-6);
+  EXPECT_NEAR(*m.values.knee_width[0], 0.085, 1e-12);
+  EXPECT_FALSE(m.values.knee_width[1]);
+  EXPECT_NEAR(*m.values.ankle_width[1], 0.060, 1e-12);
+  EXPECT_NEAR(*m.values.inter_asis, 0.195, 1e-12);
+  EXPECT_NEAR(*m.values.asis_trochanter[0], 0.055, 1e-12);
+  EXPECT_FALSE(m.values.asis_trochanter[1]);
+  EXPECT_FALSE(m.values.marker_diameter);
+  EXPECT_EQ(m.parameter.at("leg_length.right"), "SUBJECT:RIGHT LEG");
+  EXPECT_EQ(m.parameter.at("leg_length.left"), "PROCESSING:LLEGLENGTH");
+  EXPECT_EQ(m.parameter.at("asis_trochanter.right"), "SUBJECT:RIGHT PELVIS DEPTH");
+  EXPECT_EQ(m.parameter.count("asis_trochanter.left"), 0u);
+}
+
+// A BTS Davis-protocol trial (SMART's names) whose SUBJECT group gives the right knee's width:
+// the right knee centre comes from the chord function, (85 + 14) / 2 mm from its lateral
+// marker, the left knee (no width) is its marker, the hips are Davis et al.'s from the leg
+// lengths, and the note says what was read from SUBJECT.
+TEST(C3dVariants, ABtsTrialsSubjectLengthsGiveItsJointCentres) {
+  C3dTrial t;  // walking towards -X, Z up, the right side at +Y, mm
+  const std::vector<std::pair<std::string, Vec>> set = {
+      {"r asis", {-100, 110, 950}}, {"l asis", {-100, -110, 950}}, {"sacrum", {60, 0, 980}},
+      {"r bar 1", {-80, 150, 700}}, {"l bar 1", {-80, -150, 700}}, {"r knee 1", {0, 150, 500}},
+      {"l knee 1", {0, -150, 500}}, {"r bar 2", {-80, 150, 300}},  {"l bar 2", {-80, -150, 300}},
+      {"r mall", {0, 150, 90}},     {"l mall", {0, -150, 90}},     {"r heel", {50, 110, 60}},
+      {"l heel", {50, -110, 60}},   {"r met", {-150, 120, 20}},    {"l met", {-150, -120, 20}}};
+  for (const auto& [label, at] : set) t.point_labels.push_back(label);
+  for (int i = 0; i < 40; ++i) {
+    t.frames.emplace_back();
+    for (const auto& [label, at] : set)
+      t.frames.back().push_back(Vec{at[0] - 12.0 * i, at[1], at[2]});
+  }
+  t.extra_groups = {"SUBJECT"};
+  t.extra = {{"Right Leg", 4, 2, {}, {820}, {}},
+             {"Left Leg", 4, 2, {}, {820}, {}},
+             {"Right Knee", 4, 2, {}, {85}, {}},
+             {"Pelvis Width", 4, 2, {}, {220}, {}}};
+  const auto m =
+      og::api::markers_from_c3d(og::api::read_c3d(og::test::c3d_file(t), kField), kField);
+  EXPECT_NE(m.marker_set.recognised.find("BTS"), std::string::npos) << m.marker_set.recognised;
+  std::map<std::string, std::string> method;
+  for (const auto& l : m.marker_set.landmarks) method[l.landmark] = l.source + ": " + l.method;
+  EXPECT_NE(method["hip_r"].find("computed: Davis"), std::string::npos) << method["hip_r"];
+  EXPECT_NE(method["knee_r"].find("computed: Plug-in Gait's chord"), std::string::npos)
+      << method["knee_r"];
+  EXPECT_EQ(method["knee_l"].rfind("marker", 0), 0u) << method["knee_l"];
+  // The right lateral knee marker on the output axes ([1] up): the right ankle, which no width
+  // moves (its marker, r mall), 0.410 m below it.
+  auto marker = m.joint_centres.legs[0].ankle_m.at(5);
+  marker[1] += 0.410;
+  const auto& centre = m.joint_centres.legs[0].knee_m.at(5);
+  double apart_m = 0;
+  for (int c = 0; c < 3; ++c) apart_m += (centre[c] - marker[c]) * (centre[c] - marker[c]);
+  EXPECT_NEAR(std::sqrt(apart_m), (0.085 + 0.014) / 2, 1e-6);
+  const auto& notes = m.marker_set.notes;
+  const auto said = std::find_if(notes.begin(), notes.end(), [](const std::string& n) {
+    return n.find("SUBJECT group") != std::string::npos;
+  });
+  ASSERT_NE(said, notes.end());
+  EXPECT_NE(said->find("knee_width.right 0.085 m (SUBJECT:RIGHT KNEE)"), std::string::npos);
 }
