@@ -24,7 +24,7 @@ GENERATED = {
     "docs/study.md": ["stiffness_table"],
     "docs/performance.md": ["bench_tables"],
     "docs/plantarflexor_peak.md": ["peak_parts", "peak_cutoffs"],
-    "docs/stride_edges.md": ["stride_edge_rates"],
+    "docs/stride_edges.md": ["stride_edge_rates", "trailing_cop_plates"],
 }
 LINK = re.compile(r"\]\(([^)\s]+)\)")
 FENCE = re.compile(r"```.*?```", re.S)

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "analysis/grf_plausibility.hpp"
@@ -812,6 +813,47 @@ int consistency() {
 
 // kinematics_only_faults [--peak] [VARIANT...]: --peak prints the plantarflexor peak's parts
 // (peak_parts_cells) instead of the faults' table.
+// --trailing-cop: per corpus double support, where the trailing foot's plate
+// puts that foot's CoP, as the fraction of the way from the model's heel point to its toe point
+// at the foot's angle, at tau = 0, 0.1, ... of the double support (while the plate carries 0.05
+// BW or more), beside where single support left the kinematic CoP at the heel strike (the whole
+// body's with the whole load on that foot, corrected as the split sees it). Whether the plates
+// show the trailing CoP behind the toe in early double support and rolling on to it.
+int trailing_cop() {
+  std::printf(
+      "| stride, trailing foot | kinematic CoP at the strike | plate's CoP at tau = 0, 0.1, "
+      "..., 1 (fraction heel to toe) |\n|---|---|---|\n");
+  for (const auto& set : api::corpus_sets()) {
+    const Run r = run(set, DoubleSupportSplit::kFootContact, 0);
+    const Model model = make_model(r.body, Preset::kFoot7);
+    const auto& e = set.events;
+    for (const auto& [start, end, trail] :
+         {std::tuple{0.0, e.toe_off_l_s, Side::kLeft},
+          std::tuple{e.heel_strike_l_s, e.toe_off_r_s, Side::kRight}}) {
+      const int f = static_cast<int>(trail);
+      const bool has_cop = !set.cop_rel_ankle_x_m[f].empty();
+      std::string cells = has_cop ? "" : "no CoP in the set";
+      for (int k = 0; k <= kShareGrid && has_cop; ++k) {
+        const double u = start + (end - start) * k / kShareGrid;
+        const double fy = at_time(set.angles.time_s, set.fy_n[f], u);
+        const double cop = at_time(set.angles.time_s, set.cop_rel_ankle_x_m[f], u);
+        const FootContacts c = model.body.foot.contacts_at(r.kin.at(u).q[foot_of(trail)]);
+        const double frac = (cop - c.heel_m.x()) / (c.toe_m.x() - c.heel_m.x());
+        if (k) cells += ' ';
+        const bool loaded = fy >= 0.05 * r.body.mass_kg * kGravity && std::isfinite(frac);
+        cells += loaded ? f2(frac) : std::string("—");
+      }
+      const KinematicSample k0 = r.kin.at(start);
+      const FootContacts c0 = model.body.foot.contacts_at(k0.q[foot_of(trail)]);
+      const double at_strike = (body_cop_on_trailing_foot(model, k0, trail) - c0.heel_m.x()) /
+                               (c0.toe_m.x() - c0.heel_m.x());
+      std::printf("| %s, %s | %s | %s |\n", set.name.c_str(), f ? "left" : "right",
+                  f2(at_strike).c_str(), cells.c_str());
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "--share-curves") {
     for (const std::string lab : {"", "winter", "leuven_clinical", "leuven_movement_lab",
@@ -826,6 +868,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (argc > 1 && std::string(argv[1]) == "--consistency") return consistency();
+  if (argc > 1 && std::string(argv[1]) == "--trailing-cop") return trailing_cop();
   if (argc > 1 && std::string(argv[1]) == "--edges") return edges(variants(argc, argv, 2));
   if (argc > 1 && std::string(argv[1]) == "--foreaft") return foreaft(variants(argc, argv, 2));
   if (argc > 3 && std::string(argv[1]) == "--trace") return trace(argv[2], argv[3]);

@@ -5,7 +5,10 @@ as a multiple of the labs' limit (lab_moment_rate_limit_nm_per_kg_s, validation/
 table_derivation.cpp; tests/unit/test_stride_edges.cpp computes the same in C++), markers only
 and with the file's plates (fit none). Also, per run: whether a loaded foot's CoP lies more than
 OFF_FOOT_M outside its foot (heel to toe point, model.foot_geometry) at either edge, the sign of
-the foot-contact split's fallback without a CoP bound (docs/stride_edges.md).
+the foot-contact split's fallback without a CoP bound (docs/stride_edges.md); and the worst rate
+between any two neighbouring samples within the stride's first EDGE_SAMPLES + 1 samples and
+anywhere in the stride (issue 28's line), so that an edge jump moved a sample inwards is not
+read as a gain.
 
 usage: tools/stride_edge_rates.py BUILD_DIR [--sets DIR ...] [--json OUT.json] [--only NAME]
 
@@ -30,6 +33,7 @@ SETS = ["/work/c3dsets/BTKData", "/work/c3dsets/ezc3d-testFiles", "/work/c3dsets
 JOINTS = ["ankle_r", "knee_r", "hip_r", "ankle_l", "knee_l", "hip_l"]
 OFF_FOOT_M = 0.10  # a CoP this far outside heel..toe is not under the foot
 LOADED_BW = 0.02
+EDGE_SAMPLES = 5  # the stride's first samples: an edge jump moved a sample or two inwards
 
 
 def lab_limits(build):
@@ -91,7 +95,24 @@ def edge_figures(r, limits):
                 if cop < heel - OFF_FOOT_M or cop > toe + OFF_FOOT_M:
                     off.append("%s %d: %.2f BW at %+.2f m" % (side, k, fy, cop))
         out[edge] = {"ratio": worst, "where": where, "off_foot": off}
+    out["stride"] = worst_pair(r, limits, range(n - 1))
+    out["start"] = worst_pair(r, limits, range(min(EDGE_SAMPLES, n - 1)))
     return out
+
+
+def worst_pair(r, limits, pairs):
+    """Worst rate / limit between neighbouring samples k, k + 1 over `pairs`, the joint and the
+    percent of the cycle where it lies."""
+    t, m = r["time_s"], r["moments"]["inverse_dynamics_nm_per_kg"]
+    worst, where = 0.0, ""
+    for k in pairs:
+        for j, name in enumerate(JOINTS):
+            if m[name][k] is None or m[name][k + 1] is None:
+                continue
+            ratio = abs(m[name][k + 1] - m[name][k]) / (t[k + 1] - t[k]) / limits[j % 3]
+            if ratio > worst:
+                worst, where = ratio, "%s at %.0f %%" % (name, 100 * t[k] / t[-1])
+    return {"ratio": worst, "where": where}
 
 
 def run_file(build, limits, path, plates):
@@ -111,7 +132,11 @@ def summary(rows):
             "mean": sum(ratios) / len(ratios) if ratios else float("nan"),
             "worst": max(ratios) if ratios else float("nan"),
             "off_foot": sum(bool(e["first"]["off_foot"] or e["last"]["off_foot"])
-                            for _, e in rows)}
+                            for _, e in rows),
+            "start_over": sum(e["start"]["ratio"] > 1 for _, e in rows),
+            "stride_over": sum(e["stride"]["ratio"] > 1 for _, e in rows),
+            "stride_mean": sum(e["stride"]["ratio"] for _, e in rows) / max(1, len(rows)),
+            "stride_worst": max((e["stride"]["ratio"] for _, e in rows), default=float("nan"))}
 
 
 def main():
@@ -140,15 +165,16 @@ def main():
     for plates in (False, True):
         figs = pool.map(lambda p: run_file(build, limits, p, plates), files)
         results[plates] = [(p, e) for p, e in zip(files, figs) if e is not None]
-    print("| file | markers only: first / last (joint) | off foot | with plates: first / last "
-          "(joint) | off foot |")
-    print("|---|---|---|---|---|")
+    print("| file | markers only: first / last (joint) | off foot | anywhere (joint at %) "
+          "| with plates: first / last (joint) | off foot | anywhere (joint at %) |")
+    print("|---|---|---|---|---|---|---|")
     by_file = {p: {} for p in files}
     for plates in (False, True):
         for p, e in results[plates]:
             by_file[p][plates] = e
     cell = lambda e: "%.2f (%s) / %.2f (%s)" % (e["first"]["ratio"], e["first"]["where"],
                                                 e["last"]["ratio"], e["last"]["where"])
+    anywhere = lambda e: "%.2f (%s)" % (e["stride"]["ratio"], e["stride"]["where"])
     offc = lambda e: "; ".join(e["first"]["off_foot"] + e["last"]["off_foot"]) or "no"
     for p in files:
         if not by_file[p]:
@@ -157,16 +183,19 @@ def main():
         cols = []
         for plates in (False, True):
             e = by_file[p].get(plates)
-            cols += [cell(e), offc(e)] if e else ["—", "—"]
+            cols += [cell(e), offc(e), anywhere(e)] if e else ["—", "—", "—"]
         print("| " + name + " | " + " | ".join(cols) + " |")
     print()
-    print("| runs | first / last over the limit | mean | worst | a CoP off its foot at an edge |")
-    print("|---|---|---|---|---|")
+    print("| runs | first / last over the limit | mean | worst | a CoP off its foot at an edge "
+          "| over within the first %d samples | over anywhere in the stride | its mean | its worst |"
+          % (EDGE_SAMPLES + 1))
+    print("|---|---|---|---|---|---|---|---|---|")
     for plates in (False, True):
         s = summary(results[plates])
-        print("| %s: %d | %d / %d | %.2f | %.2f | %d |" % (
+        print("| %s: %d | %d / %d | %.2f | %.2f | %d | %d | %d | %.2f | %.2f |" % (
             "with plates" if plates else "markers only", s["runs"], s["first_over"],
-            s["last_over"], s["mean"], s["worst"], s["off_foot"]))
+            s["last_over"], s["mean"], s["worst"], s["off_foot"], s["start_over"],
+            s["stride_over"], s["stride_mean"], s["stride_worst"]))
     if out_json:
         with open(out_json, "w") as f:
             json.dump({("plates" if k else "markers"): [[p, e] for p, e in v]
