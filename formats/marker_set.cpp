@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 #include <map>
+#include <set>
 
 namespace og::api {
 namespace {
@@ -27,8 +28,9 @@ namespace {
 // sample_10's TYPE-3 (RLKN "Right Lateral Knee"; its RANK is described medial, c3d_points.hpp)
 // | sample_34's model points named in full, as Xsens MVN names its segments' points
 // (pRightAcromion, pRightGreaterTrochanter, pRightKneeLatEpicondyle, pRightLatMalleolus,
-// pRightHeelFoot, pRightFifthMetatarsal). Names match by marker_key: case, spaces and a subject
-// prefix aside.
+// pRightHeelFoot, pRightFifthMetatarsal) | a Qualisys lab's lateral toe, RLA_TOE
+// (tsalemink/C3D-parser's AUC trial, with RTROC trochanters and RFIB). Names match by marker_key:
+// case, spaces and a subject prefix aside.
 struct Row {
   Landmark landmark;
   std::vector<std::string> right, left;
@@ -62,10 +64,10 @@ const std::array<Row, kLandmarkCount>& table() {
        {"l_heel", "L.Heel", "LHEE", "LCAL", "L_FCC", "LFCC", "TLNG", "pLeftHeelFoot"}},
       {Landmark::kForefoot,
        {"mt5", "r_mt5", "toe", "r_toe", "R.Midfoot.Lat", "R.Toe.Tip", "R.Toe", "RMT5", "RTOE",
-        "R.TO", "R_FM5", "RFMT5", "RToe2", "r met", "RMT2", "RMT1", "MT5D",
-        "pRightFifthMetatarsal"},
+        "R.TO", "R_FM5", "RFMT5", "RToe2", "r met", "RMT2", "RMT1", "MT5D", "pRightFifthMetatarsal",
+        "RLA_TOE"},
        {"l_mt5", "l_toe", "L.Midfoot.Lat", "L.Toe.Tip", "L.Toe", "LMT5", "LTOE", "L.TO", "L_FM5",
-        "LFMT5", "LToe2", "l met", "LMT2", "LMT1", "MT5G", "pLeftFifthMetatarsal"}},
+        "LFMT5", "LToe2", "l met", "LMT2", "LMT1", "MT5G", "pLeftFifthMetatarsal", "LLA_TOE"}},
   }};
   return rows;
 }
@@ -130,6 +132,46 @@ std::string subject_prefix(const std::vector<std::string>& keys) {
   return best;
 }
 
+// Plug-in Gait's joint outputs, R or L and the joint before these.
+constexpr const char* kModelOutputs[] = {"ANGLES", "MOMENT", "POWER", "FORCE"};
+
+// The part after a Plug-in Gait joint output's name ("RKNEEMOMENT" + "M"), or empty.
+std::string after_joint_output(const std::string& key) {
+  if (key.size() < 2 || (key[0] != 'R' && key[0] != 'L')) return "";
+  for (const char* joint : {"HIP", "KNEE", "ANKLE"})
+    for (const char* output : kModelOutputs) {
+      const std::string name = std::string(joint) + output;
+      if (key.compare(1, name.size(), name) == 0 && key.size() > 1 + name.size())
+        return key.substr(1 + name.size());
+    }
+  return "";
+}
+
+// The suffix Vicon Nexus appends to every output of a model run under its own name
+// ("RAnkleMoment_M", "RFE_MO" for RFEO): the remainder that the most joint outputs share, four or
+// more; empty when none. (Keys are squeezed: "_M" is "M".)
+std::string model_output_suffix(const std::vector<std::string>& keys) {
+  std::map<std::string, std::size_t> count;
+  for (const std::string& k : keys)
+    if (const std::string rest = after_joint_output(k); !rest.empty() && rest != "V") ++count[rest];
+  std::string best;
+  std::size_t most = 0;
+  for (const auto& [rest, n] : count)
+    if (n > most) best = rest, most = n;
+  return most >= 4 ? best : "";
+}
+
+// The key without the model's suffix: a joint output's ("RANKLEMOMENTM": RANKLEMOMENT) and a
+// segment axis point's, three letters, the suffix, then O, A, L or P ("RFEMO": RFEO).
+std::string without_model_suffix(const std::string& key, const std::string& suffix) {
+  if (after_joint_output(key) == suffix) return key.substr(0, key.size() - suffix.size());
+  const std::size_t n = suffix.size();
+  if (key.size() == 4 + n && key.compare(3, n, suffix) == 0 &&
+      std::string("OALP").find(key.back()) != std::string::npos)
+    return key.substr(0, 3) + key.back();
+  return key;
+}
+
 }  // namespace
 
 std::vector<std::string> marker_keys(const std::vector<std::string>& labels) {
@@ -140,6 +182,12 @@ std::vector<std::string> marker_keys(const std::vector<std::string>& labels) {
     if (!prefix.empty() && k.size() > prefix.size() && k.compare(0, prefix.size(), prefix) == 0)
       k.erase(0, prefix.size());
     k = squeezed(k);
+  }
+  // A bare name the file also has stays that point's (a second model run beside Plug-in Gait's).
+  if (const std::string suffix = model_output_suffix(keys); !suffix.empty()) {
+    const std::set<std::string> bare(keys.begin(), keys.end());
+    for (std::string& k : keys)
+      if (const std::string b = without_model_suffix(k, suffix); !bare.count(b)) k = b;
   }
   return keys;
 }

@@ -35,7 +35,9 @@ std::string marker_key(const std::string& label);
 // The keys of one file's labels, in order: marker_key of each, and a subject prefix joined with
 // '_' ("Jo_Bloggs_RHEE") dropped where at least three quarters of the labels (four or more) carry
 // that same prefix of two or more characters (so Qualisys' R_ and L_ sides are never taken
-// for one).
+// for one). Where Vicon Nexus wrote a model's outputs under a suffix of its own (RAnkleMoment_M,
+// the femur's axis point RFE_MO), the suffix is dropped (RANKLEMOMENT, RFEO) where the file has
+// no point of that bare name.
 std::vector<std::string> marker_keys(const std::vector<std::string>& labels);
 
 }  // namespace og::api

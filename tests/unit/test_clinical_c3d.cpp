@@ -440,3 +440,39 @@ TEST(ClinicalC3d, TheLabsOwnFrameToFrameSwingIsMeasuredAndSaid) {
   EXPECT_NE(w->message.find("hip_l 0."), std::string::npos) << w->message;
   EXPECT_EQ(w->message.find("knee_l"), std::string::npos) << w->message;
 }
+
+// Two other labs' trials as their software exported them (tsalemink/C3D-parser's test data,
+// Apache-2.0; tests/data/c3d/PROVENANCE.md). QCMAS' Nexus wrote its Plug-in Gait run under the
+// suffix _M (RAnkleMoment_M, the femur's axis points RFE_MO/RFE_MP): the lab's centres are read
+// from the file and its moments put beside ours, and our bottom-up right ankle over the stance
+// lies within the 0.10 N m/kg of the lab's. AUC's Qualisys set marks the forefoot as
+// RLA_TOE and gives no body mass: it is analysed with the request's subject.
+TEST(ClinicalC3d, OtherLabsTrialsAreAnalysedAsExported) {
+  json q = trial_request(real_trial("c3dparser_qcmas_dynamic.c3d"));
+  q["grf"] = {{"format", "c3d"}};
+  const auto r = og::test::analysed(q);
+  ASSERT_TRUE(r.marker_set);
+  int from_file = 0;
+  for (const auto& l : r.marker_set->landmarks) from_file += l.source == "file";
+  EXPECT_EQ(from_file, 6);  // RFEP/RFEO/RTIO and the left ones, from RFE_MP, RFE_MO, RTI_MO
+  EXPECT_DOUBLE_EQ(r.body_mass_kg, static_cast<double>(70.23f));  // PROCESSING:BODYMASS
+  ASSERT_TRUE(r.lab_reference);
+  const double ankle = r.lab_reference->rms_difference_nm_per_kg.at("ankle_r");
+  std::printf("QCMAS right ankle, bottom-up vs the lab's: %.3f N m/kg RMS over %d samples\n", ankle,
+              r.lab_reference->compared_samples.at("ankle_r"));
+  EXPECT_LT(ankle, 0.10);
+  EXPECT_GT(r.lab_reference->compared_samples.at("ankle_r"), 40);
+
+  json a = trial_request(real_trial("c3dparser_auc_dynamic0003.c3d"));
+  a["grf"] = {{"format", "c3d"}};
+  const auto refused = og::test::error_of(a);  // the file gives no subject
+  EXPECT_EQ(refused.field, "subject") << refused.what();
+  a["subject"] = {{"height_m", 1.75}, {"mass_kg", 75}};
+  const auto b = og::test::analysed(a);
+  ASSERT_TRUE(b.marker_set);
+  for (const auto& l : b.marker_set->landmarks)
+    if (l.landmark == "forefoot_r") {
+      EXPECT_EQ(l.points, std::vector<std::string>{"RLA_TOE"});
+    }
+  EXPECT_FALSE(b.moments_nm[0].empty());
+}

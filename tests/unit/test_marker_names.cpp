@@ -91,6 +91,42 @@ TEST(MarkerNames, APrefixedMixedCaseTrialIsAnalysedAsTheOriginal) {
   EXPECT_FALSE(a.moments_nm[0].empty());
 }
 
+// Vicon Nexus writes a model run under its own name with that name's suffix on every output
+// (tsalemink/C3D-parser's QCMAS trial: RAnkleMoment_M, RKneeAngles_M, the femur's axis points
+// RFE_MO / RFE_MP). The shipped Plug-in Gait trial so relabelled reads as the original: the lab's
+// centres from the file, the same lab moments and our moments to the last bit.
+TEST(MarkerNames, AModelsOutputsUnderASuffixReadAsTheBareOnes) {
+  const std::string original = real_trial("btk_pig_motion3_ff.c3d");
+  int outputs = 0, axes = 0;
+  const std::string renamed = relabelled(original, [&](std::size_t, std::string s) {
+    const bool joint = s.size() + 2 <= 21 && (s.find("Moment") != std::string::npos ||
+                                              s.find("Angles") != std::string::npos);
+    const bool axis_point = s.size() == 4 && std::string("OALP").find(s[3]) != std::string::npos &&
+                            (s.compare(1, 2, "FE") == 0 || s.compare(1, 2, "TI") == 0);
+    outputs += joint;
+    axes += axis_point;
+    return joint ? s + "_M" : axis_point ? s.substr(0, 3) + "_M" + s.substr(3) : s;
+  });
+  EXPECT_GE(outputs, 6);
+  EXPECT_GE(axes, 8);
+  const auto a = og::test::analysed(trial_request(original));
+  const auto b = og::test::analysed(trial_request(renamed));
+  ASSERT_TRUE(a.marker_set && b.marker_set);
+  ASSERT_EQ(b.marker_set->landmarks.size(), a.marker_set->landmarks.size());
+  for (std::size_t i = 0; i < a.marker_set->landmarks.size(); ++i)
+    EXPECT_EQ(b.marker_set->landmarks[i].source, a.marker_set->landmarks[i].source);
+  ASSERT_TRUE(a.lab_reference);
+  ASSERT_TRUE(b.lab_reference);
+  EXPECT_FALSE(a.lab_reference->rms_difference_nm_per_kg.empty());
+  EXPECT_EQ(b.lab_reference->rms_difference_nm_per_kg, a.lab_reference->rms_difference_nm_per_kg);
+  for (int j = 0; j < og::kJointCount; ++j) EXPECT_EQ(b.moments_nm[j], a.moments_nm[j]) << j;
+  // Beside a bare output of the same name the suffixed one keeps its suffix.
+  EXPECT_EQ(og::api::marker_keys({"RKneeMoment", "RKneeMoment_M", "RAnkleMoment_M", "RHipAngles_M",
+                                  "LHipAngles_M", "RFE_MO"}),
+            (std::vector<std::string>{"RKNEEMOMENT", "RKNEEMOMENTM", "RANKLEMOMENT", "RHIPANGLES",
+                                      "LHIPANGLES", "RFEO"}));
+}
+
 // A file where two recorded points answer to one name (RHEE and a second point relabelled
 // "rhee") is refused naming both, not read from whichever comes first.
 TEST(MarkerNames, ANameTwoRecordedPointsAnswerToIsRefusedNamingBoth) {
