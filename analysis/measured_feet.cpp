@@ -1,5 +1,8 @@
 #include "measured_feet.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "sampled_series.hpp"
 
 namespace og::api {
@@ -18,6 +21,21 @@ double value_at(const MeasuredFoot& f, const std::vector<double>& x, double q) {
   return x.back() + u * (x.front() - x.back());
 }
 
+// The centre of pressure at q: as value_at, but between a sample with one and a sample without
+// (a lab writes none where its plate's load falls below its threshold, at a contact's ends) the
+// one it has, held as the plate reader holds a contact's CoP beyond its loaded samples; NaN
+// where neither has one.
+double cop_at(const MeasuredFoot& f, const std::vector<double>& x, double q) {
+  const double v = value_at(f, x, q);
+  if (std::isfinite(v)) return v;
+  const std::vector<double>& t = f.time_s;
+  const auto after = std::upper_bound(t.begin(), t.end(), q);
+  if (after == t.begin() || after == t.end()) return v;
+  const std::size_t i = static_cast<std::size_t>(after - t.begin());
+  if (std::isfinite(x[i - 1])) return x[i - 1];
+  return x[i];
+}
+
 }  // namespace
 
 MeasuredGrf MeasuredFeet::at(double t_s) const {
@@ -26,8 +44,9 @@ MeasuredGrf MeasuredFeet::at(double t_s) const {
     const auto& f = foot[side];
     if (!f) continue;
     const auto value = [&](const std::vector<double>& x) { return value_at(*f, x, t_s); };
+    const auto cop = [&](const std::vector<double>& x) { return cop_at(*f, x, t_s); };
     m[side] = plate_reading(Vec2(value(f->fx_n), value(f->fy_n)),
-                            Vec2(value(f->cop_rel_ankle_x_m), value(f->cop_rel_ankle_y_m)));
+                            Vec2(cop(f->cop_rel_ankle_x_m), cop(f->cop_rel_ankle_y_m)));
   }
   return m;
 }

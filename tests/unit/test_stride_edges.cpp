@@ -77,6 +77,25 @@ TEST(StrideEdges, EveryRecordingsPlatesGiveEdgesWithinTheLabsMomentRate) {
   EXPECT_GE(recordings, 9);
 }
 
+// With both feet's plates (as arrays) every leg is solved from its plate at every sample, also
+// between a plate sample with a centre of pressure and one the lab left without (its CoP blanked
+// under a threshold at a contact's ends): the CoP is held there, as the plate reader holds it.
+// Before, the child's left foot at 7 % (its toe-off) read as a gap and took the split's 0.17 BW
+// from the kinematics, its knee 0.25 -> 0.97 -> 0.19 N m/kg over three samples.
+TEST(StrideEdges, BothPlatesMeasureEveryLegAtEverySample) {
+  int strides = 0;
+  for (const ForcePlateSet& s : corpus_sets()) {
+    if (s.cop_rel_ankle_x_m[0].empty() || s.cop_rel_ankle_x_m[1].empty()) continue;
+    ++strides;
+    const AnalysisResult r = analyze(recording_request(s, {true, true}));
+    for (int side = 0; side < 2; ++side)
+      for (std::size_t k = 0; k < r.time_s.size(); ++k)
+        EXPECT_TRUE(r.bottom_up[side][k])
+            << s.name << (side ? " left" : " right") << " at " << r.percent_gait_cycle[k] << " %";
+  }
+  EXPECT_GE(strides, 4);
+}
+
 // The shipped plate file (winter_gait_grf.mot, two strides) beside its kinematics: each stride's
 // plates read from the file's frames across its edges. The first stride (plate 2's heel strike
 // at its end) was refused when the cut stride was filtered as periodic (that load wrapped onto
