@@ -271,8 +271,10 @@ SubjectModel subject_model(const AnalysisRequest& req) {
   const Choice foot = [&] {
     Choice c =
         choose("foot", s.lengths.foot_m, height_body.foot.body.length_m, measured("foot", nullptr));
+    // The static trial and the recording say the same of the same marker set: once each.
     for (const SagittalCentres* centres : {still, walking})
-      if (c.used.source == "height" && centres && !centres->foot_note.empty())
+      if (c.used.source == "height" && centres && !centres->foot_note.empty() &&
+          c.used.detail.find(centres->foot_note) == std::string::npos)
         c.used.detail += " (" + centres->foot_note + ")";
     return c;
   }();

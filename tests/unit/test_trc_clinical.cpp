@@ -264,6 +264,12 @@ TEST(TrcClinical, AStaticTrcWithAClinicalSetGivesTheLengthsOfItsFrames) {
   EXPECT_EQ(b.lengths[0].source, "recording");  // the thigh at least: Davis' hips to the knees
   const json r = og::api::to_json(og::test::analysed(with_static));
   EXPECT_EQ(r["model"]["segment_lengths_m"]["thigh"]["source"], "static_trial");
+  // The foot's length is the height's (the set's forefoot is a metatarsal head), said once though
+  // both the static trial and the recording say it.
+  const std::string foot = r["model"]["segment_lengths_m"]["foot"]["detail"];
+  const std::size_t said = foot.find("the foot's length is not measured");
+  ASSERT_NE(said, std::string::npos) << foot;
+  EXPECT_EQ(foot.find("the foot's length is not measured", said + 1), std::string::npos) << foot;
   with_static["kinematics"]["stride_side"] = "left";
   og::test::expect_every_field_mirrored("Plug-in Gait .trc with a static .trc", with_static);
   const json left = og::api::to_json(og::test::analysed(with_static));
