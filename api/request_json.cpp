@@ -55,7 +55,15 @@ double subject_value(const json& j, const char* key, double lo, double hi,
                      KinematicsInput* k) {
   if (const auto v = from_file(j, key, lo, hi, value, parameter, k)) return *v;
   const std::string field = std::string("subject.") + key;
-  fail(field, quoted(field) + " is required", "missing_field");
+  const bool mass = std::string(key) == "mass_kg";
+  fail(field,
+       quoted(field) + " is required" +
+           (k ? std::string(": the kinematics file gives none (a C3D trial's ") +
+                    (mass ? "PROCESSING:BODYMASS or SUBJECT:WEIGHT"
+                          : "PROCESSING:HEIGHT or SUBJECT:HEIGHT") +
+                    ")"
+              : ""),
+       "missing_field");
 }
 
 SubjectInput parse_subject(const json& j, KinematicsInput* k) {
@@ -760,9 +768,8 @@ AnalysisRequest parse_request(const json& body, const RequestFiles& files) {
       parse_measurements(body.contains("subject") ? body["subject"] : json::object());
   if (body.contains("kinematics"))
     r.kinematics = parse_kinematics(body["kinematics"], files, c3d, measurements);
-  const bool file_subject =
-      r.kinematics && r.kinematics->file_subject.mass_kg && r.kinematics->file_subject.height_m;
-  if (!body.contains("subject") && !file_subject)
+  // With kinematics, the file may give the height and mass; parse_subject names what is missing.
+  if (!body.contains("subject") && !r.kinematics)
     fail("subject", "'subject' is required", "missing_field");
   r.subject = parse_subject(body.contains("subject") ? body["subject"] : json::object(),
                             r.kinematics ? &*r.kinematics : nullptr);

@@ -178,8 +178,10 @@ std::optional<api::RequestError> read_file_flags(const std::vector<std::string>&
       return api::RequestError("invalid_flag", "", "unknown flag " + flag);
     }
   }
+  // A C3D trial may give the subject itself (PROCESSING, SUBJECT): the request says if it does not.
+  const bool c3d = req.contains("kinematics") && req["kinematics"].value("format", "") == "c3d";
   for (const char* key : {"height_m", "mass_kg"})
-    if (subject_required && !req["subject"].contains(key))
+    if (subject_required && !c3d && !req["subject"].contains(key))
       return api::RequestError(
           "missing_field", std::string("subject.") + key,
           std::string("--") + (key[0] == 'h' ? "height-m" : "mass-kg") + " is required");

@@ -191,6 +191,12 @@ post /api/v1/analyses/inverse_dynamics.sto "$work/c3d.json"
 "$bin" analyze --kinematics "$root/data/samples/winter_gait.c3d" --grf "$root/data/samples/winter_gait.c3d" \
   --height-m 1.62 --mass-kg 56.7 --fit none --format sto > "$work/cli_c3d.sto"
 check "orthogait analyze --kinematics X.c3d --grf X.c3d = the service's inverse_dynamics.sto" cmp -s "$work/cli_c3d.sto" "$work/body"
+"$bin" analyze --kinematics "$root/tests/data/c3d/btk_pig_motion3_ff.c3d" --fit none > "$work/cli_pig.json"
+check "orthogait analyze X.c3d without --height-m/--mass-kg: the file's subject (PROCESSING), said" \
+  jq -e '.model.subject.mass_kg == 74 and ([.warnings[] | select(.code == "subject_from_file")] | length == 2)' "$work/cli_pig.json"
+"$bin" analyze --kinematics "$root/data/samples/winter_gait.c3d" --fit none > /dev/null 2> "$work/cli.err"; rc=$?
+check "a C3D without a subject and no --mass-kg: exit 2 naming the field (rc $rc)" \
+  bash -c "[ $rc = 2 ] && jq -e '.error.field | startswith(\"subject.\")' '$work/cli.err' > /dev/null"
 head -c 2000 "$work/c3d.b64" > "$work/c3d_short.b64"
 jq -n --rawfile data "$work/c3d_short.b64" \
   '{subject: {height_m: 1.62, mass_kg: 56.7}, kinematics: {format: "c3d", data_base64: $data}}' > "$work/c3d_short.json"

@@ -466,7 +466,8 @@ TEST(ClinicalC3d, OtherLabsTrialsAreAnalysedAsExported) {
   json a = trial_request(real_trial("c3dparser_auc_dynamic0003.c3d"));
   a["grf"] = {{"format", "c3d"}};
   const auto refused = og::test::error_of(a);  // the file gives no subject
-  EXPECT_EQ(refused.field, "subject") << refused.what();
+  EXPECT_EQ(refused.field, "subject.height_m") << refused.what();
+  EXPECT_NE(std::string(refused.what()).find("the kinematics file gives none"), std::string::npos);
   a["subject"] = {{"height_m", 1.75}, {"mass_kg", 75}};
   const auto b = og::test::analysed(a);
   ASSERT_TRUE(b.marker_set);
