@@ -79,6 +79,9 @@ add_test(NAME osim_ankle_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}
 # The shipped Plug-in Gait trial's hip taken apart outside the product: the own lengths' chain is
 # the file's joint centres' model, the height's misplaces the ankle (docs/subject_model.md).
 add_test(NAME hip_segment_terms COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/hip_segment_terms.py ${CMAKE_BINARY_DIR} --check)
+# The lab's own thigh term from its joint forces on the shipped Plug-in Gait trial: Dempster's
+# mass and COM, the proximal radius of gyration about the COM (docs/clinical_c3d.md).
+add_test(NAME pig_thigh_terms COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/pig_thigh_terms.py --check)
 add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_docs.py ${CMAKE_SOURCE_DIR})
 add_test(NAME docs_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_docs.py --self-test)
 

@@ -178,6 +178,7 @@ def plate_at(c, pl, f, mean=False):
 
 
 PROCESSING = None  # main's --processing
+OPTIONS = {}  # further request options (tools/pig_thigh_terms.py --options)
 
 
 def analyse(build, path, subject=None, lengths=None, stride=None):
@@ -191,6 +192,7 @@ def analyse(build, path, subject=None, lengths=None, stride=None):
         req["kinematics"]["stride_index"] = stride
     if PROCESSING:
         req["options"]["processing"] = PROCESSING
+    req["options"].update(OPTIONS)
     if subject:
         req["subject"] = subject
     p = subprocess.run([os.path.join(build, "bin", "orthogait"), "analyze", "-"],
