@@ -46,7 +46,11 @@ set(EMBED_FILES
   corpus_leuven_cp_l3_csv=${CMAKE_SOURCE_DIR}/data/corpus/leuven_cp_l3.csv
   corpus_leuven_adult_l1_csv=${CMAKE_SOURCE_DIR}/data/corpus/leuven_adult_l1.csv
   corpus_opensim_subject01_r1_csv=${CMAKE_SOURCE_DIR}/data/corpus/opensim_subject01_r1.csv
-  corpus_btk_pig_flatfoot_full_csv=${CMAKE_SOURCE_DIR}/data/corpus/btk_pig_flatfoot_full.csv)
+  corpus_btk_pig_flatfoot_full_csv=${CMAKE_SOURCE_DIR}/data/corpus/btk_pig_flatfoot_full.csv
+  corpus_bts_btk_561xxa01_csv=${CMAKE_SOURCE_DIR}/data/corpus/bts_btk_561xxa01.csv
+  corpus_c3dparser_fmc_bp06_csv=${CMAKE_SOURCE_DIR}/data/corpus/c3dparser_fmc_bp06.csv
+  corpus_c3dparser_rbwh_w1_csv=${CMAKE_SOURCE_DIR}/data/corpus/c3dparser_rbwh_w1.csv
+  corpus_c3dparser_sydney_gait04_csv=${CMAKE_SOURCE_DIR}/data/corpus/c3dparser_sydney_gait04.csv)
 set(EMBED_DEPS)
 foreach(pair IN LISTS EMBED_FILES)
   string(REGEX REPLACE "^[^=]*=" "" path "${pair}")
@@ -142,6 +146,12 @@ set_target_properties(derive_c3d_stride PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CM
 add_executable(kinematics_only_defaults tools/kinematics_only_defaults.cpp)
 target_link_libraries(kinematics_only_defaults PRIVATE og_api)
 set_target_properties(kinematics_only_defaults PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+
+# The corpus's kinematics-only figures against our bottom-up as every stride's reference
+# (docs/corpus.md).
+add_executable(bottom_up_reference tools/bottom_up_reference.cpp)
+target_link_libraries(bottom_up_reference PRIVATE og_api)
+set_target_properties(bottom_up_reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
 
 set(OPENAPI_OUT ${CMAKE_BINARY_DIR}/generated/embedded_openapi.cpp)
 add_custom_command(OUTPUT ${OPENAPI_OUT}

@@ -25,6 +25,10 @@ std::string_view corpus_leuven_cp_l3_csv();
 std::string_view corpus_leuven_adult_l1_csv();
 std::string_view corpus_opensim_subject01_r1_csv();
 std::string_view corpus_btk_pig_flatfoot_full_csv();
+std::string_view corpus_bts_btk_561xxa01_csv();
+std::string_view corpus_c3dparser_fmc_bp06_csv();
+std::string_view corpus_c3dparser_rbwh_w1_csv();
+std::string_view corpus_c3dparser_sydney_gait04_csv();
 inline std::vector<std::pair<std::string, std::string_view>> corpus_csvs() {
   return {{"leuven_cp_r1", corpus_leuven_cp_r1_csv()},
           {"leuven_cp_r2", corpus_leuven_cp_r2_csv()},
@@ -35,6 +39,10 @@ inline std::vector<std::pair<std::string, std::string_view>> corpus_csvs() {
           {"leuven_cp_l3", corpus_leuven_cp_l3_csv()},
           {"leuven_adult_l1", corpus_leuven_adult_l1_csv()},
           {"opensim_subject01_r1", corpus_opensim_subject01_r1_csv()},
-          {"btk_pig_flatfoot_full", corpus_btk_pig_flatfoot_full_csv()}};
+          {"btk_pig_flatfoot_full", corpus_btk_pig_flatfoot_full_csv()},
+          {"bts_btk_561xxa01", corpus_bts_btk_561xxa01_csv()},
+          {"c3dparser_fmc_bp06", corpus_c3dparser_fmc_bp06_csv()},
+          {"c3dparser_rbwh_w1", corpus_c3dparser_rbwh_w1_csv()},
+          {"c3dparser_sydney_gait04", corpus_c3dparser_sydney_gait04_csv()}};
 }
 }  // namespace og::embedded

@@ -22,7 +22,8 @@ add_executable(unit_tests
   unit/test_robustness.cpp
   unit/test_segment_stretch.cpp
   unit/test_stretching_chain.cpp
-  unit/test_stride_edges.cpp unit/test_corpus.cpp unit/test_kinematics_only_defaults.cpp)
+  unit/test_stride_edges.cpp unit/test_corpus.cpp unit/test_kinematics_only_defaults.cpp
+  unit/test_derive_c3d_leg_flags.cpp)
 target_link_libraries(unit_tests PRIVATE og_api GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ORTHOGAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

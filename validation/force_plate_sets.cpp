@@ -153,6 +153,31 @@ ForcePlateSet corpus_stride(const std::string& name, std::string_view csv) {
   const auto treadmill = t.meta.find("treadmill");
   if (treadmill != t.meta.end() && treadmill->second == "yes")
     s.treadmill_speed_m_s = t.meta_number("speed_m_s");
+  const auto reference = t.meta.find("reference");
+  if (reference != t.meta.end()) s.reference = reference->second;
+  const auto has = [&t](const std::string& c) {
+    return std::find(t.columns.begin(), t.columns.end(), c) != t.columns.end();
+  };
+  for (const Side side : {Side::kRight, Side::kLeft}) {
+    int j = 0;
+    for (const char* joint : {"plated_ankle_", "plated_knee_", "plated_hip_"}) {
+      const std::string c = joint + std::string(suffix(side)) + "_moment_nm";
+      if (has(c)) s.request_bottom_up_nm[static_cast<int>(side)][j] = t.numbers(c);
+      ++j;
+    }
+  }
+  for (const Preset preset : {Preset::kPaper6, Preset::kFoot7})
+    for (const Side side : {Side::kRight, Side::kLeft}) {
+      int j = 0;
+      for (const char* joint : {"_ankle_", "_knee_", "_hip_"}) {
+        const std::string c = std::string("request_") +
+                              (preset == Preset::kFoot7 ? "foot7" : "paper6") + joint +
+                              suffix(side) + "_moment_nm";
+        if (has(c))
+          s.request_moment_nm[static_cast<int>(preset)][static_cast<int>(side)][j] = t.numbers(c);
+        ++j;
+      }
+    }
   return s;
 }
 

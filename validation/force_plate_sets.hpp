@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/anthropometry.hpp"
+#include "core/chain.hpp"
 #include "core/gait_kinematics.hpp"
 
 namespace og::api {
@@ -28,6 +29,16 @@ struct ForcePlateSet {
   // and extensor +). Empty where the set has none; NaN where the foot is off its plate.
   std::array<std::vector<double>, 2> fx_n, fy_n, cop_rel_ankle_x_m, cop_rel_ankle_y_m;
   std::array<std::array<std::vector<double>, 3>, 2> moment_nm;
+  // Where moment_nm comes from: "lab" (the lab's own inverse dynamics) or "bottom_up" (this
+  // project's from the set's plates, on a file without the lab's: data/corpus/PROVENANCE.md).
+  std::string reference = "lab";
+  // A stride derived from a C3D file (tools/derive_c3d_stride): the moments a markers-only request
+  // of that file gets under the default options (N m), [Preset][foot][ankle, knee, hip]; empty
+  // for the other strides.
+  std::array<std::array<std::array<std::vector<double>, 3>, 2>, 2> request_moment_nm;
+  // Such a stride with the lab's reference: the plated request's own bottom-up moments (N m) where
+  // solved from a plate, nan elsewhere, [foot][ankle, knee, hip]; empty otherwise.
+  std::array<std::array<std::vector<double>, 3>, 2> request_bottom_up_nm;
 };
 
 const std::vector<ForcePlateSet>& force_plate_sets();

@@ -7,6 +7,7 @@
 #include "analysis/default_gait.hpp"
 #include "analysis/names.hpp"
 #include "analysis/sampled_series.hpp"
+#include "analysis/types.hpp"
 #include "core/cop_prior.hpp"
 #include "core/hat_com_calibration.hpp"
 #include "core/inverse_dynamics.hpp"
@@ -224,6 +225,29 @@ std::vector<LegResiduals> leg_residuals(Preset preset, const SupportPolicy& poli
   return leg_residuals(force_plate_sets(), preset, policy, false, cutoff_hz);
 }
 
+namespace {
+
+// The policy a request gets by default (kinematics only): what a C3D stride's request moments
+// were computed under.
+bool request_default(const SupportPolicy& p) {
+  const AnalysisOptions d;
+  return !p.measured_grf && p.split == d.double_support && p.cop_prior == d.cop_prior &&
+         p.calibrate_hat_com == d.calibrate_hat_com;
+}
+
+// A C3D stride measured on the path requests take: its markers-only request's moments in place
+// of its corpus form's re-analysis.
+void take_request_moments(const ForcePlateSet& set, Preset preset,
+                          std::vector<InverseDynamicsSample>& id) {
+  const auto& request = set.request_moment_nm[static_cast<int>(preset)];
+  for (int f = 0; f < 2; ++f)
+    for (int j = 0; j < 3; ++j)
+      if (!request[f][j].empty())
+        for (std::size_t i = 0; i < id.size(); ++i) id[i].moment_nm[3 * f + j] = request[f][j][i];
+}
+
+}  // namespace
+
 std::vector<LegResiduals> leg_residuals(const std::vector<ForcePlateSet>& sets, Preset preset,
                                         const SupportPolicy& policy, bool without_hip_path,
                                         double cutoff_hz) {
@@ -233,12 +257,17 @@ std::vector<LegResiduals> leg_residuals(const std::vector<ForcePlateSet>& sets, 
     if (policy.measured_grf && given.cop_rel_ankle_y_m[0].empty() &&
         given.cop_rel_ankle_y_m[1].empty())
       continue;  // no centre of pressure: no bottom-up
+    if (policy.measured_grf && given.reference == "bottom_up")
+      continue;  // its reference is the bottom-up itself
     ForcePlateSet set = given;
     if (without_hip_path)
       for (auto* path :
            {&set.angles.hip_x_m, &set.angles.hip_y_m, &set.angles.hip_l_x_m, &set.angles.hip_l_y_m})
         path->clear();
-    const SetRun r = run(set, preset, policy, cutoff_hz);
+    SetRun r = run(set, preset, policy, cutoff_hz);
+    if (request_default(policy) && !without_hip_path &&
+        cutoff_hz == AnalysisOptions{}.filter_cutoff_hz)
+      take_request_moments(set, preset, r.id);
     for (auto& leg : leg_residuals_of(set, r.time_s, r.id, r.body.mass_kg))
       out.push_back(std::move(leg));
   }

@@ -93,7 +93,12 @@ std::vector<HeldOutLab> held_out_of(const std::vector<LegResiduals>& legs) {
 }  // namespace
 
 std::vector<HeldOutLab> held_out_labs(Preset preset, MomentSource source) {
-  return held_out_of(leg_residuals(corpus_sets(), preset, policy_of(source)));
+  return held_out_labs(corpus_sets(), preset, source);
+}
+
+std::vector<HeldOutLab> held_out_labs(const std::vector<ForcePlateSet>& sets, Preset preset,
+                                      MomentSource source) {
+  return held_out_of(leg_residuals(sets, preset, policy_of(source)));
 }
 
 namespace {

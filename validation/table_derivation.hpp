@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/validated_tables.hpp"
+#include "force_plate_sets.hpp"
 
 namespace og::api {
 
@@ -20,6 +21,9 @@ struct HeldOutLab {
   PhaseRms actual_nm_per_kg{}, others_nm_per_kg{};
 };
 std::vector<HeldOutLab> held_out_labs(Preset preset, MomentSource source);
+// The same on the given recordings (a corpus with some references replaced, to measure a choice).
+std::vector<HeldOutLab> held_out_labs(const std::vector<ForcePlateSet>& sets, Preset preset,
+                                      MomentSource source);
 
 // The stated table (both sources) as it is derived from the corpus without `lab`'s strides: what a
 // request from that lab would have been told had the lab never been in the corpus.

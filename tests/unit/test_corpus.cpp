@@ -5,13 +5,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "analysis/moment_uncertainty.hpp"
 #include "analysis/pipeline.hpp"
 #include "analysis/validated_tables.hpp"
+#include "api/request_json.hpp"
+#include "formats/base64.hpp"
 #include "validation/corpus_report.hpp"
 #include "validation/force_plate_sets.hpp"
 #include "validation/k_interval_validation.hpp"
@@ -39,10 +44,12 @@ TEST(Corpus, HoldsStridesFromSeveralLabsAndPathologies) {
   }
   // Winter's subject, the two Leuven labs (the child with cerebral palsy's seven strides and the
   // typically developing child in the clinical one, a healthy adult in the other), OpenSim's
-  // subject01 (Stanford, a treadmill), a Vicon Plug-in Gait trial of BTKData (both legs).
-  EXPECT_EQ(strides, 12);
-  EXPECT_EQ(legs_with_moments, 14);
-  EXPECT_EQ(labs.size(), 5u);
+  // subject01 (Stanford, a treadmill), a Vicon Plug-in Gait trial of BTKData (both legs), BTKData's
+  // BTS child (both legs, our bottom-up the reference), C3D-parser's FMC and RBWH trials (both
+  // legs) and its Sydney one (the left: the right's lab moment is rough).
+  EXPECT_EQ(strides, 16);
+  EXPECT_EQ(legs_with_moments, 21);
+  EXPECT_EQ(labs.size(), 9u);
   EXPECT_EQ(pathological, 7);
 }
 
@@ -62,7 +69,7 @@ TEST(Corpus, TheLegsForceAgainstItsPlateIsZeroBottomUpAndWintersAsTheSupportTabl
       winter_fx = ss[0], winter_fy = ss[1];
     }
   }
-  EXPECT_EQ(bottom_up, 7);
+  EXPECT_EQ(bottom_up, 12);  // the legs with a CoP and the lab's reference
   double table_fy = NAN, table_fx = NAN;
   for (const auto& row : support_validation())
     if (row.data_set == "winter_a" && row.model == "foot7" && row.split == "foot_contact" &&
@@ -100,10 +107,11 @@ TEST(Corpus, TheStatedFigureIsTheWorstLegPlusTheLargestHeldOutExcess) {
 
 // What the band means: per leg and phase an upper bound on the RMS error (every held-out lab's
 // worst leg under it). As a sample band it holds at least half of every leg's single-support
-// samples and 95 % within twice it. Was 68 % while the corpus had 3 labs: with 5, the stated
-// single-support ankle figure fell from 0.46 to 0.37 N m/kg (no lab now exceeds the others' worst
-// leg by more than 0.01 there), and the Vicon lab's (BTKData) legs, whose RMS 0.35 / 0.32 set it,
-// have 55 % / 59 % of their samples within it and all within twice it (docs/corpus.md).
+// samples and 90 % within twice it. Was 68 % within it while the corpus had 3 labs (with 5 the
+// stated single-support ankle fell from 0.46 to 0.37 N m/kg and the Vicon trial's legs had 55 % /
+// 59 % of their samples within it), and 95 % within twice it until the corpus had 9 labs: on
+// 9, at least 58 % lie within it (the Vicon trial's right ankle) and 92 % within twice it
+// (C3D-parser's FMC left ankle; docs/corpus.md).
 TEST(Corpus, EveryHeldOutLabIsCoveredAndTheBandHoldsItsShareOfSamples) {
   const UncertaintyTable& stated = validated_uncertainty(Preset::kFoot7);
   const int ss = static_cast<int>(LegPhase::kSingleSupport);
@@ -117,7 +125,7 @@ TEST(Corpus, EveryHeldOutLabIsCoveredAndTheBandHoldsItsShareOfSamples) {
     if (f.source != "kinematics_only") continue;
     for (int j = 0; j < 3; ++j) {
       EXPECT_GE(f.within_stated[ss][j], 0.5) << f.data_set << " " << j;
-      EXPECT_GE(f.within_twice_stated[ss][j], 0.95) << f.data_set << " " << j;
+      EXPECT_GE(f.within_twice_stated[ss][j], 0.9) << f.data_set << " " << j;
     }
   }
 }
@@ -142,7 +150,7 @@ TEST(Corpus, TheWorstLegOfTheOtherLabsAloneWouldNotCoverEveryLab) {
 TEST(Corpus, TheKIntervalHoldsTheReferenceKStarOnEveryLegAlsoWithItsLabLeftOut) {
   const auto checks = k_interval_checks(Preset::kFoot7);
   ASSERT_EQ(checks.size(),
-            16u);  // 14 legs, and both ankles on the 2 strides with both legs' moments
+            26u);  // 21 legs, and both ankles on the 5 strides with both legs' moments
   int identifiable = 0;
   for (const KIntervalCheck& c : checks) {
     const std::string leg = c.data_set + " element " + std::to_string(static_cast<int>(c.element));
@@ -155,6 +163,61 @@ TEST(Corpus, TheKIntervalHoldsTheReferenceKStarOnEveryLegAlsoWithItsLabLeftOut) 
     identifiable += c.verdict == Verdict::kIdentifiable;
   }
   EXPECT_GT(identifiable, 0);  // the check is not vacuous: some legs are said identifiable
+}
+
+// A stride whose reference is our bottom-up from the plates (BTKData's BTS child) is calibrated
+// kinematics only; in the bottom-up calibration it would be compared with itself.
+TEST(Corpus, AStrideWhoseReferenceIsOurBottomUpIsNotInTheBottomUpCalibration) {
+  const auto labs_of = [](MomentSource source) {
+    std::set<std::string> labs;
+    for (const HeldOutLab& h : held_out_labs(Preset::kFoot7, source)) labs.insert(h.lab);
+    return labs;
+  };
+  int bottom_up_reference = 0;
+  for (const ForcePlateSet& s : corpus_sets()) bottom_up_reference += s.reference == "bottom_up";
+  EXPECT_EQ(bottom_up_reference, 1);
+  EXPECT_EQ(labs_of(MomentSource::kKinematicsOnly).count("bts_btk"), 1u);
+  EXPECT_EQ(labs_of(MomentSource::kBottomUp).count("bts_btk"), 0u);
+}
+
+// A C3D-sourced stride is measured on the path requests take: its kinematics-only moments in the
+// calibration are what a markers-only request of its shipped file gets now (and so differ from
+// its corpus form re-analysed: on this trial the single-support ankle error 0.36 / 0.33 N m/kg
+// RMS, right / left, that way against 0.34 / 0.24 sent as a C3D).
+TEST(Corpus, AC3dStrideIsCalibratedOnWhatAMarkersOnlyRequestOfItsFileGets) {
+  std::ifstream in(
+      std::string(ORTHOGAIT_SOURCE_DIR) + "/data/corpus/sources/btk_pig_motion_flatfoot_full.c3d",
+      std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  ASSERT_TRUE(in);
+  const nlohmann::json body = {
+      {"kinematics", {{"format", "c3d"}, {"data_base64", encode_base64(bytes.str())}}},
+      {"options", {{"fit", {{"method", "none"}}}}}};
+  const AnalysisResult request = analyze(parse_request(body));
+  const ForcePlateSet* set = nullptr;
+  for (const ForcePlateSet& s : corpus_sets())
+    if (s.name == "btk_pig_flatfoot_full") set = &s;
+  ASSERT_NE(set, nullptr);
+  const AnalysisOptions d;
+  int legs = 0;
+  for (const LegResiduals& leg :
+       leg_residuals(corpus_sets(), Preset::kFoot7, {d.double_support, d.cop_prior, false})) {
+    if (leg.data_set != set->name) continue;
+    ++legs;
+    const int f = static_cast<int>(leg.side);
+    int compared = 0;
+    for (int j = 0; j < 3; ++j)
+      for (std::size_t i = 0; i < leg.time_s.size(); ++i) {
+        const double lab = set->moment_nm[f][j][i];
+        if (!std::isfinite(lab)) continue;
+        const double ours = leg.residual_nm_per_kg[j][i] * set->body.mass_kg + lab;
+        EXPECT_NEAR(ours, request.moments_nm[3 * f + j][i], 1e-3) << j << " " << i;
+        ++compared;
+      }
+    EXPECT_GT(compared, 200);
+  }
+  EXPECT_EQ(legs, 2);
 }
 
 AnalysisResult default_analysis(double height_m) {

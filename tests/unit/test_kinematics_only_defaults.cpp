@@ -43,7 +43,7 @@ TEST(KinematicsOnlyDefaults, HatComCalibrationOffIsNotAGainAcrossLabs) {
 
 TEST(KinematicsOnlyDefaults, HatComCalibrationDoesNotMoveBottomUp) {
   const auto on = single_support(true, true), off = single_support(true, false);
-  ASSERT_EQ(on.size(), 7u);  // the corpus legs with a CoP
+  ASSERT_EQ(on.size(), 12u);  // the corpus legs with a CoP and the lab's reference
   for (const auto& [leg, rms] : on)
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(off.at(leg)[j], rms[j], 0.002) << leg << " " << j;
 }
