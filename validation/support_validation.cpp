@@ -210,21 +210,6 @@ void evaluate(std::vector<SupportFigure>& out, const ForcePlateSet& set, Preset 
 
 }  // namespace
 
-RecordingRun run_recording(const ForcePlateSet& set, Preset preset, const SupportPolicy& policy,
-                           double cutoff_hz) {
-  SetRun r = run(set, preset, policy, cutoff_hz);
-  return {std::move(r.time_s), r.body, std::move(r.id)};
-}
-
-std::string policy_name(const SupportPolicy& p) {
-  return p.measured_grf ? "measured_grf" : split_name(p.split);
-}
-
-std::vector<LegResiduals> leg_residuals(Preset preset, const SupportPolicy& policy,
-                                        double cutoff_hz) {
-  return leg_residuals(force_plate_sets(), preset, policy, false, cutoff_hz);
-}
-
 namespace {
 
 // The policy a request gets by default (kinematics only): what a C3D stride's request moments
@@ -247,6 +232,25 @@ void take_request_moments(const ForcePlateSet& set, Preset preset,
 }
 
 }  // namespace
+
+// Under the default kinematics-only policy a C3D stride's moments are its markers-only request's,
+// as leg_residuals takes them (the K interval check runs on what a request gets).
+RecordingRun run_recording(const ForcePlateSet& set, Preset preset, const SupportPolicy& policy,
+                           double cutoff_hz) {
+  SetRun r = run(set, preset, policy, cutoff_hz);
+  if (request_default(policy) && cutoff_hz == AnalysisOptions{}.filter_cutoff_hz)
+    take_request_moments(set, preset, r.id);
+  return {std::move(r.time_s), r.body, std::move(r.id)};
+}
+
+std::string policy_name(const SupportPolicy& p) {
+  return p.measured_grf ? "measured_grf" : split_name(p.split);
+}
+
+std::vector<LegResiduals> leg_residuals(Preset preset, const SupportPolicy& policy,
+                                        double cutoff_hz) {
+  return leg_residuals(force_plate_sets(), preset, policy, false, cutoff_hz);
+}
 
 std::vector<LegResiduals> leg_residuals(const std::vector<ForcePlateSet>& sets, Preset preset,
                                         const SupportPolicy& policy, bool without_hip_path,

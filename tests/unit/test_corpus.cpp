@@ -144,9 +144,9 @@ TEST(Corpus, TheWorstLegOfTheOtherLabsAloneWouldNotCoverEveryLab) {
 
 // Issue 28 item 3: on every corpus leg with the lab's moments, the K interval from the moments'
 // uncertainty holds K* from the lab's ankle moment, with the stated table and with the table
-// derived without that leg's lab; "identifiable" is said only where it held (measured: 14 of 14
-// legs and both two-ankle checks inside both ways; identifiable on 4, on 3 with the lab left out,
-// docs/corpus.md).
+// derived without that leg's lab; "identifiable" is said only where it held (measured: 21 of 21
+// legs and the 5 two-ankle checks inside both ways; identifiable on 5 both ways, docs/corpus.md;
+// the C3D strides' moments their markers-only request's).
 TEST(Corpus, TheKIntervalHoldsTheReferenceKStarOnEveryLegAlsoWithItsLabLeftOut) {
   const auto checks = k_interval_checks(Preset::kFoot7);
   ASSERT_EQ(checks.size(),
