@@ -186,7 +186,7 @@ void add_request_moments(Columns& c, const AnalysisResult& k, const std::string&
 }
 
 Columns columns(const AnalysisResult& r, const Reference& ref,
-                const std::array<AnalysisResult, 2>& markers_only) {
+                const std::array<AnalysisResult, 4>& markers_only) {
   Columns c;
   c.add("time_s", r.time_s);
   for (int f = 0; f < 2; ++f) add_leg(c, r, f);
@@ -197,11 +197,13 @@ Columns columns(const AnalysisResult& r, const Reference& ref,
   if (!ref.bottom_up) add_plated_moments(c, r);
   add_request_moments(c, markers_only[0], "foot7");
   add_request_moments(c, markers_only[1], "paper6");
+  add_request_moments(c, markers_only[2], "foot7_noprior");
+  add_request_moments(c, markers_only[3], "paper6_noprior");
   return c;
 }
 
 void write(const AnalysisResult& r, const Reference& ref,
-           const std::array<AnalysisResult, 2>& markers_only, const std::string& lab,
+           const std::array<AnalysisResult, 4>& markers_only, const std::string& lab,
            const std::string& condition, const std::string& source) {
   std::cout
       << "# One stride of a clinical C3D trial, " << source << ", by\n"
@@ -220,7 +222,8 @@ void write(const AnalysisResult& r, const Reference& ref,
       << (ref.bottom_up
               ? ""
               : "# plated_*: our bottom-up from the plates (N m), where solved from one.\n")
-      << "# request_*: a markers-only request's moments (N m; foot7, paper6; default options).\n"
+      << "# request_*: a markers-only request's moments (N m; foot7, paper6; default options;\n"
+      << "# *_noprior: with residual_reduction none).\n"
       << "# GRF: ground on foot (N), 0 off the plates; CoP in the lab frame (m).\n";
   const GaitEvents& e = r.events;
   std::cout << "# lab: " << lab << "\n# condition: " << condition
@@ -244,10 +247,15 @@ void write(const AnalysisResult& r, const Reference& ref,
       std::cout << fixed(c.values[k][i], k == 0 ? 6 : 5) << (k + 1 < c.names.size() ? "," : "\n");
 }
 
-// The trial as a request sends it: with its plates, or markers only under a model.
-AnalysisResult analysed(const std::string& bytes, bool plates, const char* model) {
+// The trial as a request sends it: with its plates, or markers only under a model (and without
+// the CoP prior: residual_reduction none).
+AnalysisResult analysed(const std::string& bytes, bool plates, const char* model,
+                        bool cop_prior = true) {
   nlohmann::json body = {{"kinematics", {{"format", "c3d"}, {"data_base64", encode_base64(bytes)}}},
-                         {"options", {{"fit", {{"method", "none"}}}, {"model", model}}}};
+                         {"options",
+                          {{"fit", {{"method", "none"}}},
+                           {"model", model},
+                           {"residual_reduction", cop_prior ? "cop_prior" : "none"}}}};
   if (plates) body["grf"] = {{"format", "c3d"}};
   return analyze(parse_request(body));
 }
@@ -270,8 +278,10 @@ int main(int argc, char** argv) {
   try {
     const AnalysisResult r = analysed(bytes.str(), true, "foot7");
     if (r.ankle_position_m[0].empty()) throw std::runtime_error("no hip path in the trial");
-    const std::array<AnalysisResult, 2> markers_only = {analysed(bytes.str(), false, "foot7"),
-                                                        analysed(bytes.str(), false, "paper6")};
+    const std::array<AnalysisResult, 4> markers_only = {
+        analysed(bytes.str(), false, "foot7"), analysed(bytes.str(), false, "paper6"),
+        analysed(bytes.str(), false, "foot7", false),
+        analysed(bytes.str(), false, "paper6", false)};
     for (const AnalysisResult& k : markers_only)
       if (k.time_s != r.time_s) throw std::runtime_error("the markers-only stride differs");
     Reference ref{reference == "bottom_up", {}};

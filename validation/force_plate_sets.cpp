@@ -166,18 +166,20 @@ ForcePlateSet corpus_stride(const std::string& name, std::string_view csv) {
       ++j;
     }
   }
-  for (const Preset preset : {Preset::kPaper6, Preset::kFoot7})
-    for (const Side side : {Side::kRight, Side::kLeft}) {
-      int j = 0;
-      for (const char* joint : {"_ankle_", "_knee_", "_hip_"}) {
-        const std::string c = std::string("request_") +
-                              (preset == Preset::kFoot7 ? "foot7" : "paper6") + joint +
-                              suffix(side) + "_moment_nm";
-        if (has(c))
-          s.request_moment_nm[static_cast<int>(preset)][static_cast<int>(side)][j] = t.numbers(c);
-        ++j;
+  for (const bool prior : {false, true})
+    for (const Preset preset : {Preset::kPaper6, Preset::kFoot7})
+      for (const Side side : {Side::kRight, Side::kLeft}) {
+        int j = 0;
+        for (const char* joint : {"_ankle_", "_knee_", "_hip_"}) {
+          const std::string c = std::string("request_") +
+                                (preset == Preset::kFoot7 ? "foot7" : "paper6") +
+                                (prior ? "" : "_noprior") + joint + suffix(side) + "_moment_nm";
+          if (has(c))
+            s.request_moment_nm[prior][static_cast<int>(preset)][static_cast<int>(side)][j] =
+                t.numbers(c);
+          ++j;
+        }
       }
-    }
   return s;
 }
 

@@ -33,9 +33,9 @@ struct ForcePlateSet {
   // project's from the set's plates, on a file without the lab's: data/corpus/PROVENANCE.md).
   std::string reference = "lab";
   // A stride derived from a C3D file (tools/derive_c3d_stride): the moments a markers-only request
-  // of that file gets under the default options (N m), [Preset][foot][ankle, knee, hip]; empty
-  // for the other strides.
-  std::array<std::array<std::array<std::vector<double>, 3>, 2>, 2> request_moment_nm;
+  // of that file gets under the default options (N m), [with the CoP prior: 1, without: 0]
+  // [Preset][foot][ankle, knee, hip]; empty for the other strides.
+  std::array<std::array<std::array<std::array<std::vector<double>, 3>, 2>, 2>, 2> request_moment_nm;
   // Such a stride with the lab's reference: the plated request's own bottom-up moments (N m) where
   // solved from a plate, nan elsewhere, [foot][ankle, knee, hip]; empty otherwise.
   std::array<std::array<std::vector<double>, 3>, 2> request_bottom_up_nm;

@@ -212,19 +212,19 @@ void evaluate(std::vector<SupportFigure>& out, const ForcePlateSet& set, Preset 
 
 namespace {
 
-// The policy a request gets by default (kinematics only): what a C3D stride's request moments
-// were computed under.
+// A policy a request gets with the default options but for the CoP prior (kinematics only): what
+// a C3D stride's request moments were computed under, with the prior and without it.
 bool request_default(const SupportPolicy& p) {
   const AnalysisOptions d;
-  return !p.measured_grf && p.split == d.double_support && p.cop_prior == d.cop_prior &&
+  return !p.measured_grf && p.split == d.double_support &&
          p.calibrate_hat_com == d.calibrate_hat_com;
 }
 
 // A C3D stride measured on the path requests take: its markers-only request's moments in place
 // of its corpus form's re-analysis.
-void take_request_moments(const ForcePlateSet& set, Preset preset,
+void take_request_moments(const ForcePlateSet& set, Preset preset, bool cop_prior,
                           std::vector<InverseDynamicsSample>& id) {
-  const auto& request = set.request_moment_nm[static_cast<int>(preset)];
+  const auto& request = set.request_moment_nm[cop_prior][static_cast<int>(preset)];
   for (int f = 0; f < 2; ++f)
     for (int j = 0; j < 3; ++j)
       if (!request[f][j].empty())
@@ -239,7 +239,7 @@ RecordingRun run_recording(const ForcePlateSet& set, Preset preset, const Suppor
                            double cutoff_hz) {
   SetRun r = run(set, preset, policy, cutoff_hz);
   if (request_default(policy) && cutoff_hz == AnalysisOptions{}.filter_cutoff_hz)
-    take_request_moments(set, preset, r.id);
+    take_request_moments(set, preset, policy.cop_prior, r.id);
   return {std::move(r.time_s), r.body, std::move(r.id)};
 }
 
@@ -271,7 +271,7 @@ std::vector<LegResiduals> leg_residuals(const std::vector<ForcePlateSet>& sets, 
     SetRun r = run(set, preset, policy, cutoff_hz);
     if (request_default(policy) && !without_hip_path &&
         cutoff_hz == AnalysisOptions{}.filter_cutoff_hz)
-      take_request_moments(set, preset, r.id);
+      take_request_moments(set, preset, policy.cop_prior, r.id);
     for (auto& leg : leg_residuals_of(set, r.time_s, r.id, r.body.mass_kg))
       out.push_back(std::move(leg));
   }
