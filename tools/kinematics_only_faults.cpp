@@ -445,8 +445,12 @@ std::string peak_parts_cells(const Leg& g) {
   }
   const auto& s = g.r.id[io];
   const double fy = s.grf_n[g.f].y() / g.mass, x = s.cop_rel_ankle_x_m[g.f];
-  const bool cop = !g.set.cop_rel_ankle_x_m[g.f].empty();
-  const double pfy = g.set.fy_n[g.f][io] / g.mass;
+  // A C3D stride's plates read 0 where the foot stands off them, and its lab moment is nan
+  // there: the plate's cells at such a sample are not a measurement (RBWH's left, whose peak of
+  // ours lies on the stride's first sample, before its foot reaches a plate).
+  const bool on_plate = std::isfinite(g.lab(0, io));
+  const bool cop = on_plate && !g.set.cop_rel_ankle_x_m[g.f].empty();
+  const double pfy = on_plate ? g.set.fy_n[g.f][io] / g.mass : NAN;
   const double px = cop ? g.set.cop_rel_ankle_x_m[g.f][io] : NAN;
   const double ours_rest = g.ours(0, io) - fy * x, lab_rest = g.lab(0, io) - pfy * px;
   return f2(g.ours(0, io)) + " / " + f2(g.lab(0, il)) + " | " + f2(g.ours(0, io) / g.lab(0, il)) +
