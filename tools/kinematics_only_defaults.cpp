@@ -130,7 +130,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const std::vector<ForcePlateSet>& sets = corpus_sets();
+    // Every switch on the corpus form, on and off alike: a C3D stride's markers-only request
+    // moments (which leg_residuals takes under the default policy only) would set the request
+    // path's calibrated figure against the corpus form's uncalibrated one.
+    std::vector<ForcePlateSet> sets = corpus_sets();
+    for (auto& s : sets) s.request_moment_nm = {};
     std::vector<ForcePlateSet> feet = sets;
     std::map<std::string, std::string> lab_of;
     for (auto& s : feet) {
