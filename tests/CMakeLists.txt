@@ -83,6 +83,8 @@ add_test(NAME hip_segment_terms COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR
 # The lab's own thigh term from its joint forces on the shipped Plug-in Gait trial: Dempster's
 # mass and COM, the proximal radius of gyration about the COM (docs/clinical_c3d.md).
 add_test(NAME pig_thigh_terms COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/pig_thigh_terms.py --check)
+# The plantarflexor peak's parts give no plate reading where the foot stands off the plates.
+add_test(NAME plantarflexor_peak_plates COMMAND bash ${CMAKE_SOURCE_DIR}/tools/plantarflexor_peak.sh --check ${CMAKE_BINARY_DIR})
 add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_docs.py ${CMAKE_SOURCE_DIR})
 add_test(NAME docs_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_docs.py --self-test)
 

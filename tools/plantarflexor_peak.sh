@@ -10,8 +10,17 @@
 #    the kinematics' filter (core/vertical_force_deconvolution.hpp) against the default;
 #  - winter_a3_total (tools/winter_a3_vertical_force.py): Winter's own segments' total against his
 #    plate, from ../shared/data/winter.
+# --check BUILD_DIR (ctest plantarflexor_peak_plates): writes nothing; fails when a peak_parts row
+# gives the plate's vertical force at our peak as 0.00 BW, a foot standing off the plates there
+# read as a measurement (a C3D stride's plates read 0 N off them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = "--check" ]; then
+  bad=$("${2:-build}/tools/kinematics_only_faults" --peak foot_contact |
+    awk -F'|' 'NR > 2 && $7 ~ /\/ 0\.00 *$/ { print $2 }')
+  [ -z "$bad" ] || { echo "plate read as 0.00 BW at our peak: $bad"; exit 1; }
+  exit 0
+fi
 bin=./build/tools/kinematics_only_faults
 write() { python3 tools/replace_between_markers.py docs/plantarflexor_peak.md "$1"; }
 parts=$("$bin" --peak foot_contact)
