@@ -182,6 +182,9 @@ RecordingEvents recording_events(const KinematicsInput& k, const SegmentAngles& 
 // relative to that heel strike, and where they came from.
 struct ChosenStride {
   SegmentAngles angles;  // its clock starts at the stride's heel strike
+  // The stride with up to kAroundStrideS of its recording each side, on the stride's clock (empty
+  // for a file of one stride).
+  SegmentAngles around;
   GaitEvents events;
   StrideOrigin origin;
 };
@@ -243,6 +246,10 @@ Stride recorded_stride(const KinematicsInput& k, const SegmentAngles& recorded, 
   return s;
 }
 
+// How much of a recording each side of its stride the plug_in_gait preset low-passes with it, as
+// Nexus filters the whole trial: the 30 Hz filter's response has died out well within it.
+constexpr double kAroundStrideS = 0.5;
+
 // Given events are used as they are; otherwise they are detected (core/gait_events) with the
 // subject's own leg geometry. A recording is cut to the chosen stride.
 ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
@@ -263,6 +270,10 @@ ChosenStride choose_stride(const KinematicsInput& k, const Body& body) {
   const Stride s = recorded_stride(k, recorded, body, c.origin);
   c.angles = from_zero(
       cut(recorded, s.heel_strike_r_s, std::min(s.next_heel_strike_r_s, k.time_s.back())));
+  const double t_first = k.time_s.front(), t_last = k.time_s.back();
+  c.around = cut(recorded, std::max(s.heel_strike_r_s - kAroundStrideS, t_first),
+                 std::min(s.next_heel_strike_r_s + kAroundStrideS, t_last));
+  for (double& t : c.around.time_s) t -= s.heel_strike_r_s;
   c.events = cycle_events(s);
   c.events.stride_time_s = c.angles.time_s.back();
   c.origin.start_s = s.heel_strike_r_s;
@@ -423,13 +434,16 @@ void study_orthosis(const AnalysisRequest& req, const std::vector<InverseDynamic
 namespace {
 
 // The stride's segment angles (the request's, or the default gait scaled to the subject), with
-// its events and where it came from in r.
+// its events and where it came from in r. The angles to low-pass: the stride's own, periodic; with
+// the plug_in_gait preset the stride within its recording where the recording has frames beyond
+// it (the wrap then at the window's ends, as Nexus filters the whole trial).
 SegmentAngles stride_angles(const AnalysisRequest& req, const std::optional<KinematicsInput>& k,
                             const Body& table_body, AnalysisResult& r) {
-  SegmentAngles angles;
+  SegmentAngles angles, around;
   if (k) {
     ChosenStride stride = choose_stride(*k, table_body);
     angles = std::move(stride.angles);
+    around = std::move(stride.around);
     r.events = stride.events;
     r.stride = stride.origin;
   } else {
@@ -438,7 +452,8 @@ SegmentAngles stride_angles(const AnalysisRequest& req, const std::optional<Kine
     r.events = stride.events;
   }
   if (req.options.segment_lengths == SegmentLengthMode::kHeight)
-    for (auto& len : angles.marker_length_m) len.clear();
+    for (auto* a : {&angles, &around})
+      for (auto& len : a->marker_length_m) len.clear();
   r.segments_follow_markers = std::ranges::any_of(
       angles.marker_length_m, [](const std::vector<double>& len) { return !len.empty(); });
   const std::string bad_events = check_events(r.events);
@@ -447,6 +462,9 @@ SegmentAngles stride_angles(const AnalysisRequest& req, const std::optional<Kine
                        ErrorKind::kUnprocessable);
   r.walk = walk_figures(angles, table_body);
   if (r.walk) require_walk(*r.walk, r.stride.start_s);
+  const bool beyond = !around.time_s.empty() &&
+                      (around.time_s.front() < 0 || around.time_s.back() > angles.time_s.back());
+  if (req.options.processing == Processing::kPlugInGait && beyond) return around;
   return angles;
 }
 

@@ -7,16 +7,27 @@
 
 namespace og {
 
+namespace {
+constexpr double kWindowTolS = 1e-9;  // a stride's own ends, on its clock
+}  // namespace
+
 GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events, double cutoff_hz,
                                HatPath hat)
     : events_(events), hat_(hat) {
   const int n = static_cast<int>(a.time_s.size()) - 1;
+  const bool window = a.time_s.front() < 0 || a.time_s.back() > events.stride_time_s + kWindowTolS;
+  if (window) window_start_s_ = a.time_s.front();
+  const double period_s = window ? a.time_s.back() - a.time_s.front() : events.stride_time_s;
+  const auto in_stride = [&](int i) {
+    const double t_s = window_start_s_ + period_s * i / n;
+    return i < n && t_s > -kWindowTolS && t_s < events.stride_time_s - kWindowTolS;
+  };
   std::vector<PeriodicSignal> signals;
   for (const auto& series : a.angle_rad)
-    signals.emplace_back(resample_uniform(a.time_s, series, n), events.stride_time_s, cutoff_hz);
+    signals.emplace_back(resample_uniform(a.time_s, series, n), period_s, cutoff_hz);
   for (const auto* series : {&a.hip_x_m, &a.hip_y_m, &a.hip_l_x_m, &a.hip_l_y_m})
     if (!series->empty()) {
-      signals.emplace_back(resample_uniform(a.time_s, *series, n), events.stride_time_s, cutoff_hz);
+      signals.emplace_back(resample_uniform(a.time_s, *series, n), period_s, cutoff_hz);
       ++hip_signals_;
     }
   for (int seg = 0; seg < kSegmentCount; ++seg) {
@@ -26,13 +37,17 @@ GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events,
     if (seg != kThighR && seg != kShankR && seg != kThighL && seg != kShankL)
       throw std::invalid_argument(what + ": only thighs and shanks stretch");
     auto stretch = resample_uniform(a.time_s, len, n);
+    // The mean over the stride's own samples (the last one closes the cycle), also in a window.
+    int count = 0;
+    for (int i = 0; i <= n; ++i) count += in_stride(i);
     double mean = 0;
-    for (int i = 0; i < n; ++i) mean += stretch[i] / n;  // the last sample closes the cycle
+    for (int i = 0; i <= n; ++i)
+      if (in_stride(i)) mean += stretch[i] / count;
     for (double& v : stretch) {
       if (!(v > 0)) throw std::invalid_argument(what + " must be positive");
       v = v / mean - 1;
     }
-    signals.emplace_back(stretch, events.stride_time_s, cutoff_hz);
+    signals.emplace_back(stretch, period_s, cutoff_hz);
     stretch_segments_.push_back(seg);
   }
   bank_ = PeriodicSignalBank(signals);
@@ -40,7 +55,7 @@ GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events,
 
 KinematicSample GaitKinematics::at(double t) const {
   std::array<SignalSample, kSegmentCount + 4 + kSegmentCount> v;
-  bank_.at(t, v.data());
+  bank_.at(t - window_start_s_, v.data());
   KinematicSample s{};
   for (int i = 0; i < kSegmentCount; ++i) {
     s.q[i] = v[i].value;

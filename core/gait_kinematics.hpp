@@ -49,6 +49,10 @@ enum class HatPath { kPelvisCentreVertical, kRightHip };
 
 class GaitKinematics {
  public:
+  // angles: the stride (time_s from 0 to events.stride_time_s), low-passed as one period; or the
+  // stride within a window of its recording (time_s from -lead to stride + tail, on the stride's
+  // clock), low-passed as one period of the window, so that the filter's wrap lies at the
+  // window's ends instead of joining the stride's end to its start. at(t) is on the stride's clock.
   // Throws std::invalid_argument for a marker length on a segment other than a thigh or shank, or
   // one that is not positive.
   GaitKinematics(const SegmentAngles& angles, const GaitEvents& events, double cutoff_hz,
@@ -70,6 +74,7 @@ class GaitKinematics {
  private:
   GaitEvents events_;
   HatPath hat_;
+  double window_start_s_ = 0;  // the first sample's time on the stride's clock (0: the stride)
   // Every filtered series in one bank: the segment angles, the hip paths (right x, y, then left
   // x, y when given), the relative stretches (of stretch_segments_, in that order).
   PeriodicSignalBank bank_;

@@ -21,6 +21,7 @@ add_executable(unit_tests
   unit/test_left_stride.cpp
   unit/test_robustness.cpp
   unit/test_segment_stretch.cpp
+  unit/test_stride_window.cpp
   unit/test_stretching_chain.cpp
   unit/test_stride_edges.cpp unit/test_corpus.cpp unit/test_kinematics_only_defaults.cpp
   unit/test_derive_c3d_leg_flags.cpp)

@@ -11,6 +11,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -377,6 +379,71 @@ TEST(PlateFiltering, TheProcessingIsValidatedByName) {
   // The default by name leaves either cut-off free.
   EXPECT_EQ(error_of(request(grf, {{"processing", "default"}, {"filter_cutoff_hz", 8}})).code,
             "accepted");
+}
+
+}  // namespace
+
+namespace {
+
+// A shipped Plug-in Gait trial's first stride with the preset: the file's subject, else 1.70 m /
+// 70 kg as tools/clinical_c3d_table.py sends it.
+json preset_response(const std::string& c3d) {
+  json req = {{"kinematics", {{"format", "c3d"}, {"data_base64", og::test::base64(c3d)}}},
+              {"grf", {{"format", "c3d"}}},
+              {"options", {{"fit", {{"method", "none"}}}, {"processing", "plug_in_gait"}}}};
+  try {
+    return og::api::to_json(analysed(req));
+  } catch (const og::api::RequestError&) {
+    req["subject"] = {{"height_m", 1.7}, {"mass_kg", 70}};
+    return og::api::to_json(analysed(req));
+  }
+}
+
+std::string corpus_c3d(const char* name) {
+  std::ifstream f(
+      std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "corpus" / "sources" / name,
+      std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(PlateFiltering, ThePresetMeetsThePlugInGaitLabsMomentsOnTheShippedTrials) {
+  // Issue 27's line: with options.processing plug_in_gait, our bottom-up stance moments against
+  // the lab's within 0.10 N m/kg RMS per joint (the ankle as exported, knee and hip about our
+  // lateral axis), on every shipped Plug-in Gait leg the lab solved over 10 or more of our
+  // samples. The left stances run across the stride's end: filtered within the recording they
+  // are met (RBWH's left hip was 0.122 with the stride filtered alone, docs/clinical_c3d.md).
+  // QCMAS (Qualisys) is the exception said there: its lab's knee and hip swing frame to frame,
+  // and its left ankle is not a stance the lab solved as we do; only its right ankle is met.
+  struct Trial {
+    const char* name;
+    bool corpus;
+    std::vector<std::string> met;  // leg-joint keys within the line
+  };
+  const std::vector<std::string> all = {"ankle_r", "knee_r", "hip_r", "ankle_l", "knee_l", "hip_l"};
+  const std::vector<Trial> trials = {
+      {"btk_pig_motion3_ff.c3d", false, {"ankle_l", "knee_l", "hip_l"}},
+      {"c3dparser_qcmas_dynamic.c3d", false, {"ankle_r"}},
+      {"btk_pig_motion_flatfoot_full.c3d", true, all},
+      {"c3dparser_fmc_mh0222_bp06.c3d", true, all},
+      {"c3dparser_rbwh_bfnd_w1.c3d", true, all},
+      {"c3dparser_sydney_s4_amgait04.c3d", true, all}};
+  for (const Trial& t : trials) {
+    const json r = preset_response(t.corpus ? corpus_c3d(t.name) : og::test::real_c3d(t.name));
+    const json& lab = r["reference"]["lab"];
+    for (const std::string& key : t.met) {
+      const bool ankle = key.starts_with("ankle");
+      const json& rms =
+          lab[ankle ? "rms_difference_nm_per_kg" : "rms_difference_about_lateral_axis_nm_per_kg"];
+      const json& n = lab[ankle ? "compared_samples" : "compared_samples_about_lateral_axis"];
+      ASSERT_TRUE(rms.contains(key) && !rms[key].is_null()) << t.name << " " << key;
+      ASSERT_GE(n[key].get<int>(), 10) << t.name << " " << key;
+      std::printf("%s %s: %.3f N m/kg over %d samples\n", t.name, key.c_str(),
+                  rms[key].get<double>(), n[key].get<int>());
+      EXPECT_LT(rms[key].get<double>(), 0.10) << t.name << " " << key;
+    }
+  }
 }
 
 }  // namespace
