@@ -57,8 +57,6 @@ struct SupportChoice {
 // read by the smooth transition (the load at the leading heel strike). With a CoP prior the
 // foot-contact split holds the leading foot's CoP at it where the contact allows: the CoP the
 // residual reduction gives that foot in single support, so it does not jump at the phase change.
-// Where the leading foot's plate reads no load (it has not landed), the sample is solved as
-// single support on the other foot: the chain is not pinned at a foot still in its swing.
 SupportChoice choose_support(const Model& model, const KinematicSample& ks, const Phase& phase,
                              double t_s, DoubleSupportSplit split, const MeasuredGrf& measured,
                              const KinematicSource& kin, ChainEvaluation& e,

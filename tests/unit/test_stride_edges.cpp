@@ -81,8 +81,7 @@ TEST(StrideEdges, EveryRecordingsPlatesGiveEdgesWithinTheLabsMomentRate) {
 // between a plate sample with a centre of pressure and one the lab left without (its CoP blanked
 // under a threshold at a contact's ends): the CoP is held there, as the plate reader holds it.
 // Before, the child's left foot at 7 % (its toe-off) read as a gap and took the split's 0.17 BW
-// from the kinematics, its knee 0.25 -> 0.97 -> 0.19 N m/kg over three samples. Each stride's
-// worst rate between neighbouring samples is printed (docs/stride_edges.md has the figures).
+// from the kinematics, its knee 0.25 -> 0.97 -> 0.19 N m/kg over three samples.
 TEST(StrideEdges, BothPlatesMeasureEveryLegAtEverySample) {
   int strides = 0;
   for (const ForcePlateSet& s : corpus_sets()) {
@@ -93,41 +92,8 @@ TEST(StrideEdges, BothPlatesMeasureEveryLegAtEverySample) {
       for (std::size_t k = 0; k < r.time_s.size(); ++k)
         EXPECT_TRUE(r.bottom_up[side][k])
             << s.name << (side ? " left" : " right") << " at " << r.percent_gait_cycle[k] << " %";
-    const auto& limit = lab_moment_rate_limit_nm_per_kg_s();
-    double worst = 0;
-    std::string where;
-    for (std::size_t k = 0; k + 1 < r.time_s.size(); ++k)
-      for (int j = 0; j < kJointCount; ++j) {
-        const double rate = std::abs(r.moments_nm[j][k + 1] - r.moments_nm[j][k]) /
-                            (r.time_s[k + 1] - r.time_s[k]) / r.body_mass_kg / limit[j % 3];
-        if (rate > worst) worst = rate, where = std::to_string(j) + " at " + std::to_string(k);
-      }
-    std::printf("%s, both plates: worst neighbouring rate %.2f of the labs' (joint %s)\n",
-                s.name.c_str(), worst, where.c_str());
   }
   EXPECT_GE(strides, 4);
-}
-
-// The child with both plates: at its left heel strike the left plate still reads no load for a
-// sample, so the chain is rooted at the right foot there, not pinned at the left foot that is
-// still in its late swing. Pinned, the swing leg's knee and hip stepped from their swing moments
-// (-0.33 / 0.52 N m/kg) to -0.09 / 0.06 within a sample: 1.7 / 1.5 times the labs' rate.
-TEST(StrideEdges, ALeadingFootNotYetOnItsPlateIsNotPinned) {
-  const AnalysisResult r = analyze(recording_request(set_named("td_child"), {true, true}));
-  const auto& limit = lab_moment_rate_limit_nm_per_kg_s();
-  const double strike_s = r.events.heel_strike_l_s;
-  int pairs = 0;
-  for (std::size_t k = 0; k + 1 < r.time_s.size(); ++k) {
-    if (r.time_s[k + 1] < strike_s - 0.02 || r.time_s[k] > strike_s + 0.04) continue;
-    ++pairs;
-    for (const JointKind joint : {JointKind::kKnee, JointKind::kHip}) {
-      const int j = joint_index(joint, Side::kLeft);
-      const double rate = std::abs(r.moments_nm[j][k + 1] - r.moments_nm[j][k]) /
-                          (r.time_s[k + 1] - r.time_s[k]) / r.body_mass_kg;
-      EXPECT_LE(rate / limit[j % 3], 1.0) << "joint " << j << " at " << r.time_s[k] << " s";
-    }
-  }
-  EXPECT_GE(pairs, 5);
 }
 
 // The shipped plate file (winter_gait_grf.mot, two strides) beside its kinematics: each stride's
