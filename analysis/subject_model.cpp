@@ -210,6 +210,16 @@ FootGeometryUsed foot_geometry(
   return g;
 }
 
+// The foot's choice with why its length is the height's, as the static trial and the recording
+// say it: each distinct note once (both say the same of one marker set).
+Choice with_foot_notes(Choice c, std::initializer_list<const SagittalCentres*> centres) {
+  if (c.used.source != "height") return c;
+  for (const SagittalCentres* k : centres)
+    if (k && !k->foot_note.empty() && c.used.detail.find(k->foot_note) == std::string::npos)
+      c.used.detail += " (" + k->foot_note + ")";
+  return c;
+}
+
 // The segments' masses, centres of mass and inertias, and where they came from: the lab's
 // scaled model, Jensen's children's fractions, or Winter's adult fractions of the stated mass.
 void choose_masses(const SubjectInput& s, const LabModel* lab, bool osim_thigh, bool osim_shank,
@@ -268,16 +278,9 @@ SubjectModel subject_model(const AnalysisRequest& req) {
                               measured("thigh", &LabModel::thigh_length_m));
   const Choice shank = choose("shank", s.lengths.shank_m, height_body.shank.length_m,
                               measured("shank", &LabModel::shank_length_m));
-  const Choice foot = [&] {
-    Choice c =
-        choose("foot", s.lengths.foot_m, height_body.foot.body.length_m, measured("foot", nullptr));
-    // The static trial and the recording say the same of the same marker set: once each.
-    for (const SagittalCentres* centres : {still, walking})
-      if (c.used.source == "height" && centres && !centres->foot_note.empty() &&
-          c.used.detail.find(centres->foot_note) == std::string::npos)
-        c.used.detail += " (" + centres->foot_note + ")";
-    return c;
-  }();
+  const Choice foot = with_foot_notes(
+      choose("foot", s.lengths.foot_m, height_body.foot.body.length_m, measured("foot", nullptr)),
+      {still, walking});
   const Choice hat = choose("hat", s.lengths.hat_m, height_body.hat.length_m, Measured{});
   o.foot_m = foot.override_m;
   o.thigh_m = thigh.override_m;
