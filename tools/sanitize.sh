@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DORTHOGAIT_SANITIZE=ON -DORTHOGAIT_BENCH=OFF > /dev/null
 cmake --build build-asan -j"$(nproc)" --target unit_tests server_unit_tests orthogait orthogait-serve \
-  derive_c3d_stride
+  derive_c3d_stride kinematics_only_faults
 # A 64 MB quarantine (ASan's default is 256 MB): freed memory stays resident until the quarantine
 # is full, which the API test's bound on the server's growth over the hostile corpus would read
 # as growth whenever the earlier requests had freed less than the quarantine holds.
