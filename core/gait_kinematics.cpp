@@ -18,10 +18,12 @@ GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events,
   const bool window = a.time_s.front() < 0 || a.time_s.back() > events.stride_time_s + kWindowTolS;
   if (window) window_start_s_ = a.time_s.front();
   const double period_s = window ? a.time_s.back() - a.time_s.front() : events.stride_time_s;
-  const auto in_stride = [&](int i) {
+  // The resampled samples of the stride's own cycle (the last one closes it), also in a window.
+  std::vector<int> in_stride;
+  for (int i = 0; i < n; ++i) {
     const double t_s = window_start_s_ + period_s * i / n;
-    return i < n && t_s > -kWindowTolS && t_s < events.stride_time_s - kWindowTolS;
-  };
+    if (t_s > -kWindowTolS && t_s < events.stride_time_s - kWindowTolS) in_stride.push_back(i);
+  }
   std::vector<PeriodicSignal> signals;
   for (const auto& series : a.angle_rad)
     signals.emplace_back(resample_uniform(a.time_s, series, n), period_s, cutoff_hz);
@@ -37,12 +39,8 @@ GaitKinematics::GaitKinematics(const SegmentAngles& a, const GaitEvents& events,
     if (seg != kThighR && seg != kShankR && seg != kThighL && seg != kShankL)
       throw std::invalid_argument(what + ": only thighs and shanks stretch");
     auto stretch = resample_uniform(a.time_s, len, n);
-    // The mean over the stride's own samples (the last one closes the cycle), also in a window.
-    int count = 0;
-    for (int i = 0; i <= n; ++i) count += in_stride(i);
-    double mean = 0;
-    for (int i = 0; i <= n; ++i)
-      if (in_stride(i)) mean += stretch[i] / count;
+    double mean = 0;  // over the stride's own cycle
+    for (int i : in_stride) mean += stretch[i] / static_cast<double>(in_stride.size());
     for (double& v : stretch) {
       if (!(v > 0)) throw std::invalid_argument(what + " must be positive");
       v = v / mean - 1;

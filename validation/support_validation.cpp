@@ -208,16 +208,12 @@ void evaluate(std::vector<SupportFigure>& out, const ForcePlateSet& set, Preset 
   add_rate_rows(add, set, r);
 }
 
-}  // namespace
-
-namespace {
-
-// A policy a request gets with the default options but for the CoP prior (kinematics only): what
-// a C3D stride's request moments were computed under, with the prior and without it.
-bool request_default(const SupportPolicy& p) {
+// A policy and cutoff a request gets with the default options but for the CoP prior (kinematics
+// only): what a C3D stride's request moments were computed under, with the prior and without it.
+bool request_default(const SupportPolicy& p, double cutoff_hz) {
   const AnalysisOptions d;
   return !p.measured_grf && p.split == d.double_support &&
-         p.calibrate_hat_com == d.calibrate_hat_com;
+         p.calibrate_hat_com == d.calibrate_hat_com && cutoff_hz == d.filter_cutoff_hz;
 }
 
 // A C3D stride measured on the path requests take: its markers-only request's moments in place
@@ -238,8 +234,7 @@ void take_request_moments(const ForcePlateSet& set, Preset preset, bool cop_prio
 RecordingRun run_recording(const ForcePlateSet& set, Preset preset, const SupportPolicy& policy,
                            double cutoff_hz) {
   SetRun r = run(set, preset, policy, cutoff_hz);
-  if (request_default(policy) && cutoff_hz == AnalysisOptions{}.filter_cutoff_hz)
-    take_request_moments(set, preset, policy.cop_prior, r.id);
+  if (request_default(policy, cutoff_hz)) take_request_moments(set, preset, policy.cop_prior, r.id);
   return {std::move(r.time_s), r.body, std::move(r.id)};
 }
 
@@ -269,8 +264,7 @@ std::vector<LegResiduals> leg_residuals(const std::vector<ForcePlateSet>& sets, 
            {&set.angles.hip_x_m, &set.angles.hip_y_m, &set.angles.hip_l_x_m, &set.angles.hip_l_y_m})
         path->clear();
     SetRun r = run(set, preset, policy, cutoff_hz);
-    if (request_default(policy) && !without_hip_path &&
-        cutoff_hz == AnalysisOptions{}.filter_cutoff_hz)
+    if (request_default(policy, cutoff_hz) && !without_hip_path)
       take_request_moments(set, preset, policy.cop_prior, r.id);
     for (auto& leg : leg_residuals_of(set, r.time_s, r.id, r.body.mass_kg))
       out.push_back(std::move(leg));
