@@ -72,6 +72,10 @@ constexpr std::array<std::pair<EventsSource, const char*>, 4> kEventsSources{
      {EventsSource::kDetected, "detected"},
      {EventsSource::kFile, "file"},
      {EventsSource::kDefaultGait, "default_gait"}}};
+constexpr std::array<std::pair<Processing, const char*>, 3> kProcessings{
+    {{Processing::kDefault, "default"},
+     {Processing::kPlugInGait, "plug_in_gait"},
+     {Processing::kAuto, "auto"}}};
 constexpr std::array<std::pair<JointKind, const char*>, 3> kOrthosisJoints{
     {{JointKind::kAnkle, "ankle"}, {JointKind::kKnee, "knee"}, {JointKind::kHip, "hip"}}};
 constexpr std::array<std::pair<ElementSide, const char*>, 3> kSides{
@@ -96,6 +100,8 @@ std::optional<ElementSide> parse_element_side(const std::string& s) { return loo
 std::string verdict_code(Verdict v) { return name_of(kVerdicts, v); }
 std::string events_source_name(EventsSource s) { return name_of(kEventsSources, s); }
 
+std::string processing_name(Processing p) { return name_of(kProcessings, p); }
+std::optional<Processing> parse_processing(const std::string& s) { return lookup(kProcessings, s); }
 std::string split_name(DoubleSupportSplit s) { return name_of(kSplits, s); }
 std::optional<DoubleSupportSplit> parse_split(const std::string& s) { return lookup(kSplits, s); }
 std::string fit_method_name(FitMethod m) { return name_of(kFitMethods, m); }

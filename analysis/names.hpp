@@ -15,6 +15,8 @@ namespace og::api {
 
 std::string preset_name(Preset p);
 std::optional<Preset> parse_preset(const std::string& s);
+std::string processing_name(Processing p);  // options.processing, model.filtering.processing
+std::optional<Processing> parse_processing(const std::string& s);
 std::string split_name(DoubleSupportSplit s);
 std::optional<DoubleSupportSplit> parse_split(const std::string& s);
 std::string fit_method_name(FitMethod m);

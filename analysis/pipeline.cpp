@@ -18,6 +18,7 @@
 #include "mirrored_sides.hpp"
 #include "moment_uncertainty.hpp"
 #include "plate_grf.hpp"
+#include "processing_choice.hpp"
 #include "report.hpp"
 #include "sampled_series.hpp"
 #include "subject_model.hpp"
@@ -563,42 +564,9 @@ Warning unequal_cutoffs_warning(double plate_hz, double kinematics_hz) {
           "options.plate_filter_cutoff_hz"};
 }
 
-// The preset that reproduces Plug-in Gait's numbers: they are the lab's, not the subject's.
-Warning processing_warning() {
-  char hz[16];
-  std::snprintf(hz, sizeof hz, "%g Hz", kPlugInGaitKinematicsCutoffHz);
-  return {"processing_reproduces_lab",
-          "options.processing plug_in_gait reproduces Vicon Nexus's Plug-in Gait processing (the "
-          "markers as the file has them, filtered only at " +
-              std::string(hz) +
-              ", the plates raw at the frames) to compare with that lab's own moments: these are "
-              "the lab's numbers, not the subject's moments with the physically matched cut-offs "
-              "of the default (leave the option out for those); with unequal cut-offs the first "
-              "50-100 ms of each stance carry an impact artefact (Bisseling & Hof 2006), largest "
-              "at the hip",
-          "options.processing"};
-}
-
-// At a frame rate of twice the preset's cutoff or less, the preset filters nothing: what a file's
-// markers carry, noise included, reaches the moments. Said, since the preset assumes markers the
-// lab's own software has filtered (docs/clinical_c3d.md: the 60 Hz c3d.org trials).
-std::optional<Warning> processing_frame_rate_warning(const AnalysisRequest& req) {
-  if (req.options.processing != Processing::kPlugInGait || !req.kinematics) return std::nullopt;
-  const std::vector<double>& t = req.kinematics->time_s;
-  if (t.size() < 2 || !(t.back() > t.front())) return std::nullopt;
-  const double rate_hz = (t.size() - 1) / (t.back() - t.front());
-  if (rate_hz > 2 * kPlugInGaitKinematicsCutoffHz) return std::nullopt;
-  char b[200];
-  std::snprintf(b, sizeof b,
-                "the kinematics' frames are %.3g Hz, so the plug_in_gait preset's %g Hz is at or "
-                "above their Nyquist frequency (%.3g Hz) and filters nothing",
-                rate_hz, kPlugInGaitKinematicsCutoffHz, rate_hz / 2);
-  return Warning{"processing_unfiltered_at_frame_rate",
-                 std::string(b) +
-                     ": the markers' own noise reaches the moments unless the lab's software "
-                     "filtered them before export, as Nexus does",
-                 "options.processing"};
-}
+// auto chose the lab's processing for the plates, and none of them met a stance (analyze then
+// runs the default): thrown before the fit, the one costly step.
+struct NoPlateMetAStance {};
 
 Measured measured_feet(const AnalysisRequest& req, const GaitKinematics& kin,
                        const Body& table_body, AnalysisResult& r) {
@@ -626,6 +594,9 @@ Measured measured_feet(const AnalysisRequest& req, const GaitKinematics& kin,
     out.warnings.push_back(unequal_cutoffs_warning(filter.cutoff_hz, req.options.filter_cutoff_hz));
   out.warnings.insert(out.warnings.end(), plates.warnings.begin(), plates.warnings.end());
   r.plates = std::move(plates.contacts);
+  if (!out.feet.any() && req.options.processing_choice.requested == Processing::kAuto &&
+      req.options.processing == Processing::kPlugInGait)
+    throw NoPlateMetAStance{};
   if (const auto w = pelvis_origin_warning(*req.kinematics, r.hip_centres))
     out.warnings.push_back(*w);
   return out;
@@ -717,6 +688,7 @@ void record_request(const AnalysisRequest& req, const SubjectModel& subject, Ana
   r.body_mass_kg = req.subject.mass_kg;
   r.filter_cutoff_hz = req.options.filter_cutoff_hz;
   r.processing = req.options.processing;
+  r.processing_choice = req.options.processing_choice;
   r.height_m = req.subject.height_m;
   r.body = subject.body;
   r.segment_lengths = subject.lengths;
@@ -772,8 +744,7 @@ AnalysisResult analyze_once(const AnalysisRequest& req, const AnalysisControl& c
   record_kinematics(samples, table_body, r);
   const GaitAtSamples gait{r.events, r.time_s, r.reference_angle_rad};
   r.warnings = measured.warnings;
-  if (req.options.processing == Processing::kPlugInGait) r.warnings.push_back(processing_warning());
-  if (auto w = processing_frame_rate_warning(req)) r.warnings.push_back(std::move(*w));
+  for (auto& w : processing_warnings(req)) r.warnings.push_back(std::move(w));
   for (auto& w : check_measured_grf(measured.feet, opt.measured_at_times, gait, g.body))
     r.warnings.push_back(std::move(w));
   r.warnings.insert(r.warnings.begin(), subject.warnings.begin(), subject.warnings.end());
@@ -878,11 +849,9 @@ Warning left_stride_warning(const StrideSide& side, const AnalysisResult& r) {
       "kinematics"};
 }
 
-}  // namespace
-
 // A left stride is the mirrored request's right one (analysis/mirrored_sides.hpp): solved so,
 // and mirrored back; a refusal then names the real feet too.
-AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& control) {
+AnalysisResult analyze_side(const AnalysisRequest& req, const AnalysisControl& control) {
   const StrideSide side = chosen_stride_side(req);
   if (side.lead == Side::kRight) return analyze_leaving_out_plates(req, control);
   AnalysisRequest m = mirrored(req);
@@ -893,6 +862,19 @@ AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& contro
     return r;
   } catch (const RequestError& e) {
     throw mirrored_back(e, req);
+  }
+}
+
+}  // namespace
+
+// The processing chosen once (processing_choice.hpp), for either side's stride; auto's lab
+// processing falls back to the default where no plate met a stance.
+AnalysisResult analyze(const AnalysisRequest& req, const AnalysisControl& control) {
+  const ProcessingChoice choice = choose_processing(req);
+  try {
+    return analyze_side(with_processing(req, choice), control);
+  } catch (const NoPlateMetAStance&) {
+    return analyze_side(with_processing(req, no_plate_met_a_stance(choice)), control);
   }
 }
 

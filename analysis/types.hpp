@@ -266,18 +266,36 @@ enum class SegmentLengthMode { kRecording, kMarkers, kHeight };
 // filtered once, before modelling, and what the C3D carries is that output, so the kinematics take
 // the least filtering they allow (kPlugInGaitKinematicsCutoffHz), and the plates are raw at the
 // frames.
-enum class Processing { kDefault, kPlugInGait };
+// kAuto (options.processing left out) chooses between them per request
+// (analysis/processing_choice.hpp): the lab's where a C3D carries its Plug-in Gait outputs and its
+// plates solve the stance, ours otherwise.
+enum class Processing { kDefault, kPlugInGait, kAuto };
 inline constexpr double kPlugInGaitKinematicsCutoffHz = 30.0;  // options.filter_cutoff_hz's top
+inline constexpr double kDefaultFilterCutoffHz = 6.0;          // ours: kinematics and plates
+
+// Which processing ran and why: what options.processing asked (kAuto where it was left out), the
+// one that ran, and the rule that decided it, as a code (model.filtering.processing_decided_by)
+// and in words.
+struct ProcessingChoice {
+  Processing requested = Processing::kAuto;
+  Processing ran = Processing::kDefault;
+  std::string decided_by = "no_lab_outputs";
+  std::string reason;
+};
 
 struct AnalysisOptions {
   Preset model = Preset::kFoot7;
-  double filter_cutoff_hz = 6.0;
+  double filter_cutoff_hz = kDefaultFilterCutoffHz;
   // The force-plate file's own low-pass (Hz): nullopt (the default) filters the plates with the
   // kinematics' cutoff, as the equal cut-offs Bisseling & Hof 2006 and Kristianslund et al. 2012
   // recommend; 0 takes the plates raw, sampled at the kinematics' frames, as Plug-in Gait and
   // OpenSim's inverse dynamics do (a lab reproducing its own numbers; docs/plate_filtering.md).
   std::optional<double> plate_filter_cutoff_hz;
-  Processing processing = Processing::kDefault;  // set with the two cut-offs it implies
+  // What options.processing asked; once chosen (processing_choice.hpp) the one that runs, set
+  // with the two cut-offs it implies, and why in processing_choice.
+  Processing processing = Processing::kAuto;
+  bool cutoff_given = false;  // options.filter_cutoff_hz or plate_filter_cutoff_hz was named
+  ProcessingChoice processing_choice;
   DoubleSupportSplit double_support = DoubleSupportSplit::kFootContact;
   bool calibrate_hat_com = true;  // core/hat_com_calibration: the CoP kept on the stance foot
   bool cop_prior = true;  // core/cop_prior: the HAT's acceleration reconciled with the foot's CoP
@@ -394,7 +412,8 @@ struct AnalysisResult {
   // How a force-plate file's plates were filtered: their cutoff (Hz; 0: raw at the kinematics'
   // frames); nullopt without a force-plate file.
   std::optional<double> plate_filter_cutoff_hz;
-  Processing processing = Processing::kDefault;
+  Processing processing = Processing::kDefault;  // the one that ran
+  ProcessingChoice processing_choice;
   Preset model;
   DoubleSupportSplit double_support;
   bool default_gait = false;

@@ -683,28 +683,29 @@ double plate_filter_cutoff(const json& j) {
   return v;
 }
 
-// options.processing: a lab software's processing by name, which sets both cut-offs; asking for
-// either cut-off as well would leave unclear which one ran, so that is refused by its field.
+// options.processing: auto (the default: the lab's processing for a C3D that carries its Plug-in
+// Gait moments with its plates, else ours; analysis/processing_choice.hpp) or a processing by
+// name. plug_in_gait sets both cut-offs, so asking for either as well would leave unclear which
+// one ran, and that is refused by its field; under auto a cut-off given means ours with it.
 void apply_processing(const json& j, AnalysisOptions& o) {
   constexpr const char* kField = "options.processing";
-  const std::string name = text(j["processing"], kField);
-  if (name != "default" && name != "plug_in_gait")
+  const std::optional<Processing> p = parse_processing(text(j["processing"], kField));
+  if (!p)
     fail(kField,
-         "'options.processing' must be default (ours: the plates filtered with the kinematics) "
-         "or plug_in_gait (Vicon Nexus's Plug-in Gait: the markers as the file has them, "
-         "filtered at " +
+         "'options.processing' must be auto (the default: plug_in_gait for a C3D trial that "
+         "carries the lab's Plug-in Gait moments and is sent with its force plates, default "
+         "otherwise), default (ours: the plates filtered with the kinematics) or plug_in_gait "
+         "(Vicon Nexus's Plug-in Gait: the markers as the file has them, filtered at " +
              std::to_string(static_cast<int>(kPlugInGaitKinematicsCutoffHz)) +
              " Hz, the plates raw)");
-  if (name == "default") return;
+  o.processing = *p;
+  if (*p != Processing::kPlugInGait) return;
   for (const char* cutoff : {"filter_cutoff_hz", "plate_filter_cutoff_hz"})
     if (j.contains(cutoff))
       fail(std::string("options.") + cutoff,
            "'options." + std::string(cutoff) +
                "' cannot be given with 'options.processing' plug_in_gait, which sets it; "
                "leave one of them out");
-  o.processing = Processing::kPlugInGait;
-  o.filter_cutoff_hz = kPlugInGaitKinematicsCutoffHz;
-  o.plate_filter_cutoff_hz = 0;
 }
 
 AnalysisOptions parse_options(const json& j) {
@@ -723,6 +724,7 @@ AnalysisOptions parse_options(const json& j) {
     o.filter_cutoff_hz = number(j["filter_cutoff_hz"], "options.filter_cutoff_hz", 1, 30);
   if (j.contains("plate_filter_cutoff_hz"))
     o.plate_filter_cutoff_hz = plate_filter_cutoff(j["plate_filter_cutoff_hz"]);
+  o.cutoff_given = j.contains("filter_cutoff_hz") || j.contains("plate_filter_cutoff_hz");
   if (j.contains("processing")) apply_processing(j, o);
   if (j.contains("double_support")) {
     const auto s = parse_split(text(j["double_support"], "options.double_support"));

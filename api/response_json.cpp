@@ -529,7 +529,10 @@ void subject_model_json(const AnalysisResult& r, json& model) {
 // Which low-pass ran on the kinematics and on a force-plate file's plates.
 json filtering_json(const AnalysisResult& r) {
   json f = {{"kinematics_cutoff_hz", r.filter_cutoff_hz},
-            {"processing", r.processing == Processing::kPlugInGait ? "plug_in_gait" : "default"}};
+            {"processing", processing_name(r.processing)},
+            {"processing_requested", processing_name(r.processing_choice.requested)},
+            {"processing_decided_by", r.processing_choice.decided_by},
+            {"processing_reason", r.processing_choice.reason}};
   if (!r.plate_filter_cutoff_hz) {
     f["plates"] = "no_plate_file";
     f["plate_cutoff_hz"] = nullptr;

@@ -15,7 +15,7 @@ constexpr const char* kUsage =
     "       orthogait analyze --mot FILE [--grf FILE] --height-m H --mass-kg M\n"
     "                 [--convention gait2392|rajagopal] [--fit none|local|hybrid|ga]\n"
     "                 [--plate-filter-cutoff-hz HZ|none]  (the plates' own low-pass)\n"
-    "                 [--processing default|plug_in_gait]  (a lab software's processing)\n"
+    "                 [--processing auto|default|plug_in_gait]  (a lab software's processing)\n"
     "                 [--format json|sto|external_loads_sto|csv]   gait-lab files in, one out\n"
     "                 (--kinematics FILE takes a .csv, .trc or .c3d too; --grf with that\n"
     "                 same .c3d uses its force plates; --osim FILE: the lab's scaled\n"

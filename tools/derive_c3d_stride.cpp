@@ -248,13 +248,17 @@ void write(const AnalysisResult& r, const Reference& ref,
 }
 
 // The trial as a request sends it: with its plates, or markers only under a model (and without
-// the CoP prior: residual_reduction none).
+// the CoP prior: residual_reduction none). The default processing by name: with its plates, a
+// file that carries the lab's moments would get the lab's (auto), and the corpus's angles, hip
+// paths and plates are those of the processing its markers-only requests run and are calibrated
+// at.
 AnalysisResult analysed(const std::string& bytes, bool plates, const char* model,
                         bool cop_prior = true) {
   nlohmann::json body = {{"kinematics", {{"format", "c3d"}, {"data_base64", encode_base64(bytes)}}},
                          {"options",
                           {{"fit", {{"method", "none"}}},
                            {"model", model},
+                           {"processing", "default"},
                            {"residual_reduction", cop_prior ? "cop_prior" : "none"}}}};
   if (plates) body["grf"] = {{"format", "c3d"}};
   return analyze(parse_request(body));

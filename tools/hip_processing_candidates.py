@@ -5,7 +5,9 @@ lab has moments for (issue 27; docs/clinical_c3d.md, "The hip's gap on eight lab
 usage: tools/hip_processing_candidates.py BUILD_DIR [--write FILE] FILE.c3d...
 
 Each file sent as tools/clinical_c3d_table.py sends it (the file's subject, else 1.70 m / 70 kg;
-first stride, fit none), once per candidate (CANDIDATES: request options). Per leg the lab solved
+first stride, fit none), once per candidate (CANDIDATES: request options; the default by name, and last the request
+with no options, as kept-back checks send it: options.processing auto, the column naming the
+processing it chose). Per leg the lab solved
 over at least MIN_SAMPLES of our stance samples, the response's
 own figures, N m/kg RMS over its compared stance samples: the ankle against the lab's X as
 exported, knee and hip like with like (the lab's moment about our lateral axis). Then the hip's
@@ -22,11 +24,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pig_axis_check as pig  # noqa: E402
 import pig_thigh_terms as thigh  # noqa: E402
 
-CANDIDATES = (("default", {}, None),
+CANDIDATES = (("default", {}, "default"),
               ("plates raw", {"plate_filter_cutoff_hz": "none"}, None),
               ("both at 12 Hz", {"filter_cutoff_hz": 12}, None),
               ("both at 30 Hz", {"filter_cutoff_hz": 30}, None),
-              ("plug_in_gait", {}, "plug_in_gait"))
+              ("plug_in_gait", {}, "plug_in_gait"),
+              ("no options", {}, None))
+PRESET = 4  # the plug_in_gait candidate's place
 EDGE_S = 0.06
 MIN_SAMPLES = 10  # a leg the lab solved over fewer samples is not a stance to compare
 
@@ -97,13 +101,15 @@ def rows(build, path):
             continue
         dt = resp[0]["time_s"][1] - resp[0]["time_s"][0]
         parts = split(differences(resp[0], side, "hip"), dt)
-        dem = against_dempster(resp[-1], c, side, legs)
-        yield ("| %s, %s (%d) | %s | %s | %s |"
-               % (thigh.trial_name(path), side, n, " | ".join(cells),
-                  "%.3f / %.3f / %.3f" % parts, "%.3f" % dem[0] if dem else "—"))
+        dem = against_dempster(resp[PRESET], c, side, legs)
+        ran = resp[-1]["model"]["filtering"]
+        yield ("| %s, %s (%d) | %s | %s (%s) | %s | %s |"
+               % (thigh.trial_name(path), side, n, " | ".join(cells[:-1]), cells[-1],
+                  ran["processing"], "%.3f / %.3f / %.3f" % parts, "%.3f" % dem[0] if dem else "—"))
 
 
-HEADER = ("| trial, leg (samples) | " + " | ".join("%s: ankle / knee / hip" % n for n, _, _ in CANDIDATES)
+HEADER = ("| trial, leg (samples) | " + " | ".join("%s: ankle / knee / hip" % n for n, _, _ in CANDIDATES[:-1])
+          + " | no options: ankle / knee / hip (the processing auto chose)"
           + " | default's hip: first 60 ms / midstance / last 60 ms | plug_in_gait's hip against the "
           "lab's with Dempster's thigh inertia |\n|---" + "|---" * (len(CANDIDATES) + 2) + "|")
 

@@ -34,7 +34,8 @@ constexpr const char* kBtkSet = "btk_pig_flatfoot_full";
 using Ss = std::array<double, 3>;         // single-support RMS, ankle / knee / hip
 using Key = std::pair<std::string, int>;  // data set, side
 
-// The foot's floor points as the request path measures them on the trial's markers.
+// The foot's floor points as the request path measures them on the trial's markers (the default
+// processing by name, as the corpus strides are derived: tools/derive_c3d_stride).
 Foot measured_foot(const char* path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream bytes;
@@ -43,7 +44,7 @@ Foot measured_foot(const char* path) {
   const nlohmann::json body = {
       {"kinematics", {{"format", "c3d"}, {"data_base64", encode_base64(bytes.str())}}},
       {"grf", {{"format", "c3d"}}},
-      {"options", {{"fit", {{"method", "none"}}}}}};
+      {"options", {{"fit", {{"method", "none"}}}, {"processing", "default"}}}};
   const AnalysisResult r = analyze(parse_request(body));
   if (r.foot_geometry.source != "recording")
     throw std::runtime_error("the trial's floor points were not measured");

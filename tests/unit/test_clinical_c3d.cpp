@@ -239,7 +239,8 @@ TEST(ClinicalC3d, ALeftStanceAcrossTheStridesEndIsReadFromTheFilesFrames) {
 TEST(ClinicalC3d, AFootStrikeOnItsPlatesRiseIsReadFromThePlate) {
   json req = trial_request(real_trial("btk_pig_motion3_ff.c3d"));
   req["grf"] = {{"format", "c3d"}};
-  req["kinematics"]["stride_index"] = 1;  // both feet on plates
+  req["options"]["processing"] = "default";  // the plates filtered (auto: raw, as the lab's)
+  req["kinematics"]["stride_index"] = 1;     // both feet on plates
   const auto r = og::test::analysed(req);
   ASSERT_TRUE(r.bottom_up[0][0] && r.bottom_up[1][0]);
   EXPECT_GT(r.grf_right.fy_n[0], 0);                    // within the contact's rise
@@ -412,6 +413,7 @@ TEST(ClinicalC3d, ThePlugInGaitTrialsOwnLengthsDoNoWorseThanItsHeightsBottomUp) 
 TEST(ClinicalC3d, TheLabsOwnFrameToFrameSwingIsMeasuredAndSaid) {
   json req = trial_request(real_trial("btk_pig_motion3_ff.c3d"));
   req["grf"] = {{"format", "c3d"}};
+  req["options"]["processing"] = "default";  // the differences below are the default's
   const auto parsed = og::api::parse_request(req);
   const auto r = og::api::analyze(parsed);
   ASSERT_TRUE(r.lab_reference && parsed.kinematics && parsed.kinematics->lab);
