@@ -38,7 +38,8 @@ def main():
         path, stride = arg.rsplit(":", 1)
         data = base64.b64encode(open(path, "rb").read()).decode()
         base = {"kinematics": {"format": "c3d", "data_base64": data, "stride_index": int(stride)},
-                "options": {"segment_lengths": "recording", "fit": {"method": "none"}}}
+                "options": {"segment_lengths": "recording", "fit": {"method": "none"},
+                            "processing": "default"}}
         runs = {}
         for plates in (True, False):
             req = json.loads(json.dumps(base))

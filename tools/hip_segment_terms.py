@@ -62,7 +62,7 @@ FRACTIONS = {"foot": (0.0145, 0.475), "shank": (0.0465, 0.302), "thigh": (0.100,
 
 
 def respond(build, path, stride, mode, raw):
-    opts = {"segment_lengths": mode, "fit": {"method": "none"}}
+    opts = {"segment_lengths": mode, "fit": {"method": "none"}, "processing": "default"}
     if raw:
         opts["plate_filter_cutoff_hz"] = "none"
     data = base64.b64encode(open(path, "rb").read()).decode()

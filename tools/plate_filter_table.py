@@ -50,6 +50,10 @@ def c3d_request(path, options, subject=None):
     return req
 
 
+# Ours by name: a file with the lab's moments and plates would otherwise get the lab's (auto).
+DEFAULT = {"processing": "default"}
+
+
 def analyse_c3d(cli, path, options):
     r, err = run(cli, c3d_request(path, options))
     if err and "subject" in err:
@@ -122,7 +126,7 @@ def comparison_rows(cli, paths, second, label, short, largest=False):
     print("|---|---|---|---|---|---|" + ("---|" if largest else ""))
     for path in paths:
         name = "/".join(path.split("/")[-2:])
-        d, err = analyse_c3d(cli, path, {})
+        d, err = analyse_c3d(cli, path, DEFAULT)
         other, err2 = analyse_c3d(cli, path, second)
         if err or err2:
             print("| %s | - | refused: %s | | | |" % (name, (err or err2).replace("|", "/")) +

@@ -33,7 +33,8 @@ EXTRA_OPTIONS = {}  # --options
 
 def analyse(cli, data_b64, mode, plates, stride):
     req = {"kinematics": {"format": "c3d", "data_base64": data_b64, "stride_index": stride},
-           "options": dict({"segment_lengths": mode, "fit": {"method": "none"}}, **EXTRA_OPTIONS)}
+           "options": dict({"segment_lengths": mode, "fit": {"method": "none"},
+                             "processing": "default"}, **EXTRA_OPTIONS)}
     if plates:
         req["grf"] = {"format": "c3d"}
     return run(cli, req)
