@@ -47,10 +47,11 @@ std::pair<std::size_t, std::size_t> rise_and_fall(const std::vector<double>& t,
   return {on, off};
 }
 
+// A sample within a microsecond of the stride's edge is on it: clocks made from a rate stored as a
+// float (a C3D's) put the heel strike's sample that far from the event's time.
+constexpr double kClockTolerance = 1e-6;
+
 std::vector<Contact> contacts_in(const PlateGrfInput& in, double t0, double t1) {
-  // A sample within a microsecond of the stride's edge is on it: clocks made from a rate stored
-  // as a float (a C3D's) put the heel strike's sample that far from the event's time.
-  constexpr double kClockTolerance = 1e-6;
   t0 -= kClockTolerance, t1 += kClockTolerance;
   const auto& t = in.time_s;
   std::vector<Contact> out;
@@ -275,7 +276,11 @@ class ContactSignal {
     px_.emplace(slice(in.time_s, i, j), slice(p.cop_x_m, i, j), filter);
     py_.emplace(slice(in.time_s, i, j), slice(p.cop_y_m, i, j), filter);
   }
-  bool loaded_at(double t) const { return t >= start_ && t <= end_; }
+  // Within the clock's tolerance of the onset or release: Sydney S4-AMGait03's plate_3 starts
+  // 9.5e-10 s after the stride's first sample, which was otherwise solved without it.
+  bool loaded_at(double t) const {
+    return t >= start_ - kClockTolerance && t <= end_ + kClockTolerance;
+  }
   double start() const { return start_; }
   double end() const { return end_; }
   double fx(double t) const { return fx_->at(t); }

@@ -7,6 +7,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "analysis/grf_plausibility.hpp"
@@ -14,6 +17,7 @@
 #include "analysis/pipeline.hpp"
 #include "analysis/sampled_series.hpp"
 #include "api/request_json.hpp"
+#include "api/response_json.hpp"
 #include "recording_request.hpp"
 #include "request_helpers.hpp"
 #include "validation/force_plate_sets.hpp"
@@ -148,6 +152,62 @@ TEST(StrideEdges, AFootWithoutAPlateKeepsItsCopPrior) {
   AnalysisRequest without_prior = one;
   without_prior.options.cop_prior = false;
   EXPECT_LT(left_ankle_rms(one), left_ankle_rms(without_prior));
+}
+
+// A plate whose contact covers a stride's edge sample loads its foot there, also where the
+// contact's first frame lies within the clock's tolerance after the sample (a C3D's clock is made
+// from a rate stored as a float). Sydney S4-AMGait03's plate_3 (not shipped) starts 9.5e-10 s
+// after its first sample, which was solved from the kinematics alone: right ankle -0.68 N m/kg
+// where the lab has -0.03, and then -0.10. Checked on every shipped C3D trial with plates, with the
+// lab's processing (auto) and the default. Sydney S4-AMGait04's last sample read 0 where plate_3
+// carries 0.069 BW.
+TEST(StrideEdges, AContactAtTheStridesEdgeLoadsItsFootThere) {
+  const auto read = [](const std::filesystem::path& path) {
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  const std::filesystem::path root(ORTHOGAIT_SOURCE_DIR);
+  int edges = 0;
+  for (const auto& dir : {root / "tests" / "data" / "c3d", root / "data" / "corpus" / "sources"})
+    for (const auto& file : std::filesystem::directory_iterator(dir)) {
+      if (file.path().extension() != ".c3d") continue;
+      for (const char* processing : {"auto", "default"}) {
+        nlohmann::json req = {
+            {"kinematics",
+             {{"format", "c3d"}, {"data_base64", og::test::base64(read(file.path()))}}},
+            {"grf", {{"format", "c3d"}}},
+            {"options", {{"fit", {{"method", "none"}}}, {"processing", processing}}}};
+        nlohmann::json r;
+        try {
+          r = to_json(og::test::analysed(req));
+        } catch (const RequestError&) {  // no subject in the file, or not a walk with plates
+          req["subject"] = {{"height_m", 1.7}, {"mass_kg", 70}};
+          try {
+            r = to_json(og::test::analysed(req));
+          } catch (const RequestError&) {
+            continue;
+          }
+        }
+        const auto& t = r["time_s"];
+        for (const auto& c : r["grf"]["plates"]) {
+          if (!c.contains("foot") || c["foot"].is_null()) continue;
+          for (const std::size_t k : {std::size_t{0}, t.size() - 1}) {
+            const double tk = t[k];
+            if (tk < c["start_s"].get<double>() - 1e-6 || tk > c["end_s"].get<double>() + 1e-6)
+              continue;
+            ++edges;
+            // The contact's onset lies where its force leaves the plate's floor, so its first
+            // frame carries some: a zero here is the plate's reading lost.
+            EXPECT_GT(r["grf"][c["foot"].get<std::string>()]["fy_bw"][k].get<double>(), 0)
+                << file.path().filename() << " " << processing << ": " << c["plate"] << " from "
+                << c["start_s"] << " s, " << c["foot"] << " foot at " << tk << " s";
+          }
+        }
+      }
+    }
+  EXPECT_GE(edges, 10);
 }
 
 }  // namespace
