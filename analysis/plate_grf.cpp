@@ -7,6 +7,7 @@
 
 #include "core/foot_positions.hpp"
 #include "core/periodic_lowpass.hpp"
+#include "plate_contacts.hpp"
 #include "sampled_series.hpp"
 
 namespace og::api {
@@ -51,29 +52,43 @@ std::pair<std::size_t, std::size_t> rise_and_fall(const std::vector<double>& t,
 // float (a C3D's) put the heel strike's sample that far from the event's time.
 constexpr double kClockTolerance = 1e-6;
 
+// A plate's loaded runs (above kPlateLoadedN, from the rise to the fall), as samples first..last:
+// a run whose onset meets the one before's release (the force dipped under the threshold and rose
+// again before reaching the floor) is the same contact; a contact shorter than a stance (not cut
+// by the file's ends) is no foot's (plate_contacts.hpp).
+std::vector<std::pair<std::size_t, std::size_t>> loaded_runs(const std::vector<double>& t,
+                                                             const std::vector<double>& fy) {
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  std::size_t first = 0;
+  for (std::size_t i = 0; i <= t.size(); ++i) {
+    const bool loaded = i < t.size() && fy[i] > kPlateLoadedN;
+    const bool was = i > 0 && fy[i - 1] > kPlateLoadedN;
+    if (loaded && !was) first = i;
+    if (loaded || !was) continue;
+    const auto run = rise_and_fall(t, fy, first, i - 1);
+    if (!runs.empty() && run.first <= runs.back().second + 1)
+      runs.back().second = run.second;
+    else
+      runs.push_back(run);
+  }
+  std::erase_if(runs, [&](const auto& r) {
+    const bool cut_by_file = r.first == 0 || r.second + 1 == t.size();
+    return !cut_by_file && t[r.second] - t[r.first] < kShortestStanceS;
+  });
+  return runs;
+}
+
 std::vector<Contact> contacts_in(const PlateGrfInput& in, double t0, double t1) {
   t0 -= kClockTolerance, t1 += kClockTolerance;
   const auto& t = in.time_s;
   std::vector<Contact> out;
-  for (std::size_t p = 0; p < in.plates.size(); ++p) {
-    const auto& fy = in.plates[p].fy_n;
-    bool in_contact = false;
-    std::size_t first = 0;
-    for (std::size_t i = 0; i <= t.size(); ++i) {
-      const bool loaded = i < t.size() && fy[i] > kPlateLoadedN;
-      if (loaded && !in_contact) {
-        in_contact = true;
-        first = i;
-      }
-      if (loaded || !in_contact) continue;
-      const auto [onset, release] = rise_and_fall(in.time_s, fy, first, i - 1);
+  for (std::size_t p = 0; p < in.plates.size(); ++p)
+    for (const auto& [onset, release] : loaded_runs(t, in.plates[p].fy_n)) {
       Contact c{p, onset, release, onset, release};
-      in_contact = false;
       while (c.in_first <= c.last && t[c.in_first] < t0) ++c.in_first;
       while (c.in_last > c.in_first && t[c.in_last] > t1) --c.in_last;
       if (c.in_first <= c.last && t[c.in_first] <= t1) out.push_back(c);
     }
-  }
   return out;
 }
 
@@ -186,6 +201,28 @@ void leave_out_far_contacts(const PlateGrfInput& in, std::vector<PlateAssignment
              "another body's load). Left out: no grf.plate_to_foot mapped it; map it there to "
              "insist",
          in.field});
+    a.foot.reset();
+    a.decided_by = "left_out";
+  }
+}
+
+// A contact the events put wholly in its foot's swing is no stance: a plate's drift or the
+// swinging foot brushing it (MH's plate_1, plate_contacts.hpp). Left out, with a warning, whoever
+// placed it: by the events the analysis solves, that foot is in the air.
+void leave_out_contacts_in_swing(const PlateGrfInput& in, const std::vector<Contact>& found,
+                                 std::vector<PlateAssignment>& contacts, const GaitEvents& events,
+                                 double t0, std::vector<Warning>& warnings) {
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    PlateAssignment& a = contacts[k];
+    const double from = in.time_s[found[k].first] - t0, to = in.time_s[found[k].last] - t0;
+    if (!a.foot || !within_swing(events, *a.foot, from, to)) continue;
+    warnings.push_back({"plate_left_out",
+                        "plate '" + a.plate + "' from " + fmt(from) + " to " + fmt(to) +
+                            " s: loaded while the " + side_name(*a.foot) +
+                            " foot it lies under is in its swing by the events, so no foot "
+                            "stands on it (a drifting zero, or the swinging foot brushing the "
+                            "plate). Left out",
+                        in.field});
     a.foot.reset();
     a.decided_by = "left_out";
   }
@@ -474,6 +511,7 @@ FeetFromPlates grf_from_plates(const PlateGrfInput& in, const GaitKinematics& ki
     check_unloads(in, c, out.contacts.back(), t0, t1);
   }
   leave_out_far_contacts(in, out.contacts, body, out.warnings);
+  leave_out_contacts_in_swing(in, contacts, out.contacts, kin.events(), t0, out.warnings);
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const Contact& c = contacts[k];
     const PlateAssignment& a = out.contacts[k];

@@ -12,6 +12,7 @@
 
 #include "analysis/default_gait.hpp"
 #include "analysis/pipeline.hpp"
+#include "analysis/plate_contacts.hpp"
 #include "api/response_json.hpp"
 #include "formats/grf_text.hpp"
 #include "request_helpers.hpp"
@@ -292,24 +293,31 @@ TEST(PlateGrf, APlateLoadedInEveryFrameIsLeftOutOrRefusedByName) {
 // the second stride. Put under the nearest foot, it passed every check on that foot's summed
 // series; now that contact alone is left out, said so, and the analysis is the one with it
 // mapped to none.
-TEST(PlateGrf, AContactFurtherFromEveryFootThanAFootIsLongIsLeftOut) {
+// Winter's sample plate file with plate 1 (idle in the second stride) carrying fy_n from from_s
+// to to_s (the file's clock, rows within), its CoP dx_m ahead of plate 2's.
+std::string with_load_on_plate_1(double from_s, double to_s, double fy_n, double dx_m) {
   std::istringstream in(sample("winter_gait_grf.mot"));
   std::string text, line;
   bool data = false;
-  const double t0 = winter().events.stride_time_s + 0.2;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream cut(line);
     for (std::string c; std::getline(cut, c, '\t');) cells.push_back(c);
-    if (data && cells.size() == 19 && std::stod(cells[0]) >= t0 &&
-        std::stod(cells[0]) <= t0 + 0.15) {
-      cells[2] = "60", cells[4] = std::to_string(std::stod(cells[10]) - 1.5);
+    if (data && cells.size() == 19 && std::stod(cells[0]) >= from_s &&
+        std::stod(cells[0]) <= to_s) {
+      cells[2] = std::to_string(fy_n), cells[4] = std::to_string(std::stod(cells[10]) + dx_m);
       line.clear();
       for (const auto& c : cells) line += (line.empty() ? "" : "\t") + c;
     }
     data = data || line.starts_with("time\t");
     text += line + "\n";
   }
+  return text;
+}
+
+TEST(PlateGrf, AContactFurtherFromEveryFootThanAFootIsLongIsLeftOut) {
+  const double t0 = winter().events.stride_time_s + 0.2;
+  const std::string text = with_load_on_plate_1(t0, t0 + 0.15, 60, -1.5);
   const auto r = og::test::analysed(request(plate_file({{"text", text}})));
   const auto w = std::find_if(r.warnings.begin(), r.warnings.end(),
                               [](const auto& w) { return w.code == "plate_left_out"; });
@@ -328,6 +336,40 @@ TEST(PlateGrf, AContactFurtherFromEveryFootThanAFootIsLongIsLeftOut) {
   // Without the far load, nothing is left out.
   const auto plain = og::test::analysed(request(plate_file()));
   for (const auto& a : plain.plates) EXPECT_NE(a.decided_by, "left_out") << a.plate;
+}
+
+// A plate's load is a foot's contact only if it can be a stance (plate_contacts.hpp): MH's plate_1
+// reads 20-62 N for 18 and 64 ms while the left foot swings over it. Here plate 1, mapped to the
+// left foot, carries 60 N in that foot's swing of the second stride: for 0.03 s (two of the file's
+// rows), shorter than any stance, it is no contact at all; for 0.15 s, longer than a stance can
+// be short but wholly in the swing by the events, it is left out and said so. Either way the
+// analysis is the one without that load: taken as contacts, both gave the swinging foot a
+// ground force.
+TEST(PlateGrf, APlateLoadInTheFootsSwingIsNoContact) {
+  const auto& e = winter().events;
+  const double swing_s = e.stride_time_s + 0.5 * (e.toe_off_l_s + e.heel_strike_l_s);
+  const json mapping = {{"1_ground_force", "left"}, {"2_ground_force", "right"}};
+  const auto plain = analysed(request(plate_file({{"plate_to_foot", mapping}})));
+  for (const double length_s : {0.03, 0.15}) {
+    SCOPED_TRACE(length_s);
+    const std::string text = with_load_on_plate_1(swing_s, swing_s + length_s, 60, 0);
+    const auto r = analysed(request(plate_file({{"text", text}, {"plate_to_foot", mapping}})));
+    for (std::size_t i = 0; i < r.time_s.size(); ++i)
+      for (int j = 0; j < 6; ++j) ASSERT_DOUBLE_EQ(r.moments_nm[j][i], plain.moments_nm[j][i]);
+    int on_plate_1 = 0, left_out = 0;
+    for (const auto& a : r.plates)
+      if (a.plate == "1_ground_force") ++on_plate_1, left_out += a.decided_by == "left_out";
+    const auto w = std::find_if(r.warnings.begin(), r.warnings.end(),
+                                [](const auto& w) { return w.code == "plate_left_out"; });
+    if (length_s < og::api::kShortestStanceS) {
+      EXPECT_EQ(on_plate_1, 0);
+      EXPECT_EQ(w, r.warnings.end());
+      continue;
+    }
+    EXPECT_EQ(left_out, 1);
+    ASSERT_NE(w, r.warnings.end());
+    EXPECT_NE(w->message.find("in its swing by the events"), std::string::npos) << w->message;
+  }
 }
 
 // A stated mass three times the subject's makes every plate carry a third of a body weight: that is
