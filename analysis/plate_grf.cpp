@@ -167,6 +167,17 @@ PlateAssignment assign(const PlateGrfInput& in, const Contact& c, const GaitKine
   return a;
 }
 
+// A placed contact left out, as a lab marks a plate strike invalid, and why (after its times).
+void leave_out(PlateAssignment& a, const std::string& why, const std::string& field,
+               std::vector<Warning>& warnings) {
+  warnings.push_back(
+      {"plate_left_out",
+       "plate '" + a.plate + "' from " + fmt(a.start_s) + " to " + fmt(a.end_s) + " s: " + why,
+       field});
+  a.foot.reset();
+  a.decided_by = "left_out";
+}
+
 // A contact the nearest-foot rule placed whose centre of pressure lies, on average over the
 // contact, further from that foot's centre than the foot is long (heel to toe) is no foot's: the
 // CoP of a load on a foot lies on it, within half that length of its centre. Summed with the
@@ -188,22 +199,16 @@ void leave_out_far_contacts(const PlateGrfInput& in, std::vector<PlateAssignment
   if (std::none_of(contacts.begin(), contacts.end(),
                    [&](const PlateAssignment& a) { return a.foot && !far(a); }))
     return;
-  for (PlateAssignment& a : contacts) {
-    if (!far(a)) continue;
-    warnings.push_back(
-        {"plate_left_out",
-         "plate '" + a.plate + "' from " + fmt(a.start_s) + " to " + fmt(a.end_s) +
-             " s: its centre of pressure lies on average " + fmt(a.mean_distance_m) +
-             " m from the nearest foot's (" + side_name(*a.foot) +
-             ") centre, further than the foot is long (" + fmt(foot_m) +
-             " m), so no foot stands on it as it reads (cross-talk from another plate, a zero "
-             "offset, or "
-             "another body's load). Left out: no grf.plate_to_foot mapped it; map it there to "
-             "insist",
-         in.field});
-    a.foot.reset();
-    a.decided_by = "left_out";
-  }
+  for (PlateAssignment& a : contacts)
+    if (far(a))
+      leave_out(a,
+                "its centre of pressure lies on average " + fmt(a.mean_distance_m) +
+                    " m from the nearest foot's (" + side_name(*a.foot) +
+                    ") centre, further than the foot is long (" + fmt(foot_m) +
+                    " m), so no foot stands on it as it reads (cross-talk from another plate, a "
+                    "zero offset, or another body's load). Left out: no grf.plate_to_foot mapped "
+                    "it; map it there to insist",
+                in.field, warnings);
 }
 
 // A contact the events put wholly in its foot's swing is no stance: a plate's drift or the
@@ -216,15 +221,11 @@ void leave_out_contacts_in_swing(const PlateGrfInput& in, const std::vector<Cont
     PlateAssignment& a = contacts[k];
     const double from = in.time_s[found[k].first] - t0, to = in.time_s[found[k].last] - t0;
     if (!a.foot || !within_swing(events, *a.foot, from, to)) continue;
-    warnings.push_back({"plate_left_out",
-                        "plate '" + a.plate + "' from " + fmt(from) + " to " + fmt(to) +
-                            " s: loaded while the " + side_name(*a.foot) +
-                            " foot it lies under is in its swing by the events, so no foot "
-                            "stands on it (a drifting zero, or the swinging foot brushing the "
-                            "plate). Left out",
-                        in.field});
-    a.foot.reset();
-    a.decided_by = "left_out";
+    leave_out(a,
+              "loaded while the " + std::string(side_name(*a.foot)) +
+                  " foot it lies under is in its swing by the events, so no foot stands on it (a "
+                  "drifting zero, or the swinging foot brushing the plate). Left out",
+              in.field, warnings);
   }
 }
 
