@@ -34,7 +34,11 @@ double CopPrior::flat_from_s(const GaitKinematics& kin, Side side, double start,
   return end;
 }
 
-CopPrior::CopPrior(const Foot& foot, const GaitKinematics& kin) : foot_(foot) {
+CopPrior::CopPrior(const Foot& foot, const GaitKinematics& kin, double roll_over_end_fraction,
+                   double roll_over_limit_fraction)
+    : foot_(foot),
+      end_fraction_(roll_over_end_fraction),
+      limit_fraction_(roll_over_limit_fraction) {
   const GaitEvents& e = kin.events();
   stride_s_ = e.stride_time_s;
   right_ = {0.0, flat_from_s(kin, Side::kRight, 0.0, e.toe_off_r_s), e.heel_strike_l_s};
@@ -49,11 +53,11 @@ double CopPrior::rel_ankle_m(Side side, double t, double foot_angle_rad) const {
   const auto share = [](double x, double from, double to) {
     return to > from ? std::clamp((x - from) / (to - from), 0.0, 1.0) : 1.0;
   };
-  const double progress =
-      tu < s.flat_s
-          ? kHeelRegionFraction * share(tu, s.strike_s, s.flat_s)
-          : kHeelRegionFraction + (1 - kHeelRegionFraction) * share(tu, s.flat_s, s.other_strike_s);
-  return cop_prior_rel_ankle_m(foot_, foot_angle_rad, progress);
+  const double progress = tu < s.flat_s
+                              ? kHeelRegionFraction * share(tu, s.strike_s, s.flat_s)
+                              : kHeelRegionFraction + (end_fraction_ - kHeelRegionFraction) *
+                                                          share(tu, s.flat_s, s.other_strike_s);
+  return cop_prior_rel_ankle_m(foot_, foot_angle_rad, std::min(progress, limit_fraction_));
 }
 
 double cop_prior_rel_ankle_m(const Foot& foot, double foot_angle_rad, double progress) {
@@ -167,7 +171,8 @@ HatCorrection estimate_hat_correction(const Model& model, const GaitKinematics& 
                                       const CopPriorOptions& options) {
   const double T = kin.events().stride_time_s;
   const auto ph = phases(kin.events());
-  const CopPrior prior(model.body.foot, kin);
+  const CopPrior prior(model.body.foot, kin, options.roll_over_end_fraction,
+                       options.roll_over_limit_fraction);
   CopPriorOptions o = options;
   if (!kin.at(0.0).has_hip) o.hat_acc_sd_m_s2 = options.hat_acc_sd_without_hip_path_m_s2;
   CopFusion fusion(model, o);

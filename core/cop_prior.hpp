@@ -41,6 +41,11 @@ struct CopPriorOptions {
   // How far the correction may go, in hat_acc_sd_m_s2: beyond it the kinematics lack more than
   // marker noise, and the correction stops there (infinity: it never stops).
   double correction_limit_sd = 3.0;
+  // The roll-over's forefoot end, as fractions of the way from the heel point to the toe point
+  // (1: the toe point; docs/plantarflexor_peak.md measures both against the plates): where the
+  // prior reaches at the other foot's heel strike (its steady pace set by it), and how far it may
+  // go at all (the pace kept, the prior held there once it arrives).
+  double roll_over_end_fraction = 1.0, roll_over_limit_fraction = 1.0;
 };
 
 // The prior CoP of a stance foot relative to its ankle (world x, m): the point a fraction
@@ -60,7 +65,8 @@ double cop_prior_rel_ankle_m(const Foot& foot, double foot_angle_rad, double pro
 // heel rises.
 class CopPrior {
  public:
-  CopPrior(const Foot& foot, const GaitKinematics& kin);
+  CopPrior(const Foot& foot, const GaitKinematics& kin, double roll_over_end_fraction = 1.0,
+           double roll_over_limit_fraction = 1.0);
   // The prior CoP of a loaded foot relative to its ankle (world x, m) at t_s in the stride.
   double rel_ankle_m(Side side, double t_s, double foot_angle_rad) const;
 
@@ -69,6 +75,7 @@ class CopPrior {
     double strike_s, flat_s, other_strike_s;  // unwrapped past the stride's end for the left
   };
   Foot foot_;
+  double end_fraction_, limit_fraction_;
   double stride_s_;
   Stance right_, left_;
   static double flat_from_s(const GaitKinematics& kin, Side side, double start, double end);

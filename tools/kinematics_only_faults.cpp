@@ -60,6 +60,10 @@ constexpr int kShareGrid = 10;  // tau = k / 10
 // Candidate "/vdeconv" (a suffix to any variant): the kinematics' vertical force deconvolved
 // from their low-pass (core/vertical_force_deconvolution.hpp), on the HAT's vertical acceleration.
 bool g_vertical_deconvolution = false;
+// Candidates "/end:F" and "/reach:F" (suffixes to any variant, docs/plantarflexor_peak.md): the CoP
+// prior's roll-over reaches the fraction F of the way from the heel point to the toe point at the
+// other foot's heel strike, or goes at its default pace no further than F (default 1: the toe).
+double g_roll_over_end_fraction = 1.0, g_roll_over_limit_fraction = 1.0;
 // The least share uncertainty the curve prior takes (at the ends the plates' spread is zero).
 double kMinShareSd = 0.02;
 using ShareCurve = std::array<double, kShareGrid + 1>;
@@ -345,6 +349,8 @@ Run run(const api::ForcePlateSet& set, DoubleSupportSplit split, double correcti
     }
   }
   prior_options.correction_limit_sd = limit_sd;
+  prior_options.roll_over_end_fraction = g_roll_over_end_fraction;
+  prior_options.roll_over_limit_fraction = g_roll_over_limit_fraction;
   r.hat_limit_m_s2 =
       limit_sd * (r.kin.at(0.0).has_hip ? prior_options.hat_acc_sd_m_s2
                                         : prior_options.hat_acc_sd_without_hip_path_m_s2);
@@ -523,7 +529,9 @@ struct Variant {
   int trailing_cop = 0;        // 1: "trailing_cop", 2: ..._roll, 3: ..._behind, 4: ..._unbound,
                                // 5: "fx_load_ratio", 6: "fx_load_ratio_half", 7: "fx_vpp"
   double vpp_above_com_m = 0;  // "fx_vpp:H"
-  bool vertical_deconvolution = false;  // "/vdeconv"
+  bool vertical_deconvolution = false;    // "/vdeconv"
+  double roll_over_end_fraction = 1.0;    // "/end:F"
+  double roll_over_limit_fraction = 1.0;  // "/reach:F"
 };
 
 // Runs one variant on one stride: its tool-wide switches set first, so that every mode runs a
@@ -532,6 +540,8 @@ Run run_variant(const api::ForcePlateSet& set, const Variant& v) {
   kMinShareSd = v.min_share_sd;
   kVppAboveComM = v.vpp_above_com_m;
   g_vertical_deconvolution = v.vertical_deconvolution;
+  g_roll_over_end_fraction = v.roll_over_end_fraction;
+  g_roll_over_limit_fraction = v.roll_over_limit_fraction;
   return run(set, v.split, v.cutoff_hz, v.kinematics_hz, v.share_prior, v.curve_prior, v.limit_sd,
              v.loads_limit_sd, v.trailing_cop);
 }
@@ -557,6 +567,12 @@ std::vector<Variant> variants(int argc, char** argv, int first) {
   std::vector<Variant> out;
   for (int a = first; a < argc; ++a) {
     std::string arg = argv[a];
+    // "/end:F" or "/reach:F" last: the roll-over's forefoot end.
+    const auto end_at = arg.find("/end:"), limit_at = arg.find("/reach:");
+    const auto roll_at = std::min(end_at, limit_at);
+    const double roll_fraction =
+        roll_at == std::string::npos ? 1.0 : std::stod(arg.substr(arg.find(':', roll_at) + 1));
+    if (roll_at != std::string::npos) arg.resize(roll_at);
     const std::string suffix = "/vdeconv";
     const bool vd = arg.size() > suffix.size() &&
                     arg.compare(arg.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -602,6 +618,11 @@ std::vector<Variant> variants(int argc, char** argv, int first) {
       out.push_back({*s, hz, arg, khz});
     if (vd && out.size() > before)
       out.back().vertical_deconvolution = true, out.back().name += suffix;
+    if (roll_at != std::string::npos && out.size() > before) {
+      (roll_at == end_at ? out.back().roll_over_end_fraction
+                         : out.back().roll_over_limit_fraction) = roll_fraction;
+      out.back().name += std::string(argv[a]).substr(roll_at);
+    }
   }
   if (out.empty())
     for (const auto s : {DoubleSupportSplit::kFootContact, DoubleSupportSplit::kLinearHandover,
@@ -858,6 +879,75 @@ int trailing_cop() {
   return 0;
 }
 
+// --cop-path VARIANT...: per corpus leg whose plate gives a CoP, over the stance from its heel
+// strike to the other foot's (the roll-over, where the plantarflexor peak lies), where our CoP,
+// the plate's and the prior lie as the fraction of the way from the model's heel point to its
+// toe point (along the sole at the foot's angle, so a heel rising does not move it) at
+// tau = 0.25, 0.5, 0.75, 0.9 and 1 of that interval (the sample nearest), while the plate carries
+// 0.2 BW or more; then the plate's furthest fraction over it, and from which tau ours stays 0.05
+// or more ahead of the plate's to the interval's end ("—": it does not).
+int cop_path(const std::vector<Variant>& splits) {
+  std::printf(
+      "| stride leg | split | heel to toe point (cm) | ours / plate / prior at tau 0.25 | 0.5 | "
+      "0.75 | 0.9 | 1 | plate's furthest | ours 0.05 ahead from tau | ours − plate, mean / RMS "
+      "(cm) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& set : api::corpus_sets())
+    for (const Variant& v : splits) {
+      const Run r = run_variant(set, v);
+      const CopPrior prior(r.body.foot, r.kin, g_roll_over_end_fraction,
+                           g_roll_over_limit_fraction);
+      const double bw = r.body.mass_kg * kGravity, T = set.events.stride_time_s;
+      const auto& e = set.events;
+      for (const Side side : {Side::kRight, Side::kLeft}) {
+        const int f = static_cast<int>(side);
+        if (set.cop_rel_ankle_x_m[f].empty()) continue;
+        const double from = side == Side::kRight ? 0.0 : e.heel_strike_l_s;
+        const double to = side == Side::kRight ? e.heel_strike_l_s : T;
+        struct Point {
+          double tau, ours, plate, prior, foot_deg;
+        };
+        std::vector<Point> path;
+        for (std::size_t i = 0; i < r.time_s.size(); ++i) {
+          const double t = r.time_s[i];
+          if (t < from || t > to || !(set.fy_n[f][i] >= 0.2 * bw)) continue;
+          const double th = r.kin.at(t).q[foot_of(side)];
+          const FootContacts c = r.body.foot.contacts_at(th);
+          const auto frac = [&](double x) {
+            return (x - c.heel_m.x()) / (c.toe_m.x() - c.heel_m.x());
+          };
+          path.push_back({(t - from) / (to - from), frac(r.id[i].cop_rel_ankle_x_m[f]),
+                          frac(set.cop_rel_ankle_x_m[f][i]), frac(prior.rel_ankle_m(side, t, th)),
+                          th * 180 / M_PI});
+        }
+        if (path.empty()) continue;
+        std::string cells;
+        for (double tau : {0.25, 0.5, 0.75, 0.9, 1.0}) {
+          const Point& q =
+              *std::min_element(path.begin(), path.end(), [&](const Point& a, const Point& b) {
+                return std::abs(a.tau - tau) < std::abs(b.tau - tau);
+              });
+          cells += f2(q.ours) + " / " + f2(q.plate) + " / " + f2(q.prior) + " (" + f0(q.foot_deg) +
+                   ") | ";
+        }
+        double furthest = -INFINITY, ahead_from = NAN;
+        for (const Point& q : path) furthest = std::max(furthest, q.plate);
+        for (auto q = path.rbegin(); q != path.rend() && q->ours - q->plate >= 0.05; ++q)
+          ahead_from = q->tau;
+        const double span = r.body.foot.toe_m.x() - r.body.foot.heel_m.x();
+        double sum = 0, sq = 0;
+        for (const Point& q : path)
+          sum += q.ours - q.plate, sq += (q.ours - q.plate) * (q.ours - q.plate);
+        const double n = static_cast<double>(path.size());
+        std::printf("| %s %s | %s | %s | %s%s | %s | %s / %s |\n", set.name.c_str(),
+                    f ? "left" : "right", v.name.c_str(), f0(100 * span).c_str(), cells.c_str(),
+                    f2(furthest).c_str(), f2(ahead_from).c_str(), f0(100 * span * sum / n).c_str(),
+                    f2(100 * span * std::sqrt(sq / n)).c_str());
+      }
+    }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "--share-curves") {
     for (const std::string lab : {"", "winter", "leuven_clinical", "leuven_movement_lab",
@@ -873,6 +963,7 @@ int main(int argc, char** argv) {
   }
   if (argc > 1 && std::string(argv[1]) == "--consistency") return consistency();
   if (argc > 1 && std::string(argv[1]) == "--trailing-cop") return trailing_cop();
+  if (argc > 1 && std::string(argv[1]) == "--cop-path") return cop_path(variants(argc, argv, 2));
   if (argc > 1 && std::string(argv[1]) == "--edges") return edges(variants(argc, argv, 2));
   if (argc > 1 && std::string(argv[1]) == "--foreaft") return foreaft(variants(argc, argv, 2));
   if (argc > 3 && std::string(argv[1]) == "--trace") return trace(argv[2], argv[3]);

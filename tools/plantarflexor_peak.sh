@@ -9,7 +9,12 @@
 #  - peak_vdeconv, faults_vdeconv (kinematics_only_faults): the vertical force deconvolved from
 #    the kinematics' filter (core/vertical_force_deconvolution.hpp) against the default;
 #  - winter_a3_total (tools/winter_a3_vertical_force.py): Winter's own segments' total against his
-#    plate, from ../shared/data/winter.
+#    plate, from ../shared/data/winter;
+#  - cop_path, roll_over_candidates (kinematics_only_faults --cop-path, and its faults' table): our
+#    CoP, the plate's and the prior over the roll-over, and the prior's forefoot end as a
+#    candidate (ending at 0.8 of the way, reaching no further than 0.8, that with the trailing
+#    foot's force rolled on from where single support left it); peak_reach, the peak's parts
+#    under the second.
 # --check BUILD_DIR (ctest plantarflexor_peak_plates): writes nothing; fails when a peak_parts row
 # gives the plate's vertical force at our peak as 0.00 BW, a foot standing off the plates there
 # read as a measurement (a C3D stride's plates read 0 N off them).
@@ -30,7 +35,11 @@ right_hip=$(./build/tools/vertical_force_segments --right-hip)
 winter=$(python3 tools/winter_a3_vertical_force.py)
 peak_vd=$("$bin" --peak foot_contact foot_contact/vdeconv)
 faults_vd=$("$bin" foot_contact foot_contact/vdeconv)
-printf '%s\n\n' "$parts" "$cutoffs" "$segments" "$right_hip" "$winter" "$peak_vd" "$faults_vd"
+cop_path=$("$bin" --cop-path foot_contact foot_contact/end:0.8 foot_contact/reach:0.8)
+roll=$("$bin" foot_contact foot_contact/end:0.8 foot_contact/reach:0.8 trailing_cop_roll/reach:0.8)
+peak_reach=$("$bin" --peak foot_contact/reach:0.8)
+printf '%s\n\n' "$parts" "$cutoffs" "$segments" "$right_hip" "$winter" "$peak_vd" "$faults_vd" \
+  "$cop_path" "$roll" "$peak_reach"
 printf '%s\n' "$parts" | write peak_parts
 printf '%s\n' "$cutoffs" | write peak_cutoffs
 printf '%s\n' "$segments" | write vertical_segments
@@ -38,3 +47,6 @@ printf '%s\n' "$right_hip" | write vertical_segments_right_hip
 printf '%s\n' "$winter" | write winter_a3_total
 printf '%s\n' "$peak_vd" | write peak_vdeconv
 printf '%s\n' "$faults_vd" | write faults_vdeconv
+printf '%s\n' "$cop_path" | write cop_path
+printf '%s\n' "$roll" | write roll_over_candidates
+printf '%s\n' "$peak_reach" | write peak_reach

@@ -392,6 +392,31 @@ TEST(CopPrior, RunsFromTheHeelAtHeelStrikeToTheToeAtTheOtherHeelStrike) {
   }
 }
 
+// The roll-over's forefoot end as docs/plantarflexor_peak.md's candidates set it: ending at 0.8 of
+// the way at the other heel strike (its pace slower), or reaching no further than 0.8 (its pace
+// the default's until it gets there, then held).
+TEST(CopPrior, TheRollOverEndsWhereItIsTold) {
+  const Foot& foot = winter().body.foot;
+  const GaitKinematics& kin = winter().kin;
+  const double other = kin.events().heel_strike_l_s;
+  const CopPrior toe(foot, kin), ends(foot, kin, 0.8), reaches(foot, kin, 1.0, 0.8);
+  const auto progress = [&](const CopPrior& p, double t) {
+    const double th = kin.at(t).q[foot_of(Side::kRight)];
+    const FootContacts c = foot.contacts_at(th);
+    return (p.rel_ankle_m(Side::kRight, t, th) - c.heel_m.x()) / (c.toe_m.x() - c.heel_m.x());
+  };
+  EXPECT_NEAR(progress(ends, other - 1e-9), 0.8, 1e-6);
+  EXPECT_NEAR(progress(reaches, other - 1e-9), 0.8, 1e-6);
+  bool held = false;
+  for (double t = 0.0; t < other; t += 0.01) {
+    EXPECT_LE(progress(ends, t), progress(toe, t) + 1e-9) << t;
+    const double d = progress(toe, t);
+    EXPECT_NEAR(progress(reaches, t), std::min(d, 0.8), 1e-9) << t;
+    held = held || d > 0.85;
+  }
+  EXPECT_TRUE(held);  // the default goes past 0.8 before the other heel strike
+}
+
 // Without a hip path the HAT's acceleration is not measured, so the correction may go further
 // than marker noise would allow: Winter's gait with its hip paths taken away needs more than
 // 3 m/s^2 in places, and gets up to the 6 m/s^2 of its wider uncertainty.
