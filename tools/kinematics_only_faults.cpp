@@ -883,9 +883,10 @@ int trailing_cop() {
 // strike to the other foot's (the roll-over, where the plantarflexor peak lies), where our CoP,
 // the plate's and the prior lie as the fraction of the way from the model's heel point to its
 // toe point (along the sole at the foot's angle, so a heel rising does not move it) at
-// tau = 0.25, 0.5, 0.75, 0.9 and 1 of that interval (the sample nearest), while the plate carries
-// 0.2 BW or more; then the plate's furthest fraction over it, and from which tau ours stays 0.05
-// or more ahead of the plate's to the interval's end ("—": it does not).
+// tau = 0.25, 0.5, 0.75, 0.9 and 1 of that interval (the sample nearest; the foot's angle there,
+// deg), while the plate carries 0.2 BW or more; then the plate's furthest fraction over it, from
+// which tau ours stays 0.05 or more ahead of the plate's to the interval's end ("—": it does not),
+// and ours less the plate's over the interval, mean and RMS (cm).
 int cop_path(const std::vector<Variant>& splits) {
   std::printf(
       "| stride leg | split | heel to toe point (cm) | ours / plate / prior at tau 0.25 | 0.5 | "
