@@ -394,27 +394,37 @@ TEST(CopPrior, RunsFromTheHeelAtHeelStrikeToTheToeAtTheOtherHeelStrike) {
 
 // The roll-over's forefoot end as docs/plantarflexor_peak.md's candidates set it: ending at 0.8 of
 // the way at the other heel strike (its pace slower), or reaching no further than 0.8 (its pace
-// the default's until it gets there, then held).
+// the default's until it gets there, then held); either kept on the part of the sole on the
+// floor, which with Winter's heel well up at the other heel strike starts ahead of 0.8.
 TEST(CopPrior, TheRollOverEndsWhereItIsTold) {
   const Foot& foot = winter().body.foot;
   const GaitKinematics& kin = winter().kin;
   const double other = kin.events().heel_strike_l_s;
   const CopPrior toe(foot, kin), ends(foot, kin, 0.8), reaches(foot, kin, 1.0, 0.8);
+  const auto fraction = [&](double x, double th) {
+    const FootContacts c = foot.contacts_at(th);
+    return (x - c.heel_m.x()) / (c.toe_m.x() - c.heel_m.x());
+  };
   const auto progress = [&](const CopPrior& p, double t) {
     const double th = kin.at(t).q[foot_of(Side::kRight)];
-    const FootContacts c = foot.contacts_at(th);
-    return (p.rel_ankle_m(Side::kRight, t, th) - c.heel_m.x()) / (c.toe_m.x() - c.heel_m.x());
+    return fraction(p.rel_ankle_m(Side::kRight, t, th), th);
   };
-  EXPECT_NEAR(progress(ends, other - 1e-9), 0.8, 1e-6);
-  EXPECT_NEAR(progress(reaches, other - 1e-9), 0.8, 1e-6);
+  const double th_end = kin.at(other - 1e-9).q[foot_of(Side::kRight)];
+  const double on_floor_from = fraction(contact_interval_rel_ankle_m(foot, th_end)[0], th_end);
+  EXPECT_GT(on_floor_from, 0.8);
+  EXPECT_NEAR(progress(ends, other - 1e-9), on_floor_from, 1e-6);
+  EXPECT_NEAR(progress(reaches, other - 1e-9), on_floor_from, 1e-6);
   bool held = false;
   for (double t = 0.0; t < other; t += 0.01) {
-    EXPECT_LE(progress(ends, t), progress(toe, t) + 1e-9) << t;
     const double d = progress(toe, t);
-    EXPECT_NEAR(progress(reaches, t), std::min(d, 0.8), 1e-9) << t;
-    held = held || d > 0.85;
+    EXPECT_LE(progress(ends, t), d + 1e-9) << t;
+    EXPECT_LE(progress(reaches, t), d + 1e-9) << t;
+    if (d <= 0.8) {
+      EXPECT_NEAR(progress(reaches, t), d, 1e-9) << t;
+    }
+    held = held || (d > 0.85 && std::abs(progress(reaches, t) - 0.8) < 1e-9);
   }
-  EXPECT_TRUE(held);  // the default goes past 0.8 before the other heel strike
+  EXPECT_TRUE(held);  // the default goes past 0.8 where the bound holds it
 }
 
 // Without a hip path the HAT's acceleration is not measured, so the correction may go further
