@@ -25,7 +25,8 @@ struct CorpusCoverage {
   bool no_hip_path = false;
   bool outside_range = false;  // speed, stature or knee outside the corpus's
   // Which widenings applied: foot_never_flat, no_hip_path, speed_outside_corpus,
-  // stature_outside_corpus, knee_outside_corpus.
+  // stature_outside_corpus, knee_outside_corpus; the pipeline adds cop_off_foot
+  // (grf_plausibility.hpp cop_off_foot_ankle_error_nm_per_kg).
   std::vector<std::string> widened_for;
 };
 

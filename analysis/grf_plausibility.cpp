@@ -158,10 +158,13 @@ std::vector<Warning> check_predicted_vertical_force(const std::vector<InverseDyn
            "grf"}};
 }
 
-std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& body,
-                                         const std::vector<InverseDynamicsSample>& id) {
-  int off = 0, loaded = 0;
-  double worst = 0, worst_pct = 0;
+namespace {
+
+// Calls f(sample, foot, d) for every loaded foot-sample solved from the kinematics (not from a
+// plate) with a CoP: d, how far that CoP lies outside the foot's heel-toe outline (m).
+template <class F>
+void for_each_kinematic_cop(const GaitAtSamples& gait, const Body& body,
+                            const std::vector<InverseDynamicsSample>& id, F f) {
   const double bw = body.mass_kg * kGravity;
   for (std::size_t i = 0; i < id.size(); ++i)
     for (Side side : {Side::kRight, Side::kLeft}) {
@@ -170,11 +173,21 @@ std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& 
       if (s.bottom_up[k] || s.grf_n[k].y() < kLoadedBw * bw ||
           !std::isfinite(s.cop_rel_ankle_x_m[k]))
         continue;
-      ++loaded;
-      const double d = off_foot_m(body, gait.angle_rad[foot_of(side)][i], s.cop_rel_ankle_x_m[k]);
-      if (d > kCopOffFootWarnM) ++off;
-      if (d > worst) worst = d, worst_pct = 100 * s.time_s / gait.events.stride_time_s;
+      f(i, k, off_foot_m(body, gait.angle_rad[foot_of(side)][i], s.cop_rel_ankle_x_m[k]));
     }
+}
+
+}  // namespace
+
+std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& body,
+                                         const std::vector<InverseDynamicsSample>& id) {
+  int off = 0, loaded = 0;
+  double worst = 0, worst_pct = 0;
+  for_each_kinematic_cop(gait, body, id, [&](std::size_t i, int, double d) {
+    ++loaded;
+    if (d > kCopOffFootWarnM) ++off;
+    if (d > worst) worst = d, worst_pct = 100 * id[i].time_s / gait.events.stride_time_s;
+  });
   if (off == 0) return {};
   return {{"predicted_cop_off_foot",
            "the kinematics-only centre of pressure leaves the foot by more than " +
@@ -182,6 +195,16 @@ std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& 
                std::to_string(loaded) + " loaded foot-samples (at most " + fmt(worst) + " m, at " +
                fmt(worst_pct, "%.0f") + " % of the cycle): the moments there are uncertain",
            "moments"}};
+}
+
+std::array<std::vector<double>, 2> cop_off_foot_ankle_error_nm_per_kg(
+    const GaitAtSamples& gait, const Body& body, const std::vector<InverseDynamicsSample>& id) {
+  std::array<std::vector<double>, 2> out{std::vector<double>(id.size(), 0.0),
+                                         std::vector<double>(id.size(), 0.0)};
+  for_each_kinematic_cop(gait, body, id, [&](std::size_t i, int k, double d) {
+    out[k][i] = id[i].grf_n[k].y() * d / body.mass_kg;
+  });
+  return out;
 }
 
 namespace {

@@ -77,4 +77,11 @@ std::vector<Warning> check_foot_lands_flat(const GaitAtSamples& gait, const Body
 std::vector<Warning> check_predicted_cop(const GaitAtSamples& gait, const Body& body,
                                          const std::vector<InverseDynamicsSample>& id);
 
+// [right, left] per sample: where a kinematics-only loaded foot's CoP lies outside the foot's
+// heel-toe outline by d, the least error of that foot's ankle moment, |Fy| d / mass (N m/kg): the
+// foot's own balance, with its force as solved, moves the ankle moment by Fy d when its CoP is
+// brought back under the foot. 0 elsewhere (inside the foot, unloaded, or from a plate).
+std::array<std::vector<double>, 2> cop_off_foot_ankle_error_nm_per_kg(
+    const GaitAtSamples& gait, const Body& body, const std::vector<InverseDynamicsSample>& id);
+
 }  // namespace og::api

@@ -252,6 +252,7 @@ AnalysisResult mirrored_back(AnalysisResult r, const AnalysisRequest& original) 
   swap_joints(r.moments_nm);
   std::swap(r.bottom_up[0], r.bottom_up[1]);
   std::swap(r.foot_never_flat[0], r.foot_never_flat[1]);
+  std::swap(r.cop_off_foot_ankle_error_nm_per_kg[0], r.cop_off_foot_ankle_error_nm_per_kg[1]);
   std::swap(r.grf_right, r.grf_left);
   for (PlateAssignment& p : r.plates) p.foot = other(p.foot);
   if (r.lab_reference) mirror_back(*r.lab_reference);

@@ -60,6 +60,8 @@ std::vector<std::array<double, kJointCount>> moment_uncertainty_nm_per_kg(
         if (unvalidated) figure = std::max(figure, w.without_cop_prior[phase][j]);
         if (ko && p.no_hip_path) figure = std::max(figure, w.without_hip_path[phase][j]);
         if (ko && p.outside_corpus) figure += w.margin[0][phase][j];
+        if (ko && j == 0 && p.cop_off_foot_ankle_error_nm_per_kg[s].size() > i)
+          figure += p.cop_off_foot_ankle_error_nm_per_kg[s][i];
         out[i][3 * s + j] = figure;
       }
     }

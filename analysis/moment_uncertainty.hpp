@@ -30,6 +30,8 @@ LegPhase leg_phase(const GaitEvents& events, Side side, double t_s);
 // larger of its figure and the one without the prior. Without a hip path a kinematics-only moment
 // gets the larger of its figure and the corpus's without one; outside the corpus's speeds,
 // statures or stance knee flexion (corpus_coverage.hpp) it gets the held-out margin once more.
+// Where a kinematics-only foot's CoP lies off the foot, its ankle figure gets the least error that
+// implies added (cop_off_foot_ankle_error_nm_per_kg, per foot and sample; empty: none).
 struct MomentProvenance {
   Preset preset;
   GaitEvents events;
@@ -38,6 +40,7 @@ struct MomentProvenance {
   std::array<bool, 2> roll_over_unvalidated{};
   bool no_hip_path = false;
   bool outside_corpus = false;
+  std::array<std::vector<double>, 2> cop_off_foot_ankle_error_nm_per_kg{};
 };
 
 // Per sample, per joint (kJointNames order): the RMS error that applies there (N m/kg).

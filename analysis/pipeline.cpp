@@ -408,7 +408,8 @@ void study_orthosis(const AnalysisRequest& req, const std::vector<InverseDynamic
                                     r.bottom_up,
                                     r.foot_never_flat,
                                     r.corpus_coverage.no_hip_path,
-                                    r.corpus_coverage.outside_range};
+                                    r.corpus_coverage.outside_range,
+                                    r.cop_off_foot_ankle_error_nm_per_kg};
   r.moment_uncertainty_nm_per_kg = moment_uncertainty_nm_per_kg(provenance);
   for (int kind = 0; kind < 3; ++kind) {  // RMS over each leg's stance
     double sum = 0;
@@ -711,6 +712,12 @@ void check_inverse_dynamics(const std::vector<KinematicSample>& samples, const G
     r.warnings.push_back(std::move(w));
   r.corpus_coverage =
       corpus_coverage(samples, id, r.events, r.time_s, r.height_m, r.foot_never_flat);
+  r.cop_off_foot_ankle_error_nm_per_kg = cop_off_foot_ankle_error_nm_per_kg(gait, g.body, id);
+  for (const auto& foot : r.cop_off_foot_ankle_error_nm_per_kg)
+    if (std::any_of(foot.begin(), foot.end(), [](double e) { return e > 0; })) {
+      r.corpus_coverage.widened_for.push_back("cop_off_foot");
+      break;
+    }
   for (auto& w : check_predicted_vertical_force(id, g.body.mass_kg, stride))
     r.warnings.push_back(std::move(w));
   for (auto& w : check_moment_rates(id, g.body.mass_kg, stride)) r.warnings.push_back(std::move(w));

@@ -438,6 +438,9 @@ struct AnalysisResult {
   std::vector<double> root_residual_fx_n, root_residual_fy_n, root_residual_moment_nm;
   // Per foot: it carried weight from the kinematics alone and never landed flat (toe walking).
   std::array<bool, 2> foot_never_flat{};
+  // Per foot and sample: the least ankle moment error its kinematics-only CoP off the foot
+  // implies (N m/kg; grf_plausibility.hpp cop_off_foot_ankle_error_nm_per_kg), 0 where on it.
+  std::array<std::vector<double>, 2> cop_off_foot_ankle_error_nm_per_kg;
   ForceSeries grf_right, grf_left, grf_total;
   std::vector<PlateAssignment> plates;  // with a force-plate file
   std::optional<ReferenceOut> reference;

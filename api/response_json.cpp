@@ -332,7 +332,9 @@ json moments_json(const AnalysisResult& r) {
            "flat (its stance takes the larger of that and kinematics_only_without_cop_prior), "
            "without a hip path (kinematics_only_without_hip_path), and outside the corpus's "
            "speeds, statures or stance knee flexion (corpus_coverage; plus "
-           "kinematics_only_outside_corpus_margin); kinematics_only_stance_rms_error_nm_per_kg: "
+           "kinematics_only_outside_corpus_margin); at a sample where a kinematics-only CoP lies "
+           "off the foot by d, its ankle figure gets |Fy| d / mass added (cop_off_foot: the least "
+           "error that CoP implies); kinematics_only_stance_rms_error_nm_per_kg: "
            "its RMS over both legs' stance in this request."}};
 }
 

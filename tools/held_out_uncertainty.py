@@ -13,6 +13,20 @@ usage: tools/held_out_uncertainty.py BUILD_DIR [--json OUT.json] NAME=DIR ...
         ezc3d-testFiles@e40a8f8=/work/c3dsets/ezc3d-testFiles c3dio@7950807=/work/c3dsets/c3dio \\
         | python3 tools/replace_between_markers.py docs/held_out_uncertainty.md held_out
 Files with byte-identical content are analysed once (the first name is kept).
+
+    python3 tools/held_out_uncertainty.py build --samples NAME=FILE.c3d:SIDE ... \\
+        | python3 tools/replace_between_markers.py docs/held_out_uncertainty.md held_out_samples
+takes one leg's single support apart sample by sample (its ankle: ours, the plated run's, the
+error, the stated figure; the foot's vertical force and CoP, ours and the plate's; how far our
+CoP lies off the foot, through the stated figure's cop_off_foot widening) and sums each part of
+the stance's share of the squared error.
+
+    python3 tools/held_out_uncertainty.py build --rules HELD_OUT.json \\
+        | python3 tools/replace_between_markers.py docs/held_out_uncertainty.md held_out_rules
+derives candidate single-support tables from the corpus alone (orthogait validate's leave-one-lab
+-out figures) and only then counts, on the trusted held-out legs of HELD_OUT.json (--json above),
+how many each covers (actual / figure <= 1 at every joint; a cop_off_foot widening the response
+stated kept on top of the figure).
 """
 import hashlib
 import json
@@ -174,8 +188,118 @@ def markdown(rows):
     return "\n".join(lines) + "\n"
 
 
+def leg_samples(plated, markers, side):
+    """Per single-support sample of `side` solved from its plate: (pct, ours, plated, stated,
+    fy ours, fy plate, cop ours, cop plate) of its ankle."""
+    s = side[0]
+    ours = markers["moments"]["inverse_dynamics_nm_per_kg"]["ankle_" + s]
+    ref = plated["moments"]["inverse_dynamics_nm_per_kg"]["ankle_" + s]
+    stated = markers["moments"]["uncertainty_nm_per_kg"]["ankle_" + s]
+    leg = plated["moments"]["source"][side + "_leg"]
+    gm, gp = markers["grf"][side], plated["grf"][side]
+    return [(plated["percent_gait_cycle"][i], ours[i], ref[i], stated[i], gm["fy_bw"][i],
+             gp["fy_bw"][i], gm["cop_x_m"][i], gp["cop_x_m"][i])
+            for i in range(len(leg)) if leg[i] == "measured_grf"
+            and phase_of(plated, i, side) == "single_support"]
+
+
+def part_of(pct, first, last):
+    """The part of a single support a sample lies in: its first 5 % of the cycle (after the other
+    foot's toe-off), its last 5 % (to the other foot's strike), or between."""
+    return "first 5 %" if pct < first + 5 else "last 5 %" if pct > last - 5 else "between"
+
+
+def samples_markdown(build, specs):
+    lines = []
+    for spec in specs:
+        label, _, rest = spec.rpartition("=")
+        path, _, side = rest.rpartition(":")
+        plated, _ = analyse(build, path, True)
+        markers, _ = analyse(build, path, False)
+        rows = leg_samples(plated, markers, side)
+        first, last = rows[0][0], rows[-1][0]
+        lines += ["%s, %s single support (%d samples; `uncertainty_widened_for`: %s):" % (
+            label, side, len(rows), ", ".join(markers["moments"]["uncertainty_widened_for"]) or "—"),
+            "", "| % cycle | ankle ours / plated (N·m/kg) | error | stated | Fy ours / plate (BW) | "
+            "CoP ours / plate (cm ahead of the ankle) |", "|---|---|---|---|---|---|"]
+        parts = {}
+        for pct, o, r, u, fo, fp, co, cp in rows:
+            e = o - r
+            parts.setdefault(part_of(pct, first, last), []).append((e, u))
+            lines.append("| %.0f | %.2f / %.2f | %+.2f | %.2f | %.2f / %.2f | %s / %s |" % (
+                pct, o, r, e, u, fo, fp, "—" if co is None else "%.1f" % (100 * co),
+                "—" if cp is None else "%.1f" % (100 * cp)))
+        total = sum(e * e for p in parts.values() for e, _ in p)
+        n = sum(len(p) for p in parts.values())
+        cells = []
+        for name in ("first 5 %", "between", "last 5 %"):
+            p = parts.get(name, [])
+            cells.append("%s: %d samples, %.0f %% of the squared error" % (
+                name, len(p), 100 * sum(e * e for e, _ in p) / total))
+        stated = math.sqrt(sum(u * u for p in parts.values() for _, u in p) / n)
+        rest = [e for name in ("first 5 %", "between") for e, _ in parts.get(name, [])]
+        lines += ["", "RMS error %.3f against stated %.3f (%.2f); %s; without the last 5 %%: %.3f." % (
+            math.sqrt(total / n), stated, math.sqrt(total / n) / stated, "; ".join(cells),
+            rms(rest)), ""]
+    return "\n".join(lines)
+
+
+def corpus_rules(build):
+    """Candidate single-support kinematics-only figures (ankle, knee, hip), from the corpus only."""
+    import subprocess
+    v = json.loads(subprocess.run([os.path.join(build, "bin", "orthogait"), "validate"],
+                                  capture_output=True, text=True, check=True).stdout)
+    labs = [h for h in v["corpus"]["held_out_labs"] if h["source"] == "kinematics_only"]
+    act = [[h["actual_nm_per_kg"]["single_support"][k] for k in KINDS] for h in labs]
+    oth = [[h["other_labs_nm_per_kg"]["single_support"][k] for k in KINDS] for h in labs]
+    worst = [max(a[j] for a in act) for j in range(3)]
+    best = [min(a[j] for a in act) for j in range(3)]
+    margin = [max(0.0, max(a[j] - o[j] for a, o in zip(act, oth))) for j in range(3)]
+    ratio = [max(a[j] / o[j] for a, o in zip(act, oth)) for j in range(3)]
+    return [
+        ("today: worst leg + its joint's held-out margin", [w + m for w, m in zip(worst, margin)]),
+        ("worst + the margin of the phase's worst joint", [w + max(margin) for w in worst]),
+        ("worst + (worst - best lab)", [2 * w - b for w, b in zip(worst, best)]),
+        ("worst x its joint's largest held-out ratio", [w * max(1.0, r) for w, r in zip(worst, ratio)]),
+        ("worst x the phase's largest held-out ratio", [w * max(ratio) for w in worst])]
+
+
+def rules_markdown(build, held_out_json):
+    rows = json.load(open(held_out_json))
+    legs = []  # (file, side, actual per joint, widening the response added at the ankle)
+    for row in rows:
+        if "figures" not in row:
+            continue
+        for side in ("right", "left"):
+            f = [row["figures"].get("|".join((side, "single_support", k))) for k in KINDS]
+            if trusted(row, side) and all(f):
+                legs.append((row["file"], side, [x["actual_bottom_up"] for x in f],
+                             [x["stated"] for x in f]))
+    table = corpus_rules(build)
+    today = table[0][1]
+    lines = ["| rule (single support, kinematics only) | ankle / knee / hip (N·m/kg) | held-out legs "
+             "covered | worst actual / figure (a / k / h) |", "|---|---|---|---|"]
+    for name, fig in table:
+        worst, covered = [0.0, 0.0, 0.0], 0
+        for _, _, actual, stated in legs:
+            # the request's own widening (stated over today's table) stays on top of the figure
+            r = [a / (fig[j] + max(0.0, stated[j] - today[j])) for j, a in enumerate(actual)]
+            worst = [max(w, x) for w, x in zip(worst, r)]
+            covered += all(x <= 1 for x in r)
+        lines.append("| %s | %s | %d of %d | %s |" % (
+            name, " / ".join("%.2f" % x for x in fig), covered, len(legs),
+            " / ".join("%.2f" % x for x in worst)))
+    return "\n".join(lines) + "\n"
+
+
 def main():
     args = sys.argv[1:]
+    if len(args) > 2 and args[1] == "--rules":
+        sys.stdout.write(rules_markdown(args[0], args[2]))
+        return
+    if len(args) > 2 and args[1] == "--samples":
+        sys.stdout.write(samples_markdown(args[0], args[2:]))
+        return
     json_out = None
     if "--json" in args:
         i = args.index("--json")

@@ -246,11 +246,13 @@ TEST(Corpus, AStatureOutsideTheCorpusWidensTheKinematicsOnlyFigure) {
   ASSERT_EQ(inside.time_s.size(), tall.time_s.size());
   for (std::size_t i = 0; i < tall.time_s.size(); ++i) {
     const int phase = static_cast<int>(leg_phase(tall.events, Side::kRight, tall.time_s[i]));
-    for (int j = 0; j < 3; ++j)
-      EXPECT_NEAR(
-          tall.moment_uncertainty_nm_per_kg[i][j] - inside.moment_uncertainty_nm_per_kg[i][j],
-          w.margin[0][phase][j], 1e-12)
-          << i << " " << j;
+    for (int j = 0; j < 3; ++j) {  // less each one's own ankle CoP off the foot (cop_off_foot)
+      const auto own = [&](const AnalysisResult& r) {
+        return r.moment_uncertainty_nm_per_kg[i][j] -
+               (j == 0 ? r.cop_off_foot_ankle_error_nm_per_kg[0][i] : 0.0);
+      };
+      EXPECT_NEAR(own(tall) - own(inside), w.margin[0][phase][j], 1e-12) << i << " " << j;
+    }
   }
 }
 

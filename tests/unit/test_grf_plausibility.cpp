@@ -147,6 +147,31 @@ TEST(PredictedVerticalForce, AFootPullingOnTheFloorIsWarnedAbout) {
   EXPECT_TRUE(check_predicted_vertical_force(id, mass, 1.0).empty());
 }
 
+// A kinematics-only CoP outside the foot by d gives its ankle moment at least |Fy| d / mass of
+// error: 0.10 m beyond the flat foot's toe under one body weight is 0.981 N m/kg; on the foot, on a
+// plate or unloaded nothing.
+TEST(PredictedCop, ACopOffTheFootGivesItsAnkleTheLeastErrorItImplies) {
+  const double mass = 70, bw = mass * og::kGravity;
+  const og::Body body = og::scale_body(1.75, mass);
+  auto id = smooth_series(mass);
+  GaitAtSamples gait{GaitEvents{}, std::vector<double>(id.size()), {}};
+  for (auto& a : gait.angle_rad) a.assign(id.size(), 0.0);  // every foot flat
+  const double toe = body.foot.toe_m.x(), heel = body.foot.heel_m.x();
+  for (auto& s : id) {
+    s.grf_n = {Vec2(0, bw), Vec2(0, 0.5 * bw)};
+    s.cop_rel_ankle_x_m = {0.5 * (heel + toe), toe};  // on the foot, at its edge
+  }
+  id[10].cop_rel_ankle_x_m[0] = toe + 0.10;
+  id[20].cop_rel_ankle_x_m[1] = heel - 0.04;
+  id[30].cop_rel_ankle_x_m[0] = toe + 0.10, id[30].bottom_up[0] = true;
+  id[40].cop_rel_ankle_x_m[1] = toe + 0.10, id[40].grf_n[1] = Vec2(0, 0.01 * bw);
+  const auto e = cop_off_foot_ankle_error_nm_per_kg(gait, body, id);
+  for (std::size_t i = 0; i < id.size(); ++i) {
+    EXPECT_NEAR(e[0][i], i == 10 ? 0.10 * og::kGravity : 0.0, 1e-12) << i;
+    EXPECT_NEAR(e[1][i], i == 20 ? 0.5 * 0.04 * og::kGravity : 0.0, 1e-12) << i;
+  }
+}
+
 namespace {
 
 // Winter's gait as the request's own kinematics, with or without his hip paths.
@@ -220,12 +245,15 @@ TEST(FootLandsFlat, AToeWalkersStanceGetsTheUncertaintyWithoutTheCopPrior) {
   for (std::size_t i = 0; i < toe.time_s.size(); ++i) {
     const og::api::LegPhase phase = og::api::leg_phase(toe.events, og::Side::kRight, toe.time_s[i]);
     const int ph = static_cast<int>(phase);
-    for (int j = 0; j < 3; ++j) {
-      EXPECT_EQ(heel.moment_uncertainty_nm_per_kg[i][j], w.table[ko][ph][j]);
+    for (int j = 0; j < 3; ++j) {  // the ankle's own CoP off the foot added (cop_off_foot)
+      const auto off = [&](const og::api::AnalysisResult& r) {
+        return j == 0 ? r.cop_off_foot_ankle_error_nm_per_kg[0][i] : 0.0;
+      };
+      EXPECT_EQ(heel.moment_uncertainty_nm_per_kg[i][j], w.table[ko][ph][j] + off(heel));
       const double expected = phase == og::api::LegPhase::kSwing
                                   ? w.table[ko][ph][j]
                                   : std::max(w.table[ko][ph][j], w.without_cop_prior[ph][j]);
-      EXPECT_EQ(toe.moment_uncertainty_nm_per_kg[i][j], expected) << i << " " << j;
+      EXPECT_EQ(toe.moment_uncertainty_nm_per_kg[i][j], expected + off(toe)) << i << " " << j;
     }
     single += phase == og::api::LegPhase::kSingleSupport;
     swing += phase == og::api::LegPhase::kSwing;

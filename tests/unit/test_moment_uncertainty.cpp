@@ -42,6 +42,20 @@ TEST(MomentUncertainty, EachLegGetsTheFigureOfItsSourceAndPhase) {
   for (int j = 0; j < 3; ++j) EXPECT_LT(1.5 * table[1][ss][j], table[0][ss][j]);
 }
 
+// Where a kinematics-only foot's CoP lies off the foot, its ankle figure gets that CoP's least
+// error added; the knee and hip keep theirs, and a leg solved from its plate is not widened.
+TEST(MomentUncertainty, ACopOffTheFootWidensThatSamplesKinematicsOnlyAnkle) {
+  MomentProvenance p = winter_provenance(true);
+  const auto before = moment_uncertainty_nm_per_kg(p);
+  for (auto& leg : p.cop_off_foot_ankle_error_nm_per_kg) leg.assign(p.time_s.size(), 0.0);
+  p.cop_off_foot_ankle_error_nm_per_kg[0][5] = 0.7;  // the right leg, on its plate
+  p.cop_off_foot_ankle_error_nm_per_kg[1][5] = 0.9;
+  const auto after = moment_uncertainty_nm_per_kg(p);
+  for (std::size_t i = 0; i < p.time_s.size(); ++i)
+    for (int j = 0; j < kJointCount; ++j)
+      EXPECT_DOUBLE_EQ(after[i][j], before[i][j] + (i == 5 && j == 3 ? 0.9 : 0.0)) << i << " " << j;
+}
+
 // Winter's residual, phase by phase scaled from its own RMS to the table's (the worst leg's).
 TEST(MomentUncertainty, TheUnshiftedPatternIsWintersResidualAtTheTablesSize) {
   const DefaultGait& g = default_gait();
