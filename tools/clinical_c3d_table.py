@@ -28,10 +28,11 @@ JOINTS = ["ankle_r", "knee_r", "hip_r", "ankle_l", "knee_l", "hip_l"]
 RATE_LIMIT = {"ankle": 39.96, "knee": 17.15, "hip": 39.97}
 
 
-def analyse(build, path, plates, subject=None, timeout=120):
+def analyse(build, path, plates, subject=None, timeout=120, options=None):
+    """options: more request options beside the fit's (e.g. {"processing": "default"})."""
     req = {"kinematics": {"format": "c3d",
                           "data_base64": base64.b64encode(open(path, "rb").read()).decode()},
-           "options": {"fit": {"method": "none"}}}
+           "options": dict({"fit": {"method": "none"}}, **(options or {}))}
     if plates:
         req["grf"] = {"format": "c3d"}
     if subject:
@@ -49,7 +50,7 @@ def analyse(build, path, plates, subject=None, timeout=120):
         e = json.loads((p.stderr or p.stdout).strip().splitlines()[-1])
         e = e.get("error", e)
         if e.get("field", "").startswith("subject") and not subject:
-            return analyse(build, path, plates, {"height_m": 1.7, "mass_kg": 70}, timeout)
+            return analyse(build, path, plates, {"height_m": 1.7, "mass_kg": 70}, timeout, options)
         return None, e.get("message", str(e))
     except (ValueError, IndexError, AttributeError):
         return None, (p.stderr or p.stdout).strip()[:300]

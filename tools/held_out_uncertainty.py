@@ -37,9 +37,15 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from clinical_c3d_table import analyse  # noqa: E402  (the same request as that table's)
+from clinical_c3d_table import analyse as analyse_any  # noqa: E402  (that table's request)
 
 KINDS = ["ankle", "knee", "hip"]
+
+
+def analyse(build, path, plates):
+    """Both runs under our default processing, as the corpus's bottom-up reference is derived
+    (options.processing auto would give a Plug-in Gait trial's plated run the lab's processing)."""
+    return analyse_any(build, path, plates, options={"processing": "default"})
 
 
 def phase_of(r, i, side):
