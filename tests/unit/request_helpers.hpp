@@ -39,21 +39,22 @@ inline nlohmann::json second_stride_events() {
           {"stride_time_s", T}};
 }
 
-// A shipped sample file (data/samples/), text or binary.
-inline std::string sample(const char* name) {
-  std::ifstream f(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "samples" / name);
+// A file's bytes, text or binary.
+inline std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
   std::stringstream s;
   s << f.rdbuf();
   return s.str();
 }
 
+// A shipped sample file (data/samples/), text or binary.
+inline std::string sample(const char* name) {
+  return file_bytes(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "samples" / name);
+}
+
 // A real C3D trial the tests hold (tests/data/c3d/, with its provenance there).
 inline std::string real_c3d(const char* name) {
-  std::ifstream f(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "tests" / "data" / "c3d" / name,
-                  std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
+  return file_bytes(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "tests" / "data" / "c3d" / name);
 }
 
 // A binary file as base64 text (a C3D's kinematics.data_base64).

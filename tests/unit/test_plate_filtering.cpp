@@ -411,12 +411,8 @@ json trial_response(const std::string& c3d, const json& options = json::object()
 }
 
 std::string corpus_c3d(const char* name) {
-  std::ifstream f(
-      std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "corpus" / "sources" / name,
-      std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
+  return og::test::file_bytes(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "corpus" /
+                              "sources" / name);
 }
 
 TEST(PlateFiltering, WithNoOptionsThePlugInGaitLabsMomentsAreMetOnTheShippedTrials) {

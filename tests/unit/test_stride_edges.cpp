@@ -8,8 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "analysis/grf_plausibility.hpp"
@@ -162,12 +160,6 @@ TEST(StrideEdges, AFootWithoutAPlateKeepsItsCopPrior) {
 // lab's processing (auto) and the default. Sydney S4-AMGait04's last sample read 0 where plate_3
 // carries 0.069 BW.
 TEST(StrideEdges, AContactAtTheStridesEdgeLoadsItsFootThere) {
-  const auto read = [](const std::filesystem::path& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  };
   const std::filesystem::path root(ORTHOGAIT_SOURCE_DIR);
   int edges = 0;
   for (const auto& dir : {root / "tests" / "data" / "c3d", root / "data" / "corpus" / "sources"})
@@ -176,7 +168,8 @@ TEST(StrideEdges, AContactAtTheStridesEdgeLoadsItsFootThere) {
       for (const char* processing : {"auto", "default"}) {
         nlohmann::json req = {
             {"kinematics",
-             {{"format", "c3d"}, {"data_base64", og::test::base64(read(file.path()))}}},
+             {{"format", "c3d"},
+              {"data_base64", og::test::base64(og::test::file_bytes(file.path()))}}},
             {"grf", {{"format", "c3d"}}},
             {"options", {{"fit", {{"method", "none"}}}, {"processing", processing}}}};
         nlohmann::json r;
