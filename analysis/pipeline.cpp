@@ -740,11 +740,8 @@ std::vector<Warning> measured_grf_warnings(const AnalysisRequest& req, const Mea
                                            const AnalysisResult& r) {
   std::vector<Warning> out = check_measured_grf(feet, readings, gait, body);
   if (!req.grf_plates || readings.empty()) return out;
-  std::string source = "subject.mass_kg";
-  if (req.kinematics)
-    for (const Warning& w : req.kinematics->warnings)
-      if (w.code == "subject_from_file" && w.field == "subject.mass_kg")
-        source = "not given: the C3D file's " + req.kinematics->file_subject.mass_from;
+  const std::string& file = req.subject.mass_from_file;
+  const std::string source = file.empty() ? "subject.mass_kg" : "not given: the C3D file's " + file;
   const auto windows = plate_mass_windows(r.plates, readings, r.time_s, r.events);
   if (auto w = mass_plates_warning(windows, r.body_mass_kg, source)) out.push_back(*w);
   return out;

@@ -54,6 +54,9 @@ struct SubjectInput {
   double height_m = 0, mass_kg = 0;
   SegmentLengthOverrides lengths;
   std::optional<double> age_years;  // under 18: a paediatric mass table (analysis/subject_model)
+  // Where mass_kg came from: empty where the request gave it, else the kinematics' C3D parameter
+  // it was taken from (e.g. "PROCESSING:BODYMASS"; the request then also warns subject_from_file).
+  std::string mass_from_file;
 };
 
 enum class AngleFormat { kSegmentAngles, kJointAngles };

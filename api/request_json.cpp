@@ -80,6 +80,7 @@ SubjectInput parse_subject(const json& j, KinematicsInput* k) {
                              file.height_from, k);
   s.mass_kg = subject_value(j, "mass_kg", kMassBoundsKg.lo, kMassBoundsKg.hi, file.mass_kg,
                             file.mass_from, k);
+  if (!j.contains("mass_kg")) s.mass_from_file = file.mass_from;
   if (j.contains("segment_lengths_m")) {
     const json& l = object_at(j["segment_lengths_m"], "subject.segment_lengths_m");
     only_keys(l, "subject.segment_lengths_m", {"foot", "shank", "thigh", "hat"});

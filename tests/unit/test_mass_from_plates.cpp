@@ -16,7 +16,7 @@ namespace {
 
 using nlohmann::json;
 
-json sydney_response(const json& subject) {
+json sydney_request(const json& subject) {
   const std::string c3d =
       og::test::file_bytes(std::filesystem::path(ORTHOGAIT_SOURCE_DIR) / "data" / "corpus" /
                            "sources" / "c3dparser_sydney_s4_amgait04.c3d");
@@ -24,7 +24,11 @@ json sydney_response(const json& subject) {
               {"grf", {{"format", "c3d"}}},
               {"options", {{"fit", {{"method", "none"}}}}}};
   if (!subject.empty()) req["subject"] = subject;
-  return og::api::to_json(og::test::analysed(req));
+  return req;
+}
+
+json sydney_response(const json& subject) {
+  return og::api::to_json(og::test::analysed(sydney_request(subject)));
 }
 
 // The mass_disagrees_with_plates warning's message, or "" without one.
@@ -65,6 +69,18 @@ TEST(MassFromPlates, TheFileMassIsNamedAsTheSource) {
               contains(w->message, "-25 %"))
       << w->message;
   EXPECT_FALSE(og::api::mass_plates_warning({}, 80, "subject.mass_kg"));  // no window: no finding
+}
+
+TEST(MassFromPlates, TheSourceIsTheRequestsMassFromFileNotItsWarnings) {
+  // The file's mass, taken where the request gives none, is marked on the request's subject.
+  EXPECT_EQ(og::api::parse_request(sydney_request(json::object())).subject.mass_from_file,
+            "PROCESSING:BODYMASS");
+  og::api::AnalysisRequest req = og::api::parse_request(sydney_request({{"mass_kg", 107}}));
+  EXPECT_EQ(req.subject.mass_from_file, "");
+  // Marked so with no subject_from_file warning in the request, the mark alone names the source.
+  req.subject.mass_from_file = "PROCESSING:BODYMASS";
+  const std::string m = mass_warning(og::api::to_json(og::api::analyze(req)));
+  EXPECT_TRUE(contains(m, "107.0 kg (not given: the C3D file's PROCESSING:BODYMASS)")) << m;
 }
 
 }  // namespace
