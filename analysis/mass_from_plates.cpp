@@ -5,6 +5,7 @@
 
 #include "core/vec2.hpp"
 #include "plate_contacts.hpp"
+#include "plate_grf.hpp"
 
 namespace og::api {
 namespace {
@@ -38,6 +39,13 @@ double plated_fy_n(const std::vector<PlateAssignment>& plates, const MeasuredGrf
     if (m && on_contact(plates, foot, t)) fy += m->force_n.y();
   }
   return fy;
+}
+
+// Whether the array's sample i is a whole reading above kPlateLoadedN.
+bool array_loaded(const MeasuredFoot& f, std::size_t i) {
+  const auto m = plate_reading(Vec2(f.fx_n[i], f.fy_n[i]),
+                               Vec2(f.cop_rel_ankle_x_m[i], f.cop_rel_ankle_y_m[i]));
+  return m && m->force_n.y() > kPlateLoadedN;
 }
 
 std::string fmt(const char* f, double v) {
@@ -75,6 +83,30 @@ std::vector<PlateMassWindow> plate_mass_windows(const std::vector<PlateAssignmen
     }
     const double from = time_s[idx.front()], to = time_s[idx.back()];
     out.push_back({name, from, to, impulse_n_s / (to - from) / kGravity});
+  }
+  return out;
+}
+
+std::vector<PlateAssignment> array_contacts(const MeasuredFeet& feet, const GaitEvents& events) {
+  std::vector<PlateAssignment> out;
+  for (Side side : {Side::kRight, Side::kLeft}) {
+    const auto& f = feet.foot[static_cast<int>(side)];
+    if (!f) continue;
+    const std::vector<double>& t = f->time_s;
+    std::size_t first = 0;
+    for (std::size_t i = 0; i <= t.size(); ++i) {
+      const bool loaded = i < t.size() && array_loaded(*f, i);
+      const bool was = i > 0 && array_loaded(*f, i - 1);
+      if (loaded && !was) first = i;
+      if (loaded || !was) continue;
+      const std::size_t last = i - 1;
+      const bool cut_by_array = first == 0 || last + 1 == t.size();
+      if ((!cut_by_array && t[last] - t[first] < kShortestStanceS) ||
+          within_swing(events, side, t[first], t[last]))
+        continue;
+      out.push_back(
+          {side == Side::kRight ? "grf.right" : "grf.left", side, "given", t[first], t[last], 0});
+    }
   }
   return out;
 }

@@ -12,6 +12,7 @@
 
 #include "core/gait_cycle.hpp"
 #include "core/support.hpp"
+#include "measured_feet.hpp"
 #include "types.hpp"
 
 namespace og::api {
@@ -30,6 +31,15 @@ std::vector<PlateMassWindow> plate_mass_windows(const std::vector<PlateAssignmen
                                                 const std::vector<MeasuredGrf>& readings,
                                                 const std::vector<double>& time_s,
                                                 const GaitEvents& events);
+
+// The request's per-foot arrays (grf.right, grf.left) as contacts, for plate_mass_windows: each
+// foot's runs of samples where its array gives a whole reading (force and CoP) above
+// kPlateLoadedN, named by the array. As for a file's plates (plate_contacts.hpp), a run shorter
+// than a stance (unless cut by the array's ends) or lying within the foot's swing is none. A foot
+// in its stance that its array reads unloaded or not at all is on no contact, so no window counts
+// there. Unlike the file's, a run's ends are its samples above the threshold, not walked back to
+// the rise: a window is only the less often whole.
+std::vector<PlateAssignment> array_contacts(const MeasuredFeet& feet, const GaitEvents& events);
 
 // The bound (fraction of the mass used) beyond which the plates' mass and the mass used disagree:
 // the method's own worst window on the public files that give a mass is 7.0 % (26 windows of 13

@@ -732,17 +732,19 @@ std::vector<MeasuredGrf> plate_readings(const MeasuredFeet& feet, const std::vec
 }
 
 // The measured ground reactions' plausibility (grf_plausibility.hpp), and the mass their plates
-// carry against the mass used (mass_from_plates.hpp) where a force-plate file's plates carry a
-// window whole, the mass named with where it came from.
+// carry against the mass used (mass_from_plates.hpp) where a force-plate file's plates, or the
+// request's per-foot arrays, carry a window whole, the mass named with where it came from.
 std::vector<Warning> measured_grf_warnings(const AnalysisRequest& req, const MeasuredFeet& feet,
                                            const std::vector<MeasuredGrf>& readings,
                                            const GaitAtSamples& gait, const Body& body,
                                            const AnalysisResult& r) {
   std::vector<Warning> out = check_measured_grf(feet, readings, gait, body);
-  if (!req.grf_plates || readings.empty()) return out;
+  if (readings.empty()) return out;
   const std::string& file = req.subject.mass_from_file;
   const std::string source = file.empty() ? "subject.mass_kg" : "not given: the C3D file's " + file;
-  const auto windows = plate_mass_windows(r.plates, readings, r.time_s, r.events);
+  const std::vector<PlateAssignment> contacts =
+      req.grf_plates ? r.plates : array_contacts(feet, r.events);
+  const auto windows = plate_mass_windows(contacts, readings, r.time_s, r.events);
   if (auto w = mass_plates_warning(windows, r.body_mass_kg, source)) out.push_back(*w);
   return out;
 }

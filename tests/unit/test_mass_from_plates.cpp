@@ -1,7 +1,8 @@
 // The plates' body mass against the mass used (analysis/mass_from_plates): on a shipped C3D
 // whose plates carry both windows whole (C3D-parser's Sydney S4-AMGait04, 53.5 kg in PROCESSING,
 // tools/mass_from_plates.py's 53.9 / 52.9 kg), twice the mass warns and names the mass, its source,
-// the window and the plates' figure; the file's own mass, or the true one sent, does not.
+// the window and the plates' figure; the file's own mass, or the true one sent, does not. The same
+// plates sent as per-foot arrays are checked alike.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,6 +70,46 @@ TEST(MassFromPlates, TheFileMassIsNamedAsTheSource) {
               contains(w->message, "-25 %"))
       << w->message;
   EXPECT_FALSE(og::api::mass_plates_warning({}, 80, "subject.mass_kg"));  // no window: no finding
+}
+
+// The Sydney trial's plates sent as per-foot arrays with its kinematics, no force-plate file: each
+// foot's force where the plated run solved it from its plate, a measured zero elsewhere, on the
+// response's samples. The response has no CoP height: the ankle's height over the floor, 0.08 m,
+// stands in (the mass check reads only the vertical force).
+json sydney_arrays_request(const json& subject) {
+  const json plated = sydney_response({{"mass_kg", 53.5}});
+  json req = sydney_request(subject);
+  req["grf"] = json::object();
+  for (const char* side : {"right", "left"}) {
+    const json& f = plated["grf"][side];
+    const json& source = plated["moments"]["source"][std::string(side) + "_leg"];
+    json a = {{"percent_gait_cycle", plated["percent_gait_cycle"]},
+              {"fx_n", json::array()},
+              {"fy_n", json::array()},
+              {"cop_rel_ankle_x_m", json::array()},
+              {"cop_rel_ankle_y_m", json::array()}};
+    for (std::size_t k = 0; k < source.size(); ++k) {
+      const bool loaded = source[k] == "measured_grf" && !f["cop_x_m"][k].is_null();
+      a["fx_n"].push_back(loaded ? f["fx_n"][k] : json(0.0));
+      a["fy_n"].push_back(loaded ? f["fy_n"][k] : json(0.0));
+      a["cop_rel_ankle_x_m"].push_back(loaded ? f["cop_x_m"][k] : json(nullptr));
+      a["cop_rel_ankle_y_m"].push_back(loaded ? json(-0.08) : json(nullptr));
+    }
+    req["grf"][side] = a;
+  }
+  return req;
+}
+
+TEST(MassFromPlates, PerFootArraysAreCheckedWhereTheyCarryAWindowWhole) {
+  const auto warning = [](const json& subject) {
+    return mass_warning(og::api::to_json(og::test::analysed(sydney_arrays_request(subject))));
+  };
+  EXPECT_EQ(warning({{"mass_kg", 53.5}}), "");
+  EXPECT_EQ(warning({{"mass_kg", 58.85}}), "");
+  const std::string m = warning({{"mass_kg", 107}});
+  ASSERT_NE(m, "");
+  EXPECT_TRUE(contains(m, "107.0 kg (subject.mass_kg)")) << m;
+  EXPECT_TRUE(contains(m, "LTO-RTO") && contains(m, "53.9 kg")) << m;
 }
 
 TEST(MassFromPlates, TheSourceIsTheRequestsMassFromFileNotItsWarnings) {
