@@ -102,7 +102,7 @@ file(GLOB FORMAT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/formats/*.cpp)
 add_library(og_api_objects OBJECT
   analysis/default_gait.cpp analysis/fit_agreement.cpp analysis/grf_plausibility.cpp analysis/mass_from_plates.cpp
   analysis/hip_centres.cpp analysis/lab_reference.cpp analysis/measured_feet.cpp analysis/plate_contacts.cpp
-  analysis/moment_uncertainty.cpp analysis/corpus_coverage.cpp analysis/mirrored_sides.cpp analysis/names.cpp analysis/pipeline.cpp analysis/plate_grf.cpp analysis/processing_choice.cpp analysis/report.cpp
+  analysis/moment_uncertainty.cpp analysis/corpus_coverage.cpp analysis/mirrored_sides.cpp analysis/names.cpp analysis/pipeline.cpp analysis/legs_off_plates.cpp analysis/plate_grf.cpp analysis/processing_choice.cpp analysis/report.cpp
   analysis/subject_model.cpp analysis/walk_criteria.cpp
   analysis/foot_floor_points.cpp
   analysis/sampled_series.cpp analysis/summary.cpp

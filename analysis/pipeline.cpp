@@ -15,6 +15,7 @@
 #include "grf_plausibility.hpp"
 #include "hip_centres.hpp"
 #include "lab_reference.hpp"
+#include "legs_off_plates.hpp"
 #include "mass_from_plates.hpp"
 #include "measured_feet.hpp"
 #include "mirrored_sides.hpp"
@@ -656,11 +657,23 @@ ReferenceOut winter_reference_at(const std::vector<double>& time_s, double strid
   return ref;
 }
 
+// The stride solved under one processing: the measured feet, the model and its kinematics, the
+// kinematic samples and their inverse dynamics (and, in r, what these record of themselves).
+struct SolvedStride {
+  SubjectModel subject;
+  Measured measured;
+  ModelledGait g;
+  InverseDynamicsOptions opt;
+  std::vector<KinematicSample> samples;
+  std::vector<InverseDynamicsSample> id;
+};
+
 // The refits of the stiffness study and the moment fit, under the request's runtime limits; a
 // deadline leaves the analysis standing without them, and the response says so.
 void fit_and_refit(const AnalysisRequest& req, const AnalysisControl& control, const Model& model,
                    const GaitKinematics& kin, const std::vector<InverseDynamicsSample>& id,
-                   const std::vector<InverseDynamicsSample>& study_samples, AnalysisResult& r) {
+                   const std::vector<InverseDynamicsSample>& study_samples, const SolvedStride* own,
+                   AnalysisResult& r) {
   FitOptions base_fit = req.options.fit;
   if (control.max_evaluations_cap > 0 && base_fit.max_evaluations > control.max_evaluations_cap) {
     base_fit.max_evaluations = control.max_evaluations_cap;
@@ -675,6 +688,13 @@ void fit_and_refit(const AnalysisRequest& req, const AnalysisControl& control, c
       FitOptions fo = base_fit;
       fo.support = &id;  // the fit takes the analysis's support choice and split
       r.fit = fit_moments(model, r.events, source, r.time_s, fo, control);
+      if (own) {  // the legs off a plate fitted under OrthoGait's own processing, as solved
+        fo.support = &own->id;
+        const auto own_source = [own](double t) { return own->g.kin.at(t); };
+        own_fit_off_plates(
+            *r.fit, fit_moments(own->g.model, r.events, own_source, r.time_s, fo, refit_control),
+            id, own->id);
+      }
     }
   } catch (const FitCancelled& e) {
     if (!e.deadline) throw;
@@ -749,9 +769,8 @@ std::vector<Warning> measured_grf_warnings(const AnalysisRequest& req, const Mea
   return out;
 }
 
-AnalysisResult analyze_once(const AnalysisRequest& req, const AnalysisControl& control) {
-  AnalysisResult r;
-  const SubjectModel subject = subject_model(req);
+SolvedStride solved_stride(const AnalysisRequest& req, AnalysisResult& r) {
+  SubjectModel subject = subject_model(req);
   const Body& table_body = subject.body;
   record_request(req, subject, r);
   const std::optional<KinematicsInput> kinematics = with_hip_centres(req, r);
@@ -764,18 +783,51 @@ AnalysisResult analyze_once(const AnalysisRequest& req, const AnalysisControl& c
     r.time_s.push_back(stride * k / (n - 1));
   }
   // The plates' reader places each CoP against the ankles, which the HAT's correction leaves.
-  const Measured measured = measured_feet(req, measured_kin, table_body, r);
-  const ModelledGait g = modelled_gait(req, table_body, measured_kin, measured.feet, r);
-  for (const auto& p : phases(r.events))
-    r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
-
+  Measured measured = measured_feet(req, measured_kin, table_body, r);
+  ModelledGait g = modelled_gait(req, table_body, measured_kin, measured.feet, r);
   InverseDynamicsOptions opt;
   opt.split = req.options.double_support;
   if (measured.feet.any())
     opt.measured_at_times = plate_readings(measured.feet, r.time_s, g.kin.events());
   if (r.hat_correction) opt.cop_prior = r.hat_correction->prior;
-  const std::vector<KinematicSample> samples = g.kin.sample(r.time_s);
-  record_kinematics(samples, table_body, r);
+  std::vector<KinematicSample> samples = g.kin.sample(r.time_s);
+  auto id = inverse_dynamics(g.model, g.kin, r.time_s, samples, opt);
+  return {std::move(subject), std::move(measured), std::move(g),
+          std::move(opt),     std::move(samples),  std::move(id)};
+}
+
+// Under the lab's processing, the stride solved with OrthoGait's own (the kinematics and plates
+// at the default cut-off), whose legs off a plate the analysis takes (legs_off_plates.hpp); none
+// under any other processing.
+std::optional<SolvedStride> own_processing(const AnalysisRequest& lab_req) {
+  if (lab_req.options.processing != Processing::kPlugInGait) return std::nullopt;
+  AnalysisRequest own = lab_req;
+  own.options.processing = Processing::kDefault;
+  own.options.filter_cutoff_hz = kDefaultFilterCutoffHz;
+  own.options.plate_filter_cutoff_hz.reset();
+  AnalysisResult scratch;
+  return solved_stride(own, scratch);
+}
+
+AnalysisResult analyze_once(const AnalysisRequest& req, const AnalysisControl& control) {
+  AnalysisResult r;
+  SolvedStride solved = solved_stride(req, r);
+  const SubjectModel& subject = solved.subject;
+  const Measured& measured = solved.measured;
+  const ModelledGait& g = solved.g;
+  const InverseDynamicsOptions& opt = solved.opt;
+  const std::vector<KinematicSample>& samples = solved.samples;
+  const double stride = r.events.stride_time_s;
+  for (const auto& p : phases(r.events))
+    r.phases.push_back({p.kind, p.root, 100 * p.start_s / stride, 100 * p.end_s / stride});
+  // Under the lab's processing its own inverse dynamics stays the fit's support: the fit tracks
+  // its kinematics (the legs off a plate are fitted under OrthoGait's own, fit_and_refit).
+  const std::optional<SolvedStride> own = own_processing(req);
+  const std::vector<InverseDynamicsSample> lab_id =
+      own ? solved.id : std::vector<InverseDynamicsSample>{};
+  if (own) own_processing_off_plates(solved.id, own->id);
+  const std::vector<InverseDynamicsSample>& id = solved.id;
+  record_kinematics(samples, subject.body, r);
   const GaitAtSamples gait{r.events, r.time_s, r.reference_angle_rad};
   r.warnings = measured.warnings;
   for (auto& w : processing_warnings(req)) r.warnings.push_back(std::move(w));
@@ -787,7 +839,6 @@ AnalysisResult analyze_once(const AnalysisRequest& req, const AnalysisControl& c
                       req.kinematics->warnings.end());
   r.warnings.insert(r.warnings.end(), r.stride.warnings.begin(), r.stride.warnings.end());
 
-  const auto id = inverse_dynamics(g.model, g.kin, r.time_s, samples, opt);
   check_inverse_dynamics(samples, gait, g, id, r);
   record_inverse_dynamics(id, r);
   if (r.default_gait) r.reference = winter_reference_at(r.time_s, stride);
@@ -802,7 +853,8 @@ AnalysisResult analyze_once(const AnalysisRequest& req, const AnalysisControl& c
 
   const auto study_samples = in_study_angles(id, r.default_gait, stride);
   study_orthosis(req, study_samples, r);
-  fit_and_refit(req, control, g.model, g.kin, id, study_samples, r);
+  fit_and_refit(req, control, g.model, g.kin, own ? lab_id : id, study_samples,
+                own ? &*own : nullptr, r);
   for (auto& w : check_fit_agreement(r)) r.warnings.push_back(std::move(w));
   r.fit_identification = fit_identification(r, g.model, samples, id);
   finish_report(r);

@@ -476,6 +476,56 @@ TEST(PlateFiltering, WithNoOptionsThePlugInGaitLabsMomentsAreMetOnTheShippedTria
   EXPECT_GT(worst_default_hip, 0.10);  // the default's hips are over the line: auto is the choice
 }
 
+TEST(PlateFiltering, TheLabsProcessingSolvesOnlyTheLegsOnAPlate) {
+  // The shipped Plug-in Gait trial as sent with no options (auto: plug_in_gait). Its right leg
+  // meets no plate in the first stride's stance and its left one only from its heel strike: those
+  // legs' loads come from the kinematics' total force less the plates', which at the lab's 30 Hz
+  // carries the whole body's marker noise (c3d.org gait-pig-nz's unplated left knee 24 times the
+  // labs' rate at the first pair; docs/stride_edges.md). Where neither processing solves a leg
+  // from a plate, its moments and its foot's load are OrthoGait's own processing's, to the bit;
+  // the legs on a plate keep the lab's (they differ from the default's by the lab's impact
+  // artefact). Without the rule the unplated samples are the 30 Hz ones (up to
+  // 0.47 N m/kg off the default's, the right hip).
+  const std::string c3d = og::test::real_c3d("btk_pig_motion3_ff.c3d");
+  const json lab = trial_response(c3d);
+  const json own = trial_response(c3d, {{"processing", "default"}});
+  ASSERT_EQ(lab["model"]["filtering"]["processing"], "plug_in_gait");
+  const json& m = lab["moments"]["inverse_dynamics_nm_per_kg"];
+  const json& d = own["moments"]["inverse_dynamics_nm_per_kg"];
+  const std::size_t n = lab["time_s"].size();
+  ASSERT_EQ(own["time_s"].size(), n);
+  int off_plate = 0, loaded_off_plate = 0;
+  double on_plate_apart = 0;
+  for (const char* side : {"r", "l"}) {
+    const std::string leg = side[0] == 'r' ? "right_leg" : "left_leg";
+    const std::string foot = side[0] == 'r' ? "right" : "left";
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool lab_off = lab["moments"]["source"][leg][k] == "kinematics_only";
+      const bool own_off = own["moments"]["source"][leg][k] == "kinematics_only";
+      for (const char* joint : {"ankle_", "knee_", "hip_"}) {
+        const std::string key = std::string(joint) + side;
+        const double apart = std::abs(m[key][k].get<double>() - d[key][k].get<double>());
+        if (lab_off && own_off)
+          EXPECT_LT(apart, 1e-9) << key << " at sample " << k;
+        else if (!lab_off)
+          on_plate_apart = std::max(on_plate_apart, apart);
+      }
+      if (!(lab_off && own_off)) continue;
+      ++off_plate;
+      const double fy = lab["grf"][foot]["fy_n"][k].get<double>();
+      if (fy > 0) ++loaded_off_plate;
+      EXPECT_LT(std::abs(fy - own["grf"][foot]["fy_n"][k].get<double>()), 1e-9) << foot << k;
+      EXPECT_LT(std::abs(lab["grf"][foot]["fx_n"][k].get<double>() -
+                         own["grf"][foot]["fx_n"][k].get<double>()),
+                1e-9)
+          << foot << k;
+    }
+  }
+  EXPECT_GT(loaded_off_plate, 50);  // 74: the right stance and the left one before its plate
+  EXPECT_GT(off_plate, loaded_off_plate);
+  EXPECT_GT(on_plate_apart, 0.05);  // on a plate the lab's processing still runs
+}
+
 TEST(PlateFiltering, AutoKeepsTheDefaultWhereTheLabsProcessingHasNothingToReproduce) {
   // auto's other rules, each against the default by name, byte for byte, and the reason said.
   const std::string pig = og::test::real_c3d("btk_pig_motion3_ff.c3d");
