@@ -128,8 +128,11 @@ std::vector<Warning> processing_warnings(const AnalysisRequest& req) {
            "lab's numbers, not the subject's moments with the physically matched cut-offs of the "
            "default (" +
            (from_file ? "options.processing default" : "leave the option out") +
-           " for those); with unequal cut-offs the first 50-100 ms of each stance carry an impact "
-           "artefact (Bisseling & Hof 2006), largest at the hip",
+           " for those). Only the legs solved from a plate are processed so: a leg's samples off a "
+           "plate (a swing leg, or a foot loaded from the kinematics' total force, which the lab "
+           "does not compute) are OrthoGait's own processing's. With unequal cut-offs the first "
+           "50-100 ms of each stance carry an impact artefact (Bisseling & Hof 2006), largest at "
+           "the hip",
        "options.processing"});
   if (!req.kinematics) return out;
   const double rate = frame_rate_hz(*req.kinematics);

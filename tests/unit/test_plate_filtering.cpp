@@ -524,6 +524,11 @@ TEST(PlateFiltering, TheLabsProcessingSolvesOnlyTheLegsOnAPlate) {
   EXPECT_GT(loaded_off_plate, 50);  // 74: the right stance and the left one before its plate
   EXPECT_GT(off_plate, loaded_off_plate);
   EXPECT_GT(on_plate_apart, 0.05);  // on a plate the lab's processing still runs
+  // And the response says so where it says the lab's processing ran.
+  EXPECT_TRUE(std::any_of(lab["warnings"].begin(), lab["warnings"].end(), [](const json& w) {
+    return w["code"] == "processing_reproduces_lab" &&
+           w["message"].get<std::string>().find("samples off a plate") != std::string::npos;
+  }));
 }
 
 TEST(PlateFiltering, AutoKeepsTheDefaultWhereTheLabsProcessingHasNothingToReproduce) {
