@@ -68,7 +68,7 @@ add_library(og_core STATIC
   core/anthropometry.cpp core/chain.cpp core/chain_stretch.cpp core/chain_evaluation.cpp core/csv_table.cpp
   core/hat_com_calibration.cpp
   core/forward_dynamics.cpp core/fit_interval.cpp core/moment_fit.cpp core/window_fit.cpp core/stiffness.cpp core/gait_cycle.cpp
-  core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/landing.cpp core/support.cpp core/cop_prior.cpp core/vertical_force_deconvolution.cpp core/model.cpp
+  core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/landing.cpp core/support.cpp core/coupled_split.cpp core/cop_prior.cpp core/vertical_force_deconvolution.cpp core/model.cpp
   core/foot_positions.cpp core/root_loads.cpp core/fit_sensitivity.cpp
   core/newton_euler.cpp core/passive_element.cpp core/periodic_lowpass.cpp core/quasi_stiffness.cpp
   core/sin_cos.cpp core/sin_cos_avx.cpp core/sin_cos_avx512.cpp

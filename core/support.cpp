@@ -28,13 +28,7 @@ EffortLine effort_line(const ChainEvaluation& e, const VecN& Q) {
   return l;
 }
 
-// min f^T A f - 2 b^T f subject to C f <= d, two unknowns: the optimum is the free minimum, or
-// lies on one constraint line or at a corner of two; the feasible candidate with the least cost
-// wins. Returns nothing when no candidate is feasible.
-struct HalfPlane {
-  Eigen::Vector2d c;
-  double d;
-};
+}  // namespace
 
 std::optional<Eigen::Vector2d> minimise_on_polygon(const Eigen::Matrix2d& A,
                                                    const Eigen::Vector2d& b,
@@ -66,8 +60,6 @@ std::optional<Eigen::Vector2d> minimise_on_polygon(const Eigen::Matrix2d& A,
     if (feasible(f) && (!best || cost(f) < cost(*best))) best = f;
   return best;
 }
-
-}  // namespace
 
 std::optional<MeasuredContact> plate_reading(Vec2 force_n, Vec2 cop_rel_ankle_m) {
   if (!force_n.allFinite()) return std::nullopt;
@@ -175,24 +167,25 @@ ContactForceProblem contact_force_problem(const Model& model, const ChainEvaluat
   return p;
 }
 
-// The least-effort force within the narrowest CoP window(delta), 0 <= delta <= delta_max, that
-// the feet can reach (bisection: what is reachable only grows with delta); nullopt when
-// delta_max is out of reach.
+// The constraints of the narrowest CoP window(delta), 0 <= delta <= delta_max, that the feet can
+// reach (bisection: what is reachable only grows with delta); nullopt when delta_max is out of
+// reach.
 template <class Window>
-std::optional<Eigen::Vector2d> within_narrowest_reachable(const ContactForceProblem& p,
-                                                          Window window, double delta_max) {
-  const auto solve_at = [&](double delta) {
+std::optional<std::vector<HalfPlane>> narrowest_reachable_window(const ContactForceProblem& p,
+                                                                 Window window, double delta_max) {
+  const auto set_at = [&](double delta) {
     const auto [w_lo, w_hi] = window(delta);
-    return minimise_on_polygon(p.A, p.b, p.with_cop(w_lo, w_hi));
+    return p.with_cop(w_lo, w_hi);
   };
-  auto best = solve_at(delta_max);
-  if (!best) return best;
+  std::vector<HalfPlane> best = set_at(delta_max);
+  if (!minimise_on_polygon(p.A, p.b, best)) return std::nullopt;
   double reachable = delta_max, out_of_reach = 0;
   for (int i = 0; i < 30; ++i) {
     const double mid = 0.5 * (reachable + out_of_reach);
-    if (auto f = solve_at(mid)) {
+    std::vector<HalfPlane> set = set_at(mid);
+    if (minimise_on_polygon(p.A, p.b, set)) {
       reachable = mid;
-      best = f;
+      best = std::move(set);
     } else {
       out_of_reach = mid;
     }
@@ -200,14 +193,9 @@ std::optional<Eigen::Vector2d> within_narrowest_reachable(const ContactForceProb
   return best;
 }
 
-}  // namespace
-
-Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,
-                            const KinematicSample& ks,
-                            std::optional<double> leading_cop_rel_ankle_m) {
-  const ContactForceProblem p = contact_force_problem(model, e, Q, ks);
+std::vector<HalfPlane> contact_constraints(const ContactForceProblem& p,
+                                           std::optional<double> leading_cop_rel_ankle_m) {
   const double lo = p.lo, hi = p.hi;
-  const auto as_force = [](const Eigen::Vector2d& f) { return Vec2(f.x(), f.y()); };
   if (leading_cop_rel_ankle_m) {
     // Where the held CoP is out of reach, the CoP nearest it that is not: it then moves on with
     // the kinematics instead of jumping to wherever least effort alone would put it. The widest
@@ -217,19 +205,36 @@ Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const 
       return std::pair{std::max(lo, held - d), std::min(hi, held + d)};
     };
     const auto past_contact = [&](double d) { return std::pair{lo - d, hi + d}; };
-    if (const auto f = minimise_on_polygon(p.A, p.b, p.with_cop(held, held))) return as_force(*f);
-    if (const auto f = within_narrowest_reachable(p, around_held, std::max(held - lo, hi - held)))
-      return as_force(*f);
-    if (const auto f = within_narrowest_reachable(p, past_contact, kContactReachM))
-      return as_force(*f);
+    if (auto set = p.with_cop(held, held); minimise_on_polygon(p.A, p.b, set)) return set;
+    if (auto set = narrowest_reachable_window(p, around_held, std::max(held - lo, hi - held)))
+      return *set;
+    if (auto set = narrowest_reachable_window(p, past_contact, kContactReachM)) return *set;
   }
   std::vector<std::vector<HalfPlane>> sets;
   if (!leading_cop_rel_ankle_m) sets.push_back(p.with_cop(lo, hi));
   sets.push_back(p.without_cop);
   sets.push_back(p.floor);
-  for (const auto& set : sets)
-    if (const auto f = minimise_on_polygon(p.A, p.b, set)) return as_force(*f);
-  return Vec2(0, 0);  // no vertical load at all
+  for (auto& set : sets)
+    if (minimise_on_polygon(p.A, p.b, set)) return set;
+  return {};  // no vertical load at all
+}
+
+}  // namespace
+
+std::vector<HalfPlane> foot_contact_constraints(const Model& model, const ChainEvaluation& e,
+                                                const VecN& Q, const KinematicSample& ks,
+                                                std::optional<double> leading_cop_rel_ankle_m) {
+  return contact_constraints(contact_force_problem(model, e, Q, ks), leading_cop_rel_ankle_m);
+}
+
+Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,
+                            const KinematicSample& ks,
+                            std::optional<double> leading_cop_rel_ankle_m) {
+  const ContactForceProblem p = contact_force_problem(model, e, Q, ks);
+  const std::vector<HalfPlane> set = contact_constraints(p, leading_cop_rel_ankle_m);
+  if (set.empty()) return Vec2(0, 0);
+  const auto f = minimise_on_polygon(p.A, p.b, set);
+  return f ? Vec2(f->x(), f->y()) : Vec2(0, 0);
 }
 
 Vec2 linear_handover_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,

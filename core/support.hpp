@@ -3,9 +3,11 @@
 // whether the double-support loop is closed, and the ground force on the trailing foot (the
 // split). Inverse dynamics and the moment fit both take their chain and split from here, so they
 // agree by construction.
+#include <Eigen/Core>
 #include <array>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "chain_evaluation.hpp"
 #include "cop_prior.hpp"
@@ -89,6 +91,26 @@ MatN least_effort_projection(const ChainEvaluation& e);
 Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,
                             const KinematicSample& ks,
                             std::optional<double> leading_cop_rel_ankle_m = std::nullopt);
+
+// One linear constraint c . f <= d on the trailing foot's force f (N).
+struct HalfPlane {
+  Eigen::Vector2d c;
+  double d;
+};
+
+// min f' A f - 2 b' f subject to every half-plane, two unknowns: the free minimum, or on one
+// constraint line, or at a corner of two, whichever feasible candidate costs least; nothing when
+// none is feasible.
+std::optional<Eigen::Vector2d> minimise_on_polygon(const Eigen::Matrix2d& A,
+                                                   const Eigen::Vector2d& b,
+                                                   const std::vector<HalfPlane>& constraints);
+
+// The half-planes foot_contact_end_force minimises the effort on, after its relaxations (the same
+// arguments): the floor and friction, and the leading CoP's window it ended with. Empty where no
+// vertical load is left to share (the split then returns zero).
+std::vector<HalfPlane> foot_contact_constraints(
+    const Model& model, const ChainEvaluation& e, const VecN& Q, const KinematicSample& ks,
+    std::optional<double> leading_cop_rel_ankle_m = std::nullopt);
 
 // The linear-handover split (DoubleSupportSplit::kLinearHandover) for an evaluated chain rooted
 // at the leading foot: the trailing foot carries trailing_share (1 at the leading heel strike, 0

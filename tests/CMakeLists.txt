@@ -3,7 +3,7 @@ include(GoogleTest)
 
 add_executable(unit_tests
   unit/test_chain_eom.cpp unit/test_sin_cos.cpp
-  unit/test_support.cpp unit/test_support_validation.cpp unit/test_landing.cpp
+  unit/test_support.cpp unit/test_coupled_split.cpp unit/test_support_validation.cpp unit/test_landing.cpp
   unit/test_periodic_lowpass.cpp unit/test_vertical_force_deconvolution.cpp
   unit/test_winter_validation.cpp
   unit/test_request_mapping.cpp

@@ -38,6 +38,7 @@
 #include "analysis/pipeline.hpp"
 #include "api/request_json.hpp"
 #include "core/cop_prior.hpp"
+#include "core/coupled_split.hpp"
 #include "core/foot_positions.hpp"
 #include "core/hat_com_calibration.hpp"
 #include "core/inverse_dynamics.hpp"
@@ -336,10 +337,37 @@ std::optional<MeasuredContact> fx_ratio_load(const Model& model, const GaitKinem
   return MeasuredContact{f, e.s.W[n - 1]};
 }
 
+std::array<double, 3> corpus_lab_largest_rate();
+
+// Candidate "coupled[:C]" (docs/kinematics_only_faults.md, "The split over a whole double support
+// at once"): the foot-contact split solved over each double support jointly with its
+// single-support neighbours, a moment step costing C (default 1) x (sigma_j / (r_j dt))^2 per
+// squared N m against the effort's 1: r_j the labs' own largest rate on the corpus per joint (the
+// evidence of how fast a walking moment changes), sigma_j the stated kinematics-only double-support
+// uncertainty (docs/model.md §7, foot7: 0.655 / 0.914 / 1.063 N m/kg), so that a rate at the labs'
+// largest costs as much as a moment at the uncertainty the response already states.
+constexpr std::array<double, 3> kStatedDoubleSupportNmPerKg{0.655, 0.914, 1.063};
+std::vector<MeasuredGrf> coupled_loads(const Model& model, const GaitKinematics& kin,
+                                       const std::vector<double>& times,
+                                       const InverseDynamicsOptions& opt, double coupling) {
+  static const std::array<double, 3> rates = corpus_lab_largest_rate();
+  const std::vector<KinematicSample> samples = kin.sample(times);
+  std::vector<std::array<double, kJointCount>> foot_contact;
+  for (const auto& s : inverse_dynamics(model, kin, times, samples, opt))
+    foot_contact.push_back(s.moment_nm);
+  CoupledSplitOptions co;
+  co.rate_nm_per_kg_s = rates;
+  co.moment_scale_nm_per_kg = kStatedDoubleSupportNmPerKg;
+  co.coupling = coupling;
+  return coupled_trailing_loads(model, kin, times, samples, foot_contact,
+                                opt.cop_prior ? &*opt.cop_prior : nullptr, co);
+}
+
 // As validation/support_validation.cpp's run(): kinematics only with the CoP prior.
 Run run(const api::ForcePlateSet& set, DoubleSupportSplit split, double correction_cutoff_hz,
         double kinematics_cutoff_hz = 6.0, int share_prior = 0, int curve_prior = 0,
-        double limit_sd = 3.0, double loads_limit_sd = 0.0, int trailing_cop = 0) {
+        double limit_sd = 3.0, double loads_limit_sd = 0.0, int trailing_cop = 0,
+        double coupling = -1) {
   Run r{set.angles.time_s, {}, GaitKinematics(set.angles, set.events, kinematics_cutoff_hz), {}};
   r.time_s.pop_back();
   Body body = set.body;
@@ -402,6 +430,7 @@ Run run(const api::ForcePlateSet& set, DoubleSupportSplit split, double correcti
       return share_prior_loads(model, r.kin, *c.prior, curve, share_prior > 1, t);
     };
   }
+  if (coupling >= 0) opt.measured_at_times = coupled_loads(model, r.kin, r.time_s, opt, coupling);
   r.id = inverse_dynamics(model, r.kin, r.time_s, opt);
   return r;
 }
@@ -552,6 +581,7 @@ struct Variant {
   double roll_over_end_fraction = 1.0;    // "/end:F"
   double roll_over_limit_fraction = 1.0;  // "/reach:F"
   double toe_point_fraction = 1.0;        // "/toe:F"
+  double coupling = -1;                   // "coupled[:C]": the whole double support at once
 };
 
 // Runs one variant on one stride: its tool-wide switches set first, so that every mode runs a
@@ -564,7 +594,7 @@ Run run_variant(const api::ForcePlateSet& set, const Variant& v) {
   g_roll_over_limit_fraction = v.roll_over_limit_fraction;
   g_toe_point_fraction = v.toe_point_fraction;
   return run(set, v.split, v.cutoff_hz, v.kinematics_hz, v.share_prior, v.curve_prior, v.limit_sd,
-             v.loads_limit_sd, v.trailing_cop);
+             v.loads_limit_sd, v.trailing_cop, v.coupling);
 }
 
 // Calls row(v, g) for every corpus leg g with the lab's moments under every variant v (each stride
@@ -609,7 +639,12 @@ std::vector<Variant> variants(int argc, char** argv, int first) {
     const std::string base = arg.substr(0, at);
     const auto plus = base.find('+');
     const double hz = plus == std::string::npos ? 0.0 : std::stod(base.substr(plus + 1));
-    if (base.rfind("fx_load_ratio", 0) == 0) {
+    if (base.rfind("coupled", 0) == 0) {
+      Variant v{DoubleSupportSplit::kFootContact, hz, arg, khz};
+      const auto c = base.find(':');
+      v.coupling = c == std::string::npos ? 1.0 : std::stod(base.substr(c + 1));
+      out.push_back(v);
+    } else if (base.rfind("fx_load_ratio", 0) == 0) {
       Variant v{DoubleSupportSplit::kFootContact, hz, arg, khz};
       v.trailing_cop = base == "fx_load_ratio_half" ? 6 : 5;
       out.push_back(v);
