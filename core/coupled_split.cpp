@@ -45,8 +45,8 @@ SplitLine split_line(const Model& model, const ChainEvaluation& e, const Kinemat
 std::vector<Vec2> coupled_split(const std::vector<SplitLine>& lines,
                                 const std::optional<JointMomentsNm>& before,
                                 const std::optional<JointMomentsNm>& after,
-                                const std::vector<JointMomentsNm>& rate_weight,
-                                double tolerance_n, int max_sweeps) {
+                                const std::vector<JointMomentsNm>& rate_weight, double tolerance_n,
+                                int max_sweeps) {
   const int n = static_cast<int>(lines.size());
   std::vector<Vec2> f(n, Vec2(0, 0));
   std::vector<JointMomentsNm> m(n);
@@ -145,15 +145,14 @@ std::vector<MeasuredGrf> coupled_trailing_loads(
                                                : JointMomentsNm(weight_per_s2 / (dt * dt)));
     }
     std::optional<JointMomentsNm> before, after;
-    if (first > 0 || opt.periodic)
-      before = as_vector(foot_contact_moments_nm[(first - 1 + N) % N]);
-    if (last + 1 < N || opt.periodic)
-      after = as_vector(foot_contact_moments_nm[(last + 1) % N]);
+    if (first > 0 || opt.periodic) before = as_vector(foot_contact_moments_nm[(first - 1 + N) % N]);
+    if (last + 1 < N || opt.periodic) after = as_vector(foot_contact_moments_nm[(last + 1) % N]);
     const std::vector<Vec2> f = coupled_split(lines, before, after, weights);
     for (int i = first; i <= last; ++i) {
       if (lines[i - first].fixed_nm) continue;  // the foot-contact split's own choice stands
       evaluate_chain(model, samples[i], lead, e);
-      out[i][static_cast<int>(other(lead))] = MeasuredContact{f[i - first], e.s.W[e.chain->size() - 1]};
+      out[i][static_cast<int>(other(lead))] =
+          MeasuredContact{f[i - first], e.s.W[e.chain->size() - 1]};
     }
   }
   return out;

@@ -28,7 +28,8 @@ using JointMomentsNm = Eigen::Matrix<double, kJointCount, 1>;
 // foot and the chain is re-rooted there, choose_support).
 struct SplitLine {
   JointMomentsNm moment0_nm = JointMomentsNm::Zero();
-  Eigen::Matrix<double, kJointCount, 2> per_newton_m = Eigen::Matrix<double, kJointCount, 2>::Zero();
+  Eigen::Matrix<double, kJointCount, 2> per_newton_m =
+      Eigen::Matrix<double, kJointCount, 2>::Zero();
   std::vector<HalfPlane> constraints;
   std::optional<JointMomentsNm> fixed_nm;
   double total_fy_n = 0;  // the kinematics' vertical force: a trailing load within 1e-9 of none

@@ -17,10 +17,11 @@
 // Also: --trace STRIDE VARIANT (per sample), --share-curves (the plates' handover), --peak (the
 // plantarflexor peak's parts), --consistency (the kinematics' vertical force against the
 // plates', with each leg's largest rate), --edges VARIANT... (the stride's first and last
-// samples' rates), --foreaft VARIANT... (each foot's fore-aft force against its plate in double
-// support, leading and trailing), --push-off [HZ] (the vertical force over each push-off, the sum
-// against the split), --forefoot FILE.c3d... (a C3D trial's TOE marker against where its plate's
-// CoP ends). tools/kinematics_only_faults.sh and tools/plantarflexor_peak.sh write the tables.
+// samples' rates), --jump-line VARIANT... (each leg's largest rates against the labs'), --foreaft
+// VARIANT... (each foot's fore-aft force against its plate in double support, leading and
+// trailing), --push-off [HZ] (the vertical force over each push-off, the sum against the split),
+// --forefoot FILE.c3d... (a C3D trial's TOE marker against where its plate's CoP ends).
+// tools/kinematics_only_faults.sh and tools/plantarflexor_peak.sh write the tables.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -1321,6 +1322,57 @@ int cop_path(const std::vector<Variant>& splits) {
   return 0;
 }
 
+// --jump-line VARIANT...: per corpus leg and variant, the largest moment rate per joint (N m/kg/s,
+// "*" past the labs' own largest on the corpus) and the single- and double-support RMS; then per
+// variant how many legs are within the labs' largest at every joint (issue 28's jump line).
+int jump_line(const std::vector<Variant>& splits) {
+  const std::array<double, 3> limit = corpus_lab_largest_rate();
+  std::printf(
+      "labs' largest rate (ankle / knee / hip): %.0f / %.0f / %.0f N m/kg/s\n\n| stride leg |",
+      limit[0], limit[1], limit[2]);
+  for (const Variant& v : splits) std::printf(" %s: rate a / k / h; SS; DS |", v.name.c_str());
+  std::printf("\n|---|");
+  for (std::size_t i = 0; i < splits.size(); ++i) std::printf("---|");
+  std::printf("\n");
+  std::vector<std::string> legs;
+  std::vector<std::vector<std::string>> cells;
+  std::vector<int> within(splits.size(), 0);
+  for_each_lab_leg(splits, [&](const Variant& v, const Leg& g) {
+    const std::string leg = g.set.name + (g.side == Side::kRight ? " right" : " left");
+    auto it = std::find(legs.begin(), legs.end(), leg);
+    if (it == legs.end()) {
+      legs.push_back(leg);
+      cells.emplace_back(splits.size());
+      it = legs.end() - 1;
+    }
+    const std::size_t vi =
+        static_cast<std::size_t>(std::find_if(splits.begin(), splits.end(),
+                                              [&](const Variant& s) { return s.name == v.name; }) -
+                                 splits.begin());
+    std::string rates;
+    bool ok = true;
+    for (int j = 0; j < 3; ++j) {
+      const double r = largest_rate(g, j);  // N m/kg/s
+      ok = ok && r <= limit[j];
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.0f%s", j ? " / " : "", r, r > limit[j] ? "*" : "");
+      rates += buf;
+    }
+    within[vi] += ok;
+    cells[static_cast<std::size_t>(it - legs.begin())][vi] =
+        rates + "; " + rms_cells(g, "SS") + "; " + rms_cells(g, "DS");
+  });
+  for (std::size_t l = 0; l < legs.size(); ++l) {
+    std::printf("| %s |", legs[l].c_str());
+    for (const auto& c : cells[l]) std::printf(" %s |", c.c_str());
+    std::printf("\n");
+  }
+  std::printf("| legs within at every joint |");
+  for (int w : within) std::printf(" %d of %zu |", w, legs.size());
+  std::printf("\n");
+  return 0;
+}
+
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "--share-curves") {
     for (const std::string lab : {"", "winter", "leuven_clinical", "leuven_movement_lab",
@@ -1342,6 +1394,7 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "--trailing-cop") return trailing_cop();
   if (argc > 1 && std::string(argv[1]) == "--cop-path") return cop_path(variants(argc, argv, 2));
   if (argc > 1 && std::string(argv[1]) == "--edges") return edges(variants(argc, argv, 2));
+  if (argc > 1 && std::string(argv[1]) == "--jump-line") return jump_line(variants(argc, argv, 2));
   if (argc > 1 && std::string(argv[1]) == "--foreaft") return foreaft(variants(argc, argv, 2));
   if (argc > 3 && std::string(argv[1]) == "--trace") return trace(argv[2], argv[3]);
   const bool parts = argc > 1 && std::string(argv[1]) == "--peak";
