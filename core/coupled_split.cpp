@@ -140,6 +140,13 @@ std::vector<MeasuredGrf> coupled_trailing_loads(
     }
     for (int i = first; i <= last + 1; ++i) {
       const bool wraps = i == 0 || i == N;
+      const auto masked = [&](int k) {
+        return !opt.uncoupled.empty() && opt.uncoupled[static_cast<std::size_t>((k + N) % N)];
+      };
+      if (masked(i) || masked(i - 1)) {
+        weights.push_back(JointMomentsNm::Zero());
+        continue;
+      }
       const double dt = i == N ? times_s[0] + stride_s - times_s[N - 1] : dt_before(i);
       weights.push_back(wraps && !opt.periodic ? JointMomentsNm::Zero()
                                                : JointMomentsNm(weight_per_s2 / (dt * dt)));

@@ -63,6 +63,9 @@ struct CoupledSplitOptions {
   std::array<double, 3> moment_scale_nm_per_kg{1, 1, 1};
   double coupling = 1;
   bool periodic = true;  // the stride wraps: sample N-1 neighbours sample 0
+  // Per sample (empty: none): no step into or out of it is counted (a sample whose kinematics
+  // the split cannot be asked to smooth, e.g. where the HAT correction is at its bound).
+  std::vector<bool> uncoupled;
 };
 
 // For a stride sampled at times_s (periodic: times_s[0] = 0, the next would be the stride time),

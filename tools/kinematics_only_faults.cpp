@@ -348,9 +348,13 @@ std::array<double, 3> corpus_lab_largest_rate();
 // uncertainty (docs/model.md §7, foot7: 0.655 / 0.914 / 1.063 N m/kg), so that a rate at the labs'
 // largest costs as much as a moment at the uncertainty the response already states.
 constexpr std::array<double, 3> kStatedDoubleSupportNmPerKg{0.655, 0.914, 1.063};
+// "coupled_unbound[:C]": as coupled, but no step into or out of a sample where the HAT correction
+// is at its bound (trailing_cop_unbound's test) is counted: there the kinematics' moment balance,
+// not the split, is at fault.
 std::vector<MeasuredGrf> coupled_loads(const Model& model, const GaitKinematics& kin,
                                        const std::vector<double>& times,
-                                       const InverseDynamicsOptions& opt, double coupling) {
+                                       const InverseDynamicsOptions& opt, double coupling,
+                                       double unbound_hat_limit_m_s2) {
   static const std::array<double, 3> rates = corpus_lab_largest_rate();
   const std::vector<KinematicSample> samples = kin.sample(times);
   std::vector<std::array<double, kJointCount>> foot_contact;
@@ -360,6 +364,10 @@ std::vector<MeasuredGrf> coupled_loads(const Model& model, const GaitKinematics&
   co.rate_nm_per_kg_s = rates;
   co.moment_scale_nm_per_kg = kStatedDoubleSupportNmPerKg;
   co.coupling = coupling;
+  if (std::isfinite(unbound_hat_limit_m_s2))
+    for (const auto& ks : samples)
+      co.uncoupled.push_back(std::abs(ks.hat_correction_m_s2.x()) >=
+                             unbound_hat_limit_m_s2 * (1 - 1e-6));
   return coupled_trailing_loads(model, kin, times, samples, foot_contact,
                                 opt.cop_prior ? &*opt.cop_prior : nullptr, co);
 }
@@ -368,7 +376,7 @@ std::vector<MeasuredGrf> coupled_loads(const Model& model, const GaitKinematics&
 Run run(const api::ForcePlateSet& set, DoubleSupportSplit split, double correction_cutoff_hz,
         double kinematics_cutoff_hz = 6.0, int share_prior = 0, int curve_prior = 0,
         double limit_sd = 3.0, double loads_limit_sd = 0.0, int trailing_cop = 0,
-        double coupling = -1) {
+        double coupling = -1, bool coupled_unbound = false) {
   Run r{set.angles.time_s, {}, GaitKinematics(set.angles, set.events, kinematics_cutoff_hz), {}};
   r.time_s.pop_back();
   Body body = set.body;
@@ -431,7 +439,9 @@ Run run(const api::ForcePlateSet& set, DoubleSupportSplit split, double correcti
       return share_prior_loads(model, r.kin, *c.prior, curve, share_prior > 1, t);
     };
   }
-  if (coupling >= 0) opt.measured_at_times = coupled_loads(model, r.kin, r.time_s, opt, coupling);
+  if (coupling >= 0)
+    opt.measured_at_times = coupled_loads(model, r.kin, r.time_s, opt, coupling,
+                                          coupled_unbound ? r.hat_limit_m_s2 : INFINITY);
   r.id = inverse_dynamics(model, r.kin, r.time_s, opt);
   return r;
 }
@@ -583,6 +593,7 @@ struct Variant {
   double roll_over_limit_fraction = 1.0;  // "/reach:F"
   double toe_point_fraction = 1.0;        // "/toe:F"
   double coupling = -1;                   // "coupled[:C]": the whole double support at once
+  bool coupled_unbound = false;           // "coupled_unbound[:C]"
 };
 
 // Runs one variant on one stride: its tool-wide switches set first, so that every mode runs a
@@ -595,7 +606,7 @@ Run run_variant(const api::ForcePlateSet& set, const Variant& v) {
   g_roll_over_limit_fraction = v.roll_over_limit_fraction;
   g_toe_point_fraction = v.toe_point_fraction;
   return run(set, v.split, v.cutoff_hz, v.kinematics_hz, v.share_prior, v.curve_prior, v.limit_sd,
-             v.loads_limit_sd, v.trailing_cop, v.coupling);
+             v.loads_limit_sd, v.trailing_cop, v.coupling, v.coupled_unbound);
 }
 
 // Calls row(v, g) for every corpus leg g with the lab's moments under every variant v (each stride
@@ -644,6 +655,7 @@ std::vector<Variant> variants(int argc, char** argv, int first) {
       Variant v{DoubleSupportSplit::kFootContact, hz, arg, khz};
       const auto c = base.find(':');
       v.coupling = c == std::string::npos ? 1.0 : std::stod(base.substr(c + 1));
+      v.coupled_unbound = base.rfind("coupled_unbound", 0) == 0;
       out.push_back(v);
     } else if (base.rfind("fx_load_ratio", 0) == 0) {
       Variant v{DoubleSupportSplit::kFootContact, hz, arg, khz};

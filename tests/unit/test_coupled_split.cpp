@@ -105,7 +105,7 @@ const KinematicsOnly& winter_kinematics_only() {
   return w;
 }
 
-std::vector<InverseDynamicsSample> coupled(double coupling) {
+std::vector<InverseDynamicsSample> coupled(double coupling, bool every_sample_uncoupled = false) {
   const KinematicsOnly& w = winter_kinematics_only();
   std::vector<std::array<double, kJointCount>> m;
   for (const auto& s : w.foot_contact) m.push_back(s.moment_nm);
@@ -113,6 +113,7 @@ std::vector<InverseDynamicsSample> coupled(double coupling) {
   co.rate_nm_per_kg_s = {40, 45, 108};
   co.moment_scale_nm_per_kg = {0.655, 0.914, 1.063};
   co.coupling = coupling;
+  if (every_sample_uncoupled) co.uncoupled.assign(w.times.size(), true);
   InverseDynamicsOptions opt = w.opt;
   opt.measured_at_times =
       coupled_trailing_loads(w.model, w.kin, w.times, w.samples, m, &*w.opt.cop_prior, co);
@@ -156,6 +157,16 @@ TEST(CoupledSplit, WithoutCouplingItIsTheFootContactSplit) {
       EXPECT_NEAR((id[i].grf_n[f] - w.foot_contact[i].grf_n[f]).norm(), 0, 1e-6) << i;
   }
   EXPECT_GE(ds, 20);
+}
+
+// A sample marked uncoupled has no step counted into or out of it: with every sample so marked,
+// even a strong coupling is the foot-contact split.
+TEST(CoupledSplit, UncoupledSamplesAreTheFootContactSplit) {
+  const KinematicsOnly& w = winter_kinematics_only();
+  const auto id = coupled(100, true);
+  for (std::size_t i = 0; i < id.size(); ++i)
+    for (int j = 0; j < kJointCount; ++j)
+      EXPECT_NEAR(id[i].moment_nm[j], w.foot_contact[i].moment_nm[j], 1e-6) << i << " " << j;
 }
 
 // A strong coupling smooths the moments through the double supports and their switches (the
