@@ -135,7 +135,8 @@ std::vector<MeasuredGrf> coupled_trailing_loads(
       const KinematicSample& ks = samples[i];
       evaluate_chain(model, ks, lead, e);
       std::optional<double> held;
-      if (cop_prior) held = cop_prior->rel_ankle_m(lead, times_s[i], ks.q[foot_of(lead)]);
+      if (cop_prior && opt.hold_cop_at_prior)
+        held = cop_prior->rel_ankle_m(lead, times_s[i], ks.q[foot_of(lead)]);
       lines.push_back(split_line(model, e, ks, held, as_vector(foot_contact_moments_nm[i])));
     }
     for (int i = first; i <= last + 1; ++i) {

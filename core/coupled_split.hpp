@@ -66,6 +66,9 @@ struct CoupledSplitOptions {
   // Per sample (empty: none): no step into or out of it is counted (a sample whose kinematics
   // the split cannot be asked to smooth, e.g. where the HAT correction is at its bound).
   std::vector<bool> uncoupled;
+  // false: the leading CoP anywhere on its contact (the foot-contact split's constraints without
+  // the prior's hold), even where a CoP prior is given.
+  bool hold_cop_at_prior = true;
 };
 
 // For a stride sampled at times_s (periodic: times_s[0] = 0, the next would be the stride time),

@@ -350,11 +350,12 @@ std::array<double, 3> corpus_lab_largest_rate();
 constexpr std::array<double, 3> kStatedDoubleSupportNmPerKg{0.655, 0.914, 1.063};
 // "coupled_unbound[:C]": as coupled, but no step into or out of a sample where the HAT correction
 // is at its bound (trailing_cop_unbound's test) is counted: there the kinematics' moment balance,
-// not the split, is at fault.
+// not the split, is at fault. "coupled_contact[:C]": as coupled, but the leading CoP anywhere on
+// its contact instead of held at the prior, so that the coupling may move it.
 std::vector<MeasuredGrf> coupled_loads(const Model& model, const GaitKinematics& kin,
                                        const std::vector<double>& times,
                                        const InverseDynamicsOptions& opt, double coupling,
-                                       double unbound_hat_limit_m_s2) {
+                                       double unbound_hat_limit_m_s2, bool hold_cop) {
   static const std::array<double, 3> rates = corpus_lab_largest_rate();
   const std::vector<KinematicSample> samples = kin.sample(times);
   std::vector<std::array<double, kJointCount>> foot_contact;
@@ -364,6 +365,7 @@ std::vector<MeasuredGrf> coupled_loads(const Model& model, const GaitKinematics&
   co.rate_nm_per_kg_s = rates;
   co.moment_scale_nm_per_kg = kStatedDoubleSupportNmPerKg;
   co.coupling = coupling;
+  co.hold_cop_at_prior = hold_cop;
   if (std::isfinite(unbound_hat_limit_m_s2))
     for (const auto& ks : samples)
       co.uncoupled.push_back(std::abs(ks.hat_correction_m_s2.x()) >=
@@ -376,7 +378,7 @@ std::vector<MeasuredGrf> coupled_loads(const Model& model, const GaitKinematics&
 Run run(const api::ForcePlateSet& set, DoubleSupportSplit split, double correction_cutoff_hz,
         double kinematics_cutoff_hz = 6.0, int share_prior = 0, int curve_prior = 0,
         double limit_sd = 3.0, double loads_limit_sd = 0.0, int trailing_cop = 0,
-        double coupling = -1, bool coupled_unbound = false) {
+        double coupling = -1, int coupled_unbound = 0) {
   Run r{set.angles.time_s, {}, GaitKinematics(set.angles, set.events, kinematics_cutoff_hz), {}};
   r.time_s.pop_back();
   Body body = set.body;
@@ -440,8 +442,9 @@ Run run(const api::ForcePlateSet& set, DoubleSupportSplit split, double correcti
     };
   }
   if (coupling >= 0)
-    opt.measured_at_times = coupled_loads(model, r.kin, r.time_s, opt, coupling,
-                                          coupled_unbound ? r.hat_limit_m_s2 : INFINITY);
+    opt.measured_at_times =
+        coupled_loads(model, r.kin, r.time_s, opt, coupling,
+                      coupled_unbound == 1 ? r.hat_limit_m_s2 : INFINITY, coupled_unbound != 2);
   r.id = inverse_dynamics(model, r.kin, r.time_s, opt);
   return r;
 }
@@ -593,7 +596,7 @@ struct Variant {
   double roll_over_limit_fraction = 1.0;  // "/reach:F"
   double toe_point_fraction = 1.0;        // "/toe:F"
   double coupling = -1;                   // "coupled[:C]": the whole double support at once
-  bool coupled_unbound = false;           // "coupled_unbound[:C]"
+  int coupled_unbound = 0;                // 1: "coupled_unbound[:C]", 2: "coupled_contact[:C]"
 };
 
 // Runs one variant on one stride: its tool-wide switches set first, so that every mode runs a
@@ -655,7 +658,9 @@ std::vector<Variant> variants(int argc, char** argv, int first) {
       Variant v{DoubleSupportSplit::kFootContact, hz, arg, khz};
       const auto c = base.find(':');
       v.coupling = c == std::string::npos ? 1.0 : std::stod(base.substr(c + 1));
-      v.coupled_unbound = base.rfind("coupled_unbound", 0) == 0;
+      v.coupled_unbound = base.rfind("coupled_unbound", 0) == 0   ? 1
+                          : base.rfind("coupled_contact", 0) == 0 ? 2
+                                                                  : 0;
       out.push_back(v);
     } else if (base.rfind("fx_load_ratio", 0) == 0) {
       Variant v{DoubleSupportSplit::kFootContact, hz, arg, khz};

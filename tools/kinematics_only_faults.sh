@@ -17,7 +17,7 @@ candidates=$("$bin" foot_contact linear_handover smooth_transition min_effort fo
 consistency=$("$bin" --consistency)
 edges=$("$bin" --edges foot_contact trailing_cop trailing_cop_unbound coupled)
 coupled=$("$bin" --jump-line foot_contact coupled:0.1 coupled coupled:10 coupled:100 \
-  coupled_unbound)
+  coupled_unbound coupled_contact:0 coupled_contact)
 foreaft=$("$bin" --foreaft foot_contact fx_load_ratio fx_load_ratio_half fx_vpp fx_vpp:0.2 fx_vpp_both \
   coupled)
 printf '%s\n\n%s\n\n%s\n\n%s\n\n%s\n\n%s\n' "$default" "$candidates" "$consistency" "$edges" "$foreaft" \
