@@ -17,8 +17,7 @@ std::vector<std::array<bool, 2>> off_plates(const std::vector<InverseDynamicsSam
   std::vector<std::array<bool, 2>> off(lab.size());
   for (std::size_t k = 0; k < lab.size(); ++k)
     for (int side = 0; side < 2; ++side)
-      off[k][side] = !lab[k].bottom_up[side] && !own[k].bottom_up[side] &&
-                     (lab[k].grf_n[side].y() > 0 || own[k].grf_n[side].y() > 0);
+      off[k][side] = !lab[k].bottom_up[side] && !own[k].bottom_up[side];
   return off;
 }
 
