@@ -67,7 +67,7 @@ add_custom_command(OUTPUT ${EMBED_OUT}
 add_library(og_core STATIC
   core/anthropometry.cpp core/chain.cpp core/chain_stretch.cpp core/chain_evaluation.cpp core/csv_table.cpp
   core/hat_com_calibration.cpp
-  core/forward_dynamics.cpp core/fit_interval.cpp core/moment_fit.cpp core/window_fit.cpp core/stiffness.cpp core/gait_cycle.cpp
+  core/forward_dynamics.cpp core/fit_interval.cpp core/moment_fit.cpp core/window_fit.cpp core/cmaes_module.cpp core/stiffness.cpp core/gait_cycle.cpp
   core/gait_events.cpp core/gait_kinematics.cpp core/inverse_dynamics.cpp core/landing.cpp core/support.cpp core/coupled_split.cpp core/cop_prior.cpp core/vertical_force_deconvolution.cpp core/model.cpp
   core/foot_positions.cpp core/root_loads.cpp core/fit_sensitivity.cpp
   core/newton_euler.cpp core/passive_element.cpp core/periodic_lowpass.cpp core/quasi_stiffness.cpp
@@ -78,15 +78,25 @@ set_source_files_properties(core/sin_cos_avx.cpp PROPERTIES COMPILE_OPTIONS -mav
 set_source_files_properties(core/sin_cos_avx512.cpp PROPERTIES COMPILE_OPTIONS -mavx512f)
 target_include_directories(og_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core)
 target_link_libraries(og_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads PkgConfig::SLEEF)
-# pagmo (Debian libpagmo-dev) gives the window search CMA-ES (docs/fit_windows.md); without it
-# the build is complete and `cmaes` is refused with a message saying so. Not in the sanitizer or
-# fuzzing builds: with AddressSanitizer on, Eigen allocates with its own aligned malloc, while
-# Debian's libpagmo was built with the glibc one, so freeing a pagmo::cmaes (its Eigen members
-# are allocated inside the library) is a heap-buffer-overflow in our code's inline destructor.
+# pagmo (Debian libpagmo-dev) gives the window search CMA-ES (docs/fit_windows.md), in its own
+# module, og_cmaes (core/cmaes_box_search.cpp, its C entry point in core/cmaes_box_search.h), that
+# core/cmaes_module.cpp loads with dlopen when a fit first asks for cmaes: libpagmo's shared
+# libraries cost 60-100 ms of every process's start-up when linked (docs/performance.md). The module
+# is written beside the executables (bin/); installed, it goes beside the binary or in
+# ../lib/orthogait (Dockerfile). Without pagmo the build is complete and `cmaes` is refused with a
+# message saying so. Not in the sanitizer or fuzzing builds: with AddressSanitizer on, Eigen
+# allocates with its own aligned malloc, while Debian's libpagmo was built with the glibc one, so
+# freeing a pagmo::cmaes (its Eigen members are allocated inside the library) is a
+# heap-buffer-overflow in our code's inline destructor.
 find_package(Pagmo QUIET)
 if(Pagmo_FOUND AND NOT ORTHOGAIT_SANITIZE AND NOT ORTHOGAIT_FUZZ)
-  target_link_libraries(og_core PRIVATE Pagmo::pagmo)
-  set_source_files_properties(core/window_fit.cpp PROPERTIES COMPILE_DEFINITIONS ORTHOGAIT_HAVE_PAGMO)
+  add_library(og_cmaes MODULE core/cmaes_box_search.cpp)
+  target_link_libraries(og_cmaes PRIVATE Pagmo::pagmo)
+  set_target_properties(og_cmaes PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  set_source_files_properties(core/cmaes_module.cpp PROPERTIES COMPILE_DEFINITIONS ORTHOGAIT_HAVE_PAGMO)
+  target_link_libraries(og_core PUBLIC ${CMAKE_DL_LIBS})
+  # Whatever links og_core may load it: built with them.
+  add_dependencies(og_core og_cmaes)
 elseif(Pagmo_FOUND)
   message(STATUS "pagmo left out of the sanitizer/fuzzing build: the fit's cmaes search is not built")
 else()

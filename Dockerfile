@@ -6,18 +6,23 @@ FROM debian:12 AS build
 WORKDIR /src
 COPY . .
 RUN bash tools/setup.sh service \
- && strip build/bin/orthogait build/bin/orthogait-serve
+ && strip build/bin/orthogait build/bin/orthogait-serve \
+ && strip --strip-unneeded build/bin/libog_cmaes.so
 
 FROM debian:12-slim
 # The shared libraries the service links (ldd build/bin/orthogait-serve): NLopt, SLEEF, cpp-httplib
-# (with OpenSSL, zlib, brotli), hiredis, pugixml; libstdc++ comes with the base image.
+# (with OpenSSL, zlib, brotli), hiredis, pugixml; libstdc++ comes with the base image. pagmo (with
+# TBB and Boost.Serialization) for the CMA-ES module, libog_cmaes.so, which the binary loads from
+# ../lib/orthogait only when a fit asks for cmaes (core/cmaes_module.hpp).
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       libnlopt0 libsleef3 libcpp-httplib0.11 libhiredis0.14 libpugixml1v5 libssl3 libbrotli1 zlib1g \
+      libpagmo8 \
  && apt-get clean \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /var/log/apt /var/log/dpkg.log \
  && useradd --system --uid 10001 --no-create-home --shell /usr/sbin/nologin orthogait
 COPY --from=build /src/build/bin/orthogait /src/build/bin/orthogait-serve /usr/local/bin/
+COPY --from=build /src/build/bin/libog_cmaes.so /usr/local/lib/orthogait/
 COPY --from=build /src/web/index.html /src/web/app.js /src/web/style.css /opt/orthogait/web/
 COPY --from=build /src/web/vendor /opt/orthogait/web/vendor
 COPY --from=build /src/web/samples /opt/orthogait/web/samples

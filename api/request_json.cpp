@@ -556,8 +556,8 @@ void ga_search(bool algorithm_given, FitOptions& f) {
     f = with_window_cmaes(f);
   } else if (cmaes) {
     fail("options.fit.ga_algorithm",
-         "'options.fit.ga_algorithm' cmaes: this build has no pagmo (install libpagmo-dev and "
-         "rebuild), choose esch, crs2_lm or isres");
+         "'options.fit.ga_algorithm' cmaes: " + cmaes_unavailable_reason() +
+             ", choose esch, crs2_lm or isres");
   } else {
     f.cmaes_fallback = true;
   }

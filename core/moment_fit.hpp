@@ -139,7 +139,10 @@ FitResult fit_moments(const Model& model, const GaitEvents& events, const Kinema
 // `ga`'s search where this build has pagmo (cmaes_available()): whitened CMA-ES over adaptive 0.2 s
 // windows (docs/fit_windows.md); o's other fields are kept.
 FitOptions with_window_cmaes(FitOptions o);
+// Loads pagmo's module on the first call (core/cmaes_module.hpp); where it is not there, the
+// reason says why.
 bool cmaes_available();
+std::string cmaes_unavailable_reason();
 
 // The smallest population the global algorithm accepts on this model's fit: CRS2 keeps a simplex
 // of n + 1 points in the n-dimensional search space of the largest chain; ESCH and ISRES take any.

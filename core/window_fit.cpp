@@ -3,16 +3,12 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <nlopt.hpp>
 
+#include "cmaes_module.hpp"
 #include "fit_interval.hpp"
-
-#ifdef ORTHOGAIT_HAVE_PAGMO
-#include <pagmo/algorithms/cmaes.hpp>
-#include <pagmo/population.hpp>
-#include <pagmo/problem.hpp>
-#endif
 
 namespace og {
 namespace {
@@ -288,18 +284,24 @@ unsigned population_of(const FitOptions& opt) {
   return static_cast<unsigned>(std::max(0, opt.cmaes_population));
 }
 
-#ifdef ORTHOGAIT_HAVE_PAGMO
-// pagmo's user-defined problem: one window's cost over its variables in [lo, hi].
-struct CmaProblem {
+// og_cmaes's cost function: the window's cost at v. An exception (the run stopped) is kept in
+// the context and stops the search: none crosses the module's C entry point.
+struct CmaesCost {
   WindowObjective* o = nullptr;
-  std::vector<double> lo, hi;
-  pagmo::vector_double fitness(const pagmo::vector_double& v) const {
-    std::vector<double> g;
-    return {window_objective(v, g, o)};
-  }
-  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {lo, hi}; }
+  std::exception_ptr thrown;
 };
-#endif
+
+int cmaes_cost(const double* v, unsigned n, void* context, double* cost) {
+  auto& c = *static_cast<CmaesCost*>(context);
+  try {
+    std::vector<double> g;
+    *cost = window_objective(std::vector<double>(v, v + n), g, c.o);
+    return 0;
+  } catch (...) {
+    c.thrown = std::current_exception();
+    return 1;
+  }
+}
 
 // Where a CMA-ES search ended: the cost at its best point (as the search evaluated it) and
 // whether it stopped on its tolerances before the budget.
@@ -308,13 +310,14 @@ struct CmaesEnd {
   bool stopped = false;
 };
 
-// CMA-ES (pagmo) over one window from x with step sigma0 (the variables' units) and a population
-// of `population` (0: CMA-ES's default): x gets its best point. Candidates are ranked on whole
-// costs (no early stop).
+// CMA-ES (pagmo's, in the og_cmaes module) over one window from x with step sigma0 (the variables'
+// units) and a population of `population` (0: CMA-ES's default): x gets its best point. Candidates
+// are ranked on whole costs (no early stop).
 CmaesEnd cmaes_search(WindowObjective& o, std::vector<double>& x, const std::vector<double>& lo,
                       const std::vector<double>& hi, double sigma0, double xtol, long budget,
                       unsigned long seed, unsigned population, double ftol = 0.0) {
-#ifdef ORTHOGAIT_HAVE_PAGMO
+  const CmaesModule& module = cmaes_module();
+  if (!module.search) throw std::runtime_error("fit.optimizer cmaes: " + module.why_not);
   o.abort_factor = std::numeric_limits<double>::infinity();
   const unsigned n = static_cast<unsigned>(x.size());
   const unsigned lambda =
@@ -327,45 +330,35 @@ CmaesEnd cmaes_search(WindowObjective& o, std::vector<double>& x, const std::vec
   for (std::size_t c = 0; c < x.size(); ++c)
     cube_lo[c] = std::max(lo[c], x[c] - kReach * sigma0),
     cube_hi[c] = std::min(hi[c], x[c] + kReach * sigma0);
-  pagmo::problem prob{CmaProblem{&o, cube_lo, cube_hi}};
-  pagmo::population pop{prob, 0u, static_cast<unsigned>(seed)};
   // CMA-ES's first population: lambda copies of x, evaluated once.
   std::vector<double> g;
-  const pagmo::vector_double fx{window_objective(x, g, &o)};
-  for (unsigned l = 0; l < lambda; ++l) pop.push_back(x, fx);
-  const long before = o.evaluations;
+  const double fx = window_objective(x, g, &o);
   const unsigned gens = static_cast<unsigned>(std::max<long>(1, budget / lambda - 1));
-  if (ftol <= 0) {
-    pagmo::cmaes algo(gens, -1, -1, -1, -1, 0.5 / kReach, 0.0, xtol, false, true,
-                      static_cast<unsigned>(seed));
-    pop = algo.evolve(pop);
-    x = pop.champion_x();
-    return {pop.champion_f()[0], o.evaluations - before < static_cast<long>(gens) * lambda};
-  }
-  // In chunks of generations, the adaptation carried over (pagmo's memory): stop once a chunk
-  // improves the best cost by less than ftol (rad^2 and (rad/s)^2, as the cost).
-  constexpr unsigned kChunk = 10;
-  pagmo::cmaes algo(kChunk, -1, -1, -1, -1, 0.5 / kReach, 0.0, 0.0, true, true,
-                    static_cast<unsigned>(seed));
-  double best = pop.champion_f()[0];
-  constexpr unsigned kMinChunks = 3;  // CMA-ES's first generations may not improve on its start
-  for (unsigned g = 0; g < gens; g += kChunk) {
-    pop = algo.evolve(pop);
-    const double now = pop.champion_f()[0];
-    if (g >= (kMinChunks - 1) * kChunk && best - now < ftol) {
-      x = pop.champion_x();
-      return {now, true};
-    }
-    best = now;
-  }
-  x = pop.champion_x();
-  return {pop.champion_f()[0], false};
-#else
-  (void)o, (void)x, (void)lo, (void)hi, (void)sigma0, (void)xtol, (void)budget, (void)seed,
-      (void)population, (void)ftol;
-  throw std::runtime_error(
-      "fit.optimizer cmaes: this build has no pagmo (install libpagmo-dev and rebuild)");
-#endif
+  // Without ftol one search stopped by xtol; with it, chunks of 10 generations (pagmo's memory
+  // carries the adaptation over) until a chunk after the third improves the best cost by less
+  // than ftol (rad^2 and (rad/s)^2, as the cost): CMA-ES's first generations may not improve on
+  // its start.
+  CmaesCost cost{&o, nullptr};
+  const og_cmaes_search search{.cost = cmaes_cost,
+                               .context = &cost,
+                               .n = n,
+                               .lo = cube_lo.data(),
+                               .hi = cube_hi.data(),
+                               .x = x.data(),
+                               .x_cost = fx,
+                               .population = lambda,
+                               .generations = gens,
+                               .seed = static_cast<unsigned>(seed),
+                               .sigma0 = 0.5 / kReach,
+                               .xtol = xtol,
+                               .ftol = ftol,
+                               .chunk = 10,
+                               .min_chunks = 3};
+  og_cmaes_end end{};
+  const int status = module.search(&search, &end);
+  if (status == 1) std::rethrow_exception(cost.thrown);
+  if (status != 0) throw std::runtime_error(std::string("fit.optimizer cmaes: ") + end.error);
+  return {end.cost, end.stopped != 0};
 }
 
 // CMA-ES in whitened coordinates, in rounds: each round takes the Jacobian at the best point so
@@ -585,13 +578,9 @@ class RunSearch {
 
 }  // namespace
 
-bool cmaes_available() {
-#ifdef ORTHOGAIT_HAVE_PAGMO
-  return true;
-#else
-  return false;
-#endif
-}
+bool cmaes_available() { return cmaes_module().search != nullptr; }
+
+std::string cmaes_unavailable_reason() { return cmaes_module().why_not; }
 
 FitOptions with_window_cmaes(FitOptions o) {
   o.global = GlobalAlgorithm::kCmaes;

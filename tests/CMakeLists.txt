@@ -12,7 +12,7 @@ add_executable(unit_tests
   unit/test_moment_fit.cpp unit/test_root_loads.cpp unit/test_fit_start.cpp
   unit/test_fit_whitened_search.cpp
   unit/test_fit_measured_grf.cpp unit/test_fit_ga_plates.cpp
-  unit/test_fit_pipeline.cpp
+  unit/test_fit_pipeline.cpp unit/test_cmaes_module.cpp
   unit/test_stiffness.cpp unit/test_moment_uncertainty.cpp unit/test_grf_plausibility.cpp unit/test_mass_from_plates.cpp
   unit/test_gait_events.cpp unit/test_walk_criteria.cpp
   unit/test_format_registry.cpp
@@ -98,6 +98,13 @@ endif()
 # orthogait analyze --out over a folder: one result per trial, a bad file's error in the summary.
 add_test(NAME cli_batch COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/batch_cli.sh $<TARGET_FILE:orthogait>)
 set_tests_properties(cli_batch PROPERTIES TIMEOUT 120)
+
+# pagmo's module (core/cmaes_module.hpp): the binary without it beside refuses cmaes with dlopen's
+# message, with it beside or in ../lib/orthogait runs cmaes.
+if(TARGET og_cmaes)
+  add_test(NAME cmaes_module COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/cmaes_module.sh $<TARGET_FILE:orthogait> $<TARGET_FILE:og_cmaes>)
+  set_tests_properties(cmaes_module PROPERTIES TIMEOUT 60)
+endif()
 
 # Batches on the service: in memory, and over two replicas sharing a real redis-server.
 add_test(NAME api_batches COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/batch_service.sh $<TARGET_FILE:orthogait> memory)

@@ -14,15 +14,16 @@ case "$role" in
   *) echo "usage: tools/setup.sh [service|all]" >&2; exit 2 ;;
 esac
 
+# pagmo for the fit's CMA-ES window search, the og_cmaes module beside the binaries (optional in
+# CMake: without it that search alone is refused).
 packages=(build-essential cmake pkg-config libeigen3-dev libnlopt-cxx-dev nlohmann-json3-dev
-          libcpp-httplib-dev libhiredis-dev libssl-dev libsleef-dev libpugixml-dev ca-certificates)
+          libcpp-httplib-dev libhiredis-dev libssl-dev libsleef-dev libpugixml-dev ca-certificates
+          libpagmo-dev)
 # The tests' and benchmarks' own: GoogleTest, the Simbody peer (bench), the layering check
 # (python3), the API tests' tools (jq, curl, openssl for the TLS test), numpy and scipy for
-# tools/derive_corpus.py (its ctest corpus_rederive re-derives the corpus's in-repository strides),
-# and pagmo for the fit's CMA-ES window search (optional in CMake: without it that search alone is
-# refused).
+# tools/derive_corpus.py (its ctest corpus_rederive re-derives the corpus's in-repository strides).
 [ "$role" = all ] && packages+=(libgtest-dev libsimbody-dev python3 python3-numpy python3-scipy
-                                jq curl openssl libpagmo-dev)
+                                jq curl openssl)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -58,5 +59,5 @@ else
   # is configured without the tests and benchmarks, so that GoogleTest and Simbody are not needed.
   [ -f build/CMakeCache.txt ] ||
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DORTHOGAIT_TESTS=OFF -DORTHOGAIT_BENCH=OFF > /dev/null
-  cmake --build build -j"$(nproc)" --target orthogait orthogait-serve
+  cmake --build build -j"$(nproc)" --target orthogait orthogait-serve  # og_cmaes with them
 fi
