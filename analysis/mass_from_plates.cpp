@@ -93,16 +93,9 @@ std::vector<PlateAssignment> array_contacts(const MeasuredFeet& feet, const Gait
     const auto& f = feet.foot[static_cast<int>(side)];
     if (!f) continue;
     const std::vector<double>& t = f->time_s;
-    std::size_t first = 0;
-    for (std::size_t i = 0; i <= t.size(); ++i) {
-      const bool loaded = i < t.size() && array_loaded(*f, i);
-      const bool was = i > 0 && array_loaded(*f, i - 1);
-      if (loaded && !was) first = i;
-      if (loaded || !was) continue;
-      const std::size_t last = i - 1;
-      const bool cut_by_array = first == 0 || last + 1 == t.size();
-      if ((!cut_by_array && t[last] - t[first] < kShortestStanceS) ||
-          within_swing(events, side, t[first], t[last]))
+    for (const auto& [first, last] :
+         loaded_sample_runs(t.size(), [&](std::size_t i) { return array_loaded(*f, i); })) {
+      if (shorter_than_a_stance(t, first, last) || within_swing(events, side, t[first], t[last]))
         continue;
       out.push_back(
           {side == Side::kRight ? "grf.right" : "grf.left", side, "given", t[first], t[last], 0});

@@ -12,4 +12,9 @@ bool within_swing(const GaitEvents& e, Side side, double from_s, double to_s) {
   return false;
 }
 
+bool shorter_than_a_stance(const std::vector<double>& time_s, std::size_t first, std::size_t last) {
+  const bool cut = first == 0 || last + 1 == time_s.size();
+  return !cut && time_s[last] - time_s[first] < kShortestStanceS;
+}
+
 }  // namespace og::api

@@ -6,6 +6,10 @@
 // swings over it (its toe-off 0.21 s before): taken as contacts they gave the swinging foot a
 // ground force, and the right foot a 4 ms "contact" that read its whole stance beside the plate
 // as unloaded (docs/stride_edges.md).
+#include <cstddef>
+#include <utility>
+#include <vector>
+
 #include "core/gait_cycle.hpp"
 
 namespace og::api {
@@ -28,5 +32,23 @@ constexpr double kPlateClockToleranceS = 1e-6;
 // by the events, from its toe-off to its next heel strike, so that the foot cannot stand on the
 // plate at any of its instants.
 bool within_swing(const GaitEvents& events, Side side, double from_s, double to_s);
+
+// The maximal runs of samples 0..n-1 where loaded(i) holds, each as first..last.
+template <class Loaded>
+std::vector<std::pair<std::size_t, std::size_t>> loaded_sample_runs(std::size_t n, Loaded loaded) {
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  std::size_t first = 0;
+  for (std::size_t i = 0; i <= n; ++i) {
+    const bool now = i < n && loaded(i);
+    const bool was = i > 0 && loaded(i - 1);
+    if (now && !was) first = i;
+    if (!now && was) runs.push_back({first, i - 1});
+  }
+  return runs;
+}
+
+// Whether the run first..last of the samples at time_s is shorter than kShortestStanceS; a run
+// cut by the samples' first or last is not judged by its length.
+bool shorter_than_a_stance(const std::vector<double>& time_s, std::size_t first, std::size_t last);
 
 }  // namespace og::api

@@ -55,22 +55,15 @@ std::pair<std::size_t, std::size_t> rise_and_fall(const std::vector<double>& t,
 std::vector<std::pair<std::size_t, std::size_t>> loaded_runs(const std::vector<double>& t,
                                                              const std::vector<double>& fy) {
   std::vector<std::pair<std::size_t, std::size_t>> runs;
-  std::size_t first = 0;
-  for (std::size_t i = 0; i <= t.size(); ++i) {
-    const bool loaded = i < t.size() && fy[i] > kPlateLoadedN;
-    const bool was = i > 0 && fy[i - 1] > kPlateLoadedN;
-    if (loaded && !was) first = i;
-    if (loaded || !was) continue;
-    const auto run = rise_and_fall(t, fy, first, i - 1);
+  for (const auto& [first, last] :
+       loaded_sample_runs(t.size(), [&](std::size_t i) { return fy[i] > kPlateLoadedN; })) {
+    const auto run = rise_and_fall(t, fy, first, last);
     if (!runs.empty() && run.first <= runs.back().second + 1)
       runs.back().second = run.second;
     else
       runs.push_back(run);
   }
-  std::erase_if(runs, [&](const auto& r) {
-    const bool cut_by_file = r.first == 0 || r.second + 1 == t.size();
-    return !cut_by_file && t[r.second] - t[r.first] < kShortestStanceS;
-  });
+  std::erase_if(runs, [&](const auto& r) { return shorter_than_a_stance(t, r.first, r.second); });
   return runs;
 }
 

@@ -167,25 +167,35 @@ ContactForceProblem contact_force_problem(const Model& model, const ChainEvaluat
   return p;
 }
 
-// The constraints of the narrowest CoP window(delta), 0 <= delta <= delta_max, that the feet can
-// reach (bisection: what is reachable only grows with delta); nullopt when delta_max is out of
-// reach.
+// A constraint set the feet can reach and the least-effort force on it.
+struct ReachedSet {
+  std::vector<HalfPlane> set;
+  Eigen::Vector2d f;
+};
+
+std::optional<ReachedSet> reached(const ContactForceProblem& p, std::vector<HalfPlane> set) {
+  const auto f = minimise_on_polygon(p.A, p.b, set);
+  if (!f) return std::nullopt;
+  return ReachedSet{std::move(set), *f};
+}
+
+// The narrowest CoP window(delta), 0 <= delta <= delta_max, that the feet can reach (bisection:
+// what is reachable only grows with delta); nullopt when delta_max is out of reach.
 template <class Window>
-std::optional<std::vector<HalfPlane>> narrowest_reachable_window(const ContactForceProblem& p,
-                                                                 Window window, double delta_max) {
-  const auto set_at = [&](double delta) {
+std::optional<ReachedSet> narrowest_reachable_window(const ContactForceProblem& p, Window window,
+                                                     double delta_max) {
+  const auto at = [&](double delta) {
     const auto [w_lo, w_hi] = window(delta);
-    return p.with_cop(w_lo, w_hi);
+    return reached(p, p.with_cop(w_lo, w_hi));
   };
-  std::vector<HalfPlane> best = set_at(delta_max);
-  if (!minimise_on_polygon(p.A, p.b, best)) return std::nullopt;
+  std::optional<ReachedSet> best = at(delta_max);
+  if (!best) return best;
   double reachable = delta_max, out_of_reach = 0;
   for (int i = 0; i < 30; ++i) {
     const double mid = 0.5 * (reachable + out_of_reach);
-    std::vector<HalfPlane> set = set_at(mid);
-    if (minimise_on_polygon(p.A, p.b, set)) {
+    if (auto r = at(mid)) {
       reachable = mid;
-      best = std::move(set);
+      best = std::move(r);
     } else {
       out_of_reach = mid;
     }
@@ -193,8 +203,10 @@ std::optional<std::vector<HalfPlane>> narrowest_reachable_window(const ContactFo
   return best;
 }
 
-std::vector<HalfPlane> contact_constraints(const ContactForceProblem& p,
-                                           std::optional<double> leading_cop_rel_ankle_m) {
+// The constraint set the foot-contact split ends with, after its relaxations, and its force;
+// nullopt where no vertical load is left to share.
+std::optional<ReachedSet> contact_constraints(const ContactForceProblem& p,
+                                              std::optional<double> leading_cop_rel_ankle_m) {
   const double lo = p.lo, hi = p.hi;
   if (leading_cop_rel_ankle_m) {
     // Where the held CoP is out of reach, the CoP nearest it that is not: it then moves on with
@@ -205,18 +217,18 @@ std::vector<HalfPlane> contact_constraints(const ContactForceProblem& p,
       return std::pair{std::max(lo, held - d), std::min(hi, held + d)};
     };
     const auto past_contact = [&](double d) { return std::pair{lo - d, hi + d}; };
-    if (auto set = p.with_cop(held, held); minimise_on_polygon(p.A, p.b, set)) return set;
-    if (auto set = narrowest_reachable_window(p, around_held, std::max(held - lo, hi - held)))
-      return *set;
-    if (auto set = narrowest_reachable_window(p, past_contact, kContactReachM)) return *set;
+    if (auto r = reached(p, p.with_cop(held, held))) return r;
+    if (auto r = narrowest_reachable_window(p, around_held, std::max(held - lo, hi - held)))
+      return r;
+    if (auto r = narrowest_reachable_window(p, past_contact, kContactReachM)) return r;
   }
   std::vector<std::vector<HalfPlane>> sets;
   if (!leading_cop_rel_ankle_m) sets.push_back(p.with_cop(lo, hi));
   sets.push_back(p.without_cop);
   sets.push_back(p.floor);
   for (auto& set : sets)
-    if (minimise_on_polygon(p.A, p.b, set)) return set;
-  return {};  // no vertical load at all
+    if (auto r = reached(p, std::move(set))) return r;
+  return std::nullopt;  // no vertical load at all
 }
 
 }  // namespace
@@ -224,17 +236,16 @@ std::vector<HalfPlane> contact_constraints(const ContactForceProblem& p,
 std::vector<HalfPlane> foot_contact_constraints(const Model& model, const ChainEvaluation& e,
                                                 const VecN& Q, const KinematicSample& ks,
                                                 std::optional<double> leading_cop_rel_ankle_m) {
-  return contact_constraints(contact_force_problem(model, e, Q, ks), leading_cop_rel_ankle_m);
+  auto r = contact_constraints(contact_force_problem(model, e, Q, ks), leading_cop_rel_ankle_m);
+  return r ? std::move(r->set) : std::vector<HalfPlane>{};
 }
 
 Vec2 foot_contact_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,
                             const KinematicSample& ks,
                             std::optional<double> leading_cop_rel_ankle_m) {
-  const ContactForceProblem p = contact_force_problem(model, e, Q, ks);
-  const std::vector<HalfPlane> set = contact_constraints(p, leading_cop_rel_ankle_m);
-  if (set.empty()) return Vec2(0, 0);
-  const auto f = minimise_on_polygon(p.A, p.b, set);
-  return f ? Vec2(f->x(), f->y()) : Vec2(0, 0);
+  const auto r =
+      contact_constraints(contact_force_problem(model, e, Q, ks), leading_cop_rel_ankle_m);
+  return r ? Vec2(r->f.x(), r->f.y()) : Vec2(0, 0);
 }
 
 Vec2 linear_handover_end_force(const Model& model, const ChainEvaluation& e, const VecN& Q,
